@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.22)
+project(ompl_ip VERSION 0.1.0 DESCRIPTION "Interior-point trajectory optimization planners for OMPL" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build the ompl_ip library as a shared library" ON)
+option(OMPL_IP_BUILD_TESTS "Build the tests" ON)
+option(OMPL_IP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(OMPL_IP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(ompl_ipDependencies)   # finds OMPL, FCL, Eigen, Boost, Ipopt with clear messages
+
+set(OMPL_IP_WARNING_FLAGS -Wall -Wextra)
+if(OMPL_IP_WARNINGS_AS_ERRORS)
+    list(APPEND OMPL_IP_WARNING_FLAGS -Werror)
+endif()
+
+# ---------------------------------------------------------------- the library
+file(GLOB_RECURSE OMPL_IP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(ompl_ip ${OMPL_IP_SOURCES})
+add_library(ompl_ip::ompl_ip ALIAS ompl_ip)
+target_include_directories(ompl_ip PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_ip
+    PUBLIC ompl_ip::ompl Eigen3::Eigen Boost::boost
+    PRIVATE fcl PkgConfig::IPOPT)
+target_compile_options(ompl_ip PRIVATE ${OMPL_IP_WARNING_FLAGS})
+set_target_properties(ompl_ip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------- the command-line program
+file(GLOB OMPL_IP_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ompl_ip/*.cpp")
+add_executable(ompl_ip_cli ${OMPL_IP_CLI_SOURCES})
+set_target_properties(ompl_ip_cli PROPERTIES OUTPUT_NAME ompl_ip RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(ompl_ip_cli PRIVATE ompl_ip Boost::program_options)
+target_compile_options(ompl_ip_cli PRIVATE ${OMPL_IP_WARNING_FLAGS})
+
+# ---------------------------------------------------------------- demos
+file(GLOB OMPL_IP_DEMOS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/demos/*.cpp")
+foreach(demo ${OMPL_IP_DEMOS})
+    get_filename_component(name ${demo} NAME_WE)
+    add_executable(demo_${name} ${demo})
+    set_target_properties(demo_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+    target_link_libraries(demo_${name} PRIVATE ompl_ip)
+    target_compile_options(demo_${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
+endforeach()
+
+# ---------------------------------------------------------------- install and the exported package
+include(CMakePackageConfigHelpers)
+install(TARGETS ompl_ip EXPORT ompl_ipTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ompl_ip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ompl_ip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(OMPL_IP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ip)
+install(EXPORT ompl_ipTargets NAMESPACE ompl_ip:: DESTINATION ${OMPL_IP_CMAKE_DIR})
+configure_package_config_file(cmake/ompl_ipConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfig.cmake"
+    INSTALL_DESTINATION ${OMPL_IP_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfigVersion.cmake"
+    cmake/ompl_ipDependencies.cmake DESTINATION ${OMPL_IP_CMAKE_DIR})
+
+# ---------------------------------------------------------------- tests and benchmarks
+if(OMPL_IP_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(OMPL_IP_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,13 @@
+# Programs that measure speed; their figures go into benchmarks/README.md.
+find_package(benchmark QUIET)
+file(GLOB OMPL_IP_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${OMPL_IP_BENCHMARK_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+    target_link_libraries(${name} PRIVATE ompl_ip)
+    if(benchmark_FOUND)
+        target_link_libraries(${name} PRIVATE benchmark::benchmark)
+    endif()
+    target_compile_options(${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
+endforeach()

@@ -1,0 +1,71 @@
+#ifndef OMPL_IP_GEOMETRY_SCENE_
+#define OMPL_IP_GEOMETRY_SCENE_
+
+#include "ompl_ip/geometry/BoxSignedDistance.h"
+#include "ompl_ip/geometry/OrientedBox.h"
+#include "ompl_ip/robot/KeypointRobot.h"
+
+#include <memory>
+#include <vector>
+
+namespace ompl_ip
+{
+    /** \brief A motion planning scene for a free-flying rigid body: workspace bounds, box obstacles and a
+        keypoint robot, all of one dimension (2: SE(2) planning in the plane, 3: SE(3) planning in space).
+
+        The bounds limit the robot's origin, as the `volume.*` bounds of an OMPL.app problem do. */
+    class Scene
+    {
+    public:
+        /** \brief A scene; throws ompl_ip::Exception on inconsistent dimensions, empty bounds or bad boxes. */
+        Scene(unsigned int dimension, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
+              std::vector<OrientedBox> obstacles, KeypointRobot robot);
+
+        /** \brief 2 or 3. */
+        unsigned int dimension() const { return dimension_; }
+
+        /** \brief Lower corner of the bounds of the robot's origin (z unused in 2D). */
+        const Eigen::Vector3d &lowerBound() const { return lower_; }
+
+        /** \brief Upper corner of the bounds of the robot's origin (z unused in 2D). */
+        const Eigen::Vector3d &upperBound() const { return upper_; }
+
+        /** \brief The obstacles. */
+        const std::vector<OrientedBox> &obstacles() const { return obstacles_; }
+
+        /** \brief The signed distance function of every obstacle, in the order of obstacles(). */
+        const std::vector<BoxSignedDistance> &obstacleDistances() const { return distances_; }
+
+        /** \brief The robot. */
+        const KeypointRobot &robot() const { return robot_; }
+
+        /** \brief The signed distance from \e p to the nearest obstacle (+infinity without obstacles). */
+        double signedDistance(const Eigen::Vector3d &p) const;
+
+        /** \brief The smallest keypoint clearance of the robot at \e pose: the minimum over keypoints and
+            obstacles of signed distance minus radius (negative when a sphere penetrates an obstacle). This is the
+            analytic counterpart of the FCL check, used by the optimizer and by tests. */
+        double keypointClearance(const Eigen::Isometry3d &pose) const;
+
+    private:
+        /** \brief 2 or 3. */
+        unsigned int dimension_;
+
+        /** \brief Bounds of the robot's origin. */
+        Eigen::Vector3d lower_, upper_;
+
+        /** \brief Obstacles. */
+        std::vector<OrientedBox> obstacles_;
+
+        /** \brief One exact signed distance per obstacle. */
+        std::vector<BoxSignedDistance> distances_;
+
+        /** \brief The moving body. */
+        KeypointRobot robot_;
+    };
+
+    /** \brief Shared pointer to an immutable scene. */
+    using ScenePtr = std::shared_ptr<const Scene>;
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,41 @@
+#include "ompl_ip/geometry/Scene.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <limits>
+
+ompl_ip::Scene::Scene(unsigned int dimension, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
+                      std::vector<OrientedBox> obstacles, KeypointRobot robot)
+    : dimension_(dimension), lower_(lower), upper_(upper), obstacles_(std::move(obstacles)), robot_(std::move(robot))
+{
+    OMPL_IP_REQUIRE(dimension == 2 || dimension == 3, "A scene is planar (2) or spatial (3)");
+    OMPL_IP_REQUIRE(robot_.dimension() == dimension, "The robot's dimension differs from the scene's");
+    if (dimension == 2)
+    {
+        lower_.z() = 0.0;
+        upper_.z() = 0.0;
+    }
+    for (unsigned int i = 0; i < dimension; ++i)
+        OMPL_IP_REQUIRE(lower_[i] < upper_[i], "Scene bounds must satisfy lower < upper on every axis");
+    distances_.reserve(obstacles_.size());
+    for (const OrientedBox &box : obstacles_)
+    {
+        OMPL_IP_REQUIRE(box.dimension == dimension, "An obstacle's dimension differs from the scene's");
+        distances_.emplace_back(box);
+    }
+}
+
+double ompl_ip::Scene::signedDistance(const Eigen::Vector3d &p) const
+{
+    double distance = std::numeric_limits<double>::infinity();
+    for (const BoxSignedDistance &sdf : distances_)
+        distance = std::min(distance, sdf.compute(p));
+    return distance;
+}
+
+double ompl_ip::Scene::keypointClearance(const Eigen::Isometry3d &pose) const
+{
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const Keypoint &k : robot_.keypoints())
+        clearance = std::min(clearance, signedDistance(pose * k.position) - k.radius);
+    return clearance;
+}

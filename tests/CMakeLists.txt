@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(ompl_ip_test_common STATIC common/FiniteDifference.cpp)
+target_include_directories(ompl_ip_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(ompl_ip_test_common PUBLIC ompl_ip GTest::gtest)
+target_compile_options(ompl_ip_test_common PRIVATE ${OMPL_IP_WARNING_FLAGS})
+
+# One executable per test file; each of its tests shows up in ctest.
+file(GLOB OMPL_IP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${OMPL_IP_TEST_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ompl_ip_test_common GTest::gtest_main fcl)
+    target_compile_options(${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
+    target_compile_definitions(${name} PRIVATE
+        OMPL_IP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        OMPL_IP_CLI="$<TARGET_FILE:ompl_ip_cli>")
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 120)
+endforeach()
