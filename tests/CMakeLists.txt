@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(ompl_ip_test_common STATIC common/FiniteDifference.cpp)
+add_library(ompl_ip_test_common STATIC common/FiniteDifference.cpp common/CliRunner.cpp common/TestMain.cpp)
+target_compile_definitions(ompl_ip_test_common PRIVATE OMPL_IP_CLI="$<TARGET_FILE:ompl_ip_cli>")
 target_include_directories(ompl_ip_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(ompl_ip_test_common PUBLIC ompl_ip GTest::gtest)
 target_compile_options(ompl_ip_test_common PRIVATE ${OMPL_IP_WARNING_FLAGS})
@@ -11,7 +12,7 @@ file(GLOB OMPL_IP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(source ${OMPL_IP_TEST_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE ompl_ip_test_common GTest::gtest_main fcl)
+    target_link_libraries(${name} PRIVATE ompl_ip_test_common fcl)
     target_compile_options(${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
     target_compile_definitions(${name} PRIVATE
         OMPL_IP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -37,33 +37,56 @@ namespace
 TEST(FclStateValidityChecker, AgreesWithTheAnalyticClearance)
 {
     for (const ScenePtr &scene : {slotScene(), holeScene()})
+        for (double margin : {0.0, 0.01})
+        {
+            auto si = createSpaceInformation(scene);
+            auto checker = std::make_shared<FclStateValidityChecker>(si, scene, margin);
+            ompl::base::ScopedState<> state(si);
+            int valid = 0, invalid = 0;
+            for (int i = 0; i < 2000; ++i)
+            {
+                state.random();
+                const double analytic =
+                    scene->keypointClearance(rigid_body::stateToPose(state.get(), scene->dimension()));
+                if (std::abs(analytic - margin) < 1e-6 || std::abs(analytic) < 1e-6)
+                    continue;
+                const bool isValid = checker->isValid(state.get());
+                EXPECT_EQ(isValid, analytic > margin) << "analytic clearance " << analytic << ", margin " << margin;
+                if (analytic > 0.0)
+                    EXPECT_NEAR(checker->clearance(state.get()), analytic, 1e-6);
+                else
+                    EXPECT_LT(checker->clearance(state.get()), 0.0);
+                (isValid ? valid : invalid)++;
+            }
+            EXPECT_GT(valid, 100);
+            EXPECT_GT(invalid, 100);
+        }
+}
+
+TEST(FclStateValidityChecker, AcceptedMotionsAreCollisionFreeInContinuousTime)
+{
+    // The safety margin and the motion resolution chosen together make OMPL's discrete motion check exact: every
+    // motion it accepts must pass the independent, finer verifier, including motions that graze corners.
+    for (const ScenePtr &scene : {slotScene(), holeScene()})
     {
         auto si = createSpaceInformation(scene);
-        auto checker = std::dynamic_pointer_cast<FclStateValidityChecker>(si->getStateValidityChecker());
-        ASSERT_TRUE(checker);
-        ompl::base::ScopedState<> state(si);
-        int valid = 0, invalid = 0;
-        for (int i = 0; i < 2000; ++i)
+        PathVerifier verifier(si, scene);
+        ompl::base::ScopedState<> a(si), b(si);
+        int accepted = 0;
+        for (int i = 0; i < 3000 && accepted < 300; ++i)
         {
-            state.random();
-            const double analytic = scene->keypointClearance(rigid_body::stateToPose(state.get(), scene->dimension()));
-            if (std::abs(analytic) < 1e-6)
+            a.random();
+            b.random();
+            si->getStateSpace()->interpolate(a.get(), b.get(), 0.2, b.get());  // short motions, near obstacles
+            if (!si->isValid(a.get()) || !si->isValid(b.get()) || !si->checkMotion(a.get(), b.get()))
                 continue;
-            const bool isValid = checker->isValid(state.get());
-            EXPECT_EQ(isValid, analytic > 0.0) << "analytic clearance " << analytic;
-            if (isValid)
-            {
-                ++valid;
-                EXPECT_NEAR(checker->clearance(state.get()), analytic, 1e-6);
-            }
-            else
-            {
-                ++invalid;
-                EXPECT_LT(checker->clearance(state.get()), 0.0);
-            }
+            ++accepted;
+            ompl::geometric::PathGeometric path(si, a.get(), b.get());
+            const PathVerification result = verifier.verify(path);
+            EXPECT_TRUE(result.valid) << result.reason;
+            EXPECT_GT(result.minClearance, 0.0);
         }
-        EXPECT_GT(valid, 100);
-        EXPECT_GT(invalid, 100);
+        EXPECT_GT(accepted, 100);
     }
 }
 
@@ -83,8 +106,11 @@ TEST(SceneSpaceInformation, MotionResolutionFollowsTheRobot)
     const ScenePtr scene = slotScene();
     auto si = createSpaceInformation(scene);
     const double segment = si->getStateValidityCheckingResolution() * si->getMaximumExtent();
-    // Half the keypoint radius (0.025), divided by the lever arm over the SO(2) weight (0.45 / 0.5).
-    EXPECT_NEAR(segment, 0.025, 1e-12);
+    // A quarter of the keypoint radius (0.0125), divided by the lever arm over the SO(2) weight (0.45 / 0.5).
+    EXPECT_NEAR(segment, 0.0125, 1e-12);
+    auto checker = std::dynamic_pointer_cast<FclStateValidityChecker>(si->getStateValidityChecker());
+    ASSERT_TRUE(checker);
+    EXPECT_NEAR(checker->safetyMargin(), 0.00625, 1e-15);
     auto fine = createSpaceInformation(scene, 0.005);
     EXPECT_NEAR(fine->getStateValidityCheckingResolution() * fine->getMaximumExtent(), 0.005, 1e-12);
 }
@@ -103,7 +129,8 @@ TEST(PathVerifier, FindsACollisionBetweenValidVertices)
     path.append(b.get());
     PathVerification result = verifier.verify(path);
     EXPECT_TRUE(result.valid) << result.reason;
-    EXPECT_GT(result.statesChecked, 100u);
+    EXPECT_GT(result.statesChecked, 20u);
+    EXPECT_TRUE(result.certified);                 // clearance 0.02 everywhere, far above the fine step
     EXPECT_NEAR(result.minClearance, 0.02, 1e-6);  // (0.14 - 0.1) / 2 on each side
 
     // Across the wall with the bar upright: both vertices are valid, the motion is not.

@@ -1,5 +1,6 @@
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/Exception.h"
 
 #include <ompl/base/SpaceInformation.h>
 
@@ -9,6 +10,7 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include <cmath>
 #include <limits>
 
 struct ompl_ip::FclStateValidityChecker::Impl
@@ -19,21 +21,45 @@ struct ompl_ip::FclStateValidityChecker::Impl
     /** \brief Broad phase over the obstacles. */
     fcl::DynamicAABBTreeCollisionManagerd manager;
 
-    /** \brief One sphere geometry per keypoint, shared by the per-query collision objects. */
-    std::vector<std::shared_ptr<fcl::Sphered>> spheres;
+    /** \brief One sphere per keypoint, inflated by the safety margin, for validity. */
+    std::vector<std::shared_ptr<fcl::Sphered>> inflatedSpheres;
 
-    /** \brief A collision object for keypoint \e k at the robot pose \e pose. */
-    fcl::CollisionObjectd sphereAt(const Eigen::Isometry3d &pose, const Keypoint &k, std::size_t index) const
+    /** \brief One sphere per keypoint with its true radius, for clearance. */
+    std::vector<std::shared_ptr<fcl::Sphered>> trueSpheres;
+
+    /** \brief A collision object for keypoint \e k of \e spheres at the robot pose \e pose. */
+    static fcl::CollisionObjectd sphereAt(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres,
+                                          const Eigen::Isometry3d &pose, const Keypoint &k, std::size_t index)
     {
         fcl::Transform3d tf = fcl::Transform3d::Identity();
         tf.translation() = pose * k.position;
         return fcl::CollisionObjectd(spheres[index], tf);
     }
+
+    /** \brief Whether any of \e spheres at \e pose collides with an obstacle. */
+    bool collides(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres, const Eigen::Isometry3d &pose,
+                  const std::vector<Keypoint> &keypoints)
+    {
+        for (std::size_t i = 0; i < keypoints.size(); ++i)
+        {
+            fcl::CollisionObjectd sphere = sphereAt(spheres, pose, keypoints[i], i);
+            fcl::DefaultCollisionData<double> data;
+            manager.collide(&sphere, &data, fcl::DefaultCollisionFunction);
+            if (data.result.isCollision())
+                return true;
+        }
+        return false;
+    }
 };
 
-ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene)
-    : ompl::base::StateValidityChecker(si), scene_(std::move(scene)), impl_(std::make_unique<Impl>())
+ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene,
+                                                          double safetyMargin)
+    : ompl::base::StateValidityChecker(si),
+      scene_(std::move(scene)),
+      safetyMargin_(safetyMargin),
+      impl_(std::make_unique<Impl>())
 {
+    OMPL_IP_REQUIRE(safetyMargin >= 0.0 && std::isfinite(safetyMargin), "The safety margin must be >= 0");
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 
     // Planar boxes are extruded along z well beyond anything a sphere at z = 0 can reach.
@@ -55,7 +81,10 @@ ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::Spac
     impl_->manager.registerObjects(objects);
     impl_->manager.setup();
     for (const Keypoint &k : scene_->robot().keypoints())
-        impl_->spheres.push_back(std::make_shared<fcl::Sphered>(k.radius));
+    {
+        impl_->inflatedSpheres.push_back(std::make_shared<fcl::Sphered>(k.radius + safetyMargin_));
+        impl_->trueSpheres.push_back(std::make_shared<fcl::Sphered>(k.radius));
+    }
 }
 
 ompl_ip::FclStateValidityChecker::~FclStateValidityChecker() = default;
@@ -72,30 +101,20 @@ double ompl_ip::FclStateValidityChecker::clearance(const ompl::base::State *stat
 
 bool ompl_ip::FclStateValidityChecker::inCollision(const Eigen::Isometry3d &pose) const
 {
-    if (impl_->obstacles.empty())
-        return false;
-    const auto &keypoints = scene_->robot().keypoints();
-    for (std::size_t i = 0; i < keypoints.size(); ++i)
-    {
-        fcl::CollisionObjectd sphere = impl_->sphereAt(pose, keypoints[i], i);
-        fcl::DefaultCollisionData<double> data;
-        impl_->manager.collide(&sphere, &data, fcl::DefaultCollisionFunction);
-        if (data.result.isCollision())
-            return true;
-    }
-    return false;
+    return !impl_->obstacles.empty() && impl_->collides(impl_->inflatedSpheres, pose, scene_->robot().keypoints());
 }
 
 double ompl_ip::FclStateValidityChecker::poseClearance(const Eigen::Isometry3d &pose) const
 {
     if (impl_->obstacles.empty())
         return std::numeric_limits<double>::infinity();
-    const bool colliding = inCollision(pose);
-    double clearance = std::numeric_limits<double>::infinity();
     const auto &keypoints = scene_->robot().keypoints();
+    // Separated spheres get FCL's exact unsigned distance; only penetration needs its signed distance.
+    const bool colliding = impl_->collides(impl_->trueSpheres, pose, keypoints);
+    double clearance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < keypoints.size(); ++i)
     {
-        fcl::CollisionObjectd sphere = impl_->sphereAt(pose, keypoints[i], i);
+        fcl::CollisionObjectd sphere = Impl::sphereAt(impl_->trueSpheres, pose, keypoints[i], i);
         fcl::DefaultDistanceData<double> data;  // a fresh result per query
         data.request.enable_signed_distance = colliding;
         impl_->manager.distance(&sphere, &data, fcl::DefaultDistanceFunction);

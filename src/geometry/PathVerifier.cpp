@@ -1,7 +1,9 @@
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/robot/RigidBodyState.h"
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +12,12 @@ ompl_ip::PathVerifier::PathVerifier(const ompl::base::SpaceInformationPtr &si, S
     : si_(si),
       checker_(si, scene),
       keypointStep_(keypointStep > 0.0 ? keypointStep : 0.25 * defaultKeypointStep(*scene)),
-      segmentLength_(motionCheckSegmentLength(*scene, *si->getStateSpace(), keypointStep_))
+      displacementPerDistance_(
+          rigid_body::displacementPerUnitDistance(*si->getStateSpace(), scene->dimension(), scene->robot().leverArm()))
 {
 }
 
-ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::PathGeometric &path,
-                                                        bool computeClearance) const
+ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::PathGeometric &path) const
 {
     PathVerification result;
     const std::size_t n = path.getStateCount();
@@ -24,45 +26,44 @@ ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::P
         result.reason = "the path has no states";
         return result;
     }
-    ompl::base::ScopedState<> state(si_);
+    result.certified = true;
+    // Checks one state; returns its clearance, or NaN when it is invalid (result says why).
     auto check = [&](const ompl::base::State *s, std::size_t segment)
     {
         ++result.statesChecked;
-        if (computeClearance)
-            result.minClearance = std::min(result.minClearance, checker_.clearance(s));
+        const double clearance = checker_.clearance(s);
+        result.minClearance = std::min(result.minClearance, clearance);
         if (!si_->satisfiesBounds(s))
-        {
             result.reason = "a state of segment " + std::to_string(segment) + " is out of bounds";
-            return false;
-        }
-        if (!checker_.isValid(s))
-        {
+        else if (!(clearance > 0.0) || !checker_.isValid(s))
             result.reason = "a state of segment " + std::to_string(segment) + " is in collision";
-            return false;
-        }
-        return true;
+        else
+            return clearance;
+        result.firstInvalidSegment = segment;
+        result.certified = false;
+        return std::nan("");
     };
 
-    if (!check(path.getState(0), 0))
+    ompl::base::ScopedState<> state(si_);
+    double clearance = check(path.getState(0), 0);
+    if (std::isnan(clearance))
         return result;
     for (std::size_t i = 0; i + 1 < n; ++i)
     {
         const ompl::base::State *a = path.getState(i);
         const ompl::base::State *b = path.getState(i + 1);
-        const auto steps = static_cast<std::size_t>(std::ceil(si_->distance(a, b) / segmentLength_));
-        for (std::size_t j = 1; j < steps; ++j)
+        const double length = si_->distance(a, b);
+        double travelled = 0.0;
+        while (travelled < length)
         {
-            si_->getStateSpace()->interpolate(a, b, static_cast<double>(j) / steps, state.get());
-            if (!check(state.get(), i))
-            {
-                result.firstInvalidSegment = i;
+            if (clearance < keypointStep_)
+                result.certified = false;
+            travelled = std::min(length, travelled + std::max(clearance, keypointStep_) / displacementPerDistance_);
+            if (travelled < length)
+                si_->getStateSpace()->interpolate(a, b, travelled / length, state.get());
+            clearance = check(travelled < length ? state.get() : b, i);
+            if (std::isnan(clearance))
                 return result;
-            }
-        }
-        if (!check(b, i))
-        {
-            result.firstInvalidSegment = i;
-            return result;
         }
     }
     result.valid = true;

@@ -7,7 +7,7 @@
 
 double ompl_ip::defaultKeypointStep(const Scene &scene)
 {
-    return 0.5 * scene.robot().minRadius();
+    return 0.25 * scene.robot().minRadius();
 }
 
 double ompl_ip::motionCheckSegmentLength(const Scene &scene, const ompl::base::StateSpace &space, double keypointStep)
@@ -23,7 +23,7 @@ ompl::base::SpaceInformationPtr ompl_ip::createSpaceInformation(const ScenePtr &
         keypointStep = defaultKeypointStep(*scene);
     auto space = rigid_body::createStateSpace(scene->dimension(), scene->lowerBound(), scene->upperBound());
     auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<FclStateValidityChecker>(si, scene));
+    si->setStateValidityChecker(std::make_shared<FclStateValidityChecker>(si, scene, 0.5 * keypointStep));
     const double segment = motionCheckSegmentLength(*scene, *space, keypointStep);
     si->setStateValidityCheckingResolution(std::min(1.0, segment / space->getMaximumExtent()));
     si->setup();

@@ -18,26 +18,37 @@ namespace ompl_ip
         obstacle, and for an invalid state the negated largest penetration depth (FCL's signed distance), so
         OMPL's Benchmark records a meaningful "solution clearance".
 
+        A safety margin m inflates every sphere for isValid(): a state is valid when its clearance is at least m.
+        Together with a motion-check resolution such that no keypoint moves more than 2 m between checked states
+        (createSpaceInformation() sets both), this makes OMPL's discrete motion checking exact: a point of a
+        keypoint's path is never more than m (by arc length) from a checked state, and distances are 1-Lipschitz,
+        so the true clearance stays >= 0 along the whole motion. clearance() always reports the true clearance.
+
         Thread-safe: every query uses its own FCL objects. FCL types do not appear in this header. */
     class FclStateValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
-        /** \brief A checker of states of \e si for the robot and obstacles of \e scene. */
-        FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene);
+        /** \brief A checker of states of \e si for the robot and obstacles of \e scene, valid states keeping
+            \e safetyMargin (>= 0) of clearance. */
+        FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene, double safetyMargin = 0.0);
         ~FclStateValidityChecker() override;
 
-        /** \brief In bounds and collision-free. */
+        /** \brief In bounds and at least safetyMargin() away from every obstacle. */
         bool isValid(const ompl::base::State *state) const override;
 
         /** \brief The FCL distance between the robot and the nearest obstacle (negative penetration depth when
             in collision; +infinity without obstacles). */
         double clearance(const ompl::base::State *state) const override;
 
-        /** \brief Whether the robot at \e pose intersects an obstacle (bounds not considered). */
+        /** \brief Whether the robot at \e pose, its spheres inflated by the margin, intersects an obstacle
+            (bounds not considered). */
         bool inCollision(const Eigen::Isometry3d &pose) const;
 
         /** \brief The FCL clearance of the robot at \e pose, as clearance(). */
         double poseClearance(const Eigen::Isometry3d &pose) const;
+
+        /** \brief The clearance every valid state keeps. */
+        double safetyMargin() const { return safetyMargin_; }
 
         /** \brief The scene. */
         const ScenePtr &scene() const { return scene_; }
@@ -45,6 +56,9 @@ namespace ompl_ip
     private:
         /** \brief The scene whose geometry is checked. */
         ScenePtr scene_;
+
+        /** \brief Clearance required of valid states. */
+        double safetyMargin_;
 
         /** \brief FCL geometry and broad phase. */
         struct Impl;

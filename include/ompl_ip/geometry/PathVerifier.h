@@ -22,6 +22,10 @@ namespace ompl_ip
         /** \brief Index of the first segment with an invalid state (or of the invalid vertex). */
         std::size_t firstInvalidSegment{0};
 
+        /** \brief Every step between checked states was no longer than the clearance at its start, so the
+            path is proven collision-free between the checks too (conservative advancement), not only at them. */
+        bool certified{false};
+
         /** \brief The smallest FCL clearance over the checked states (negative when colliding). */
         double minClearance{std::numeric_limits<double>::infinity()};
 
@@ -29,10 +33,15 @@ namespace ompl_ip
         std::string reason;
     };
 
-    /** \brief The independent check of a path, separate from whatever validated it while planning: every
-        vertex and, between vertices, states along OMPL's interpolation spaced so that no keypoint moves by
-        more than a step (by default a quarter of the planner's), each checked by its own FCL validity checker
-        on the scene's real geometry. Only a path that passes is reported as an exact, valid solution. */
+    /** \brief The independent check of a path, separate from whatever validated it while planning, with its
+        own FCL checker on the scene's real geometry and no safety margin.
+
+        Along OMPL's interpolation of every segment it checks states by conservative advancement: at a state
+        of true clearance c, no keypoint can reach an obstacle before it has moved by c (distances are
+        1-Lipschitz), so the next checked state is the one where the keypoints have moved by at most
+        max(c, step). Where c >= step everywhere the path is thereby proven collision-free in continuous time
+        (PathVerification::certified); elsewhere it is checked at the fine step (default: a quarter of the
+        planner's). Only a path that passes is reported as an exact, valid solution. */
     class PathVerifier
     {
     public:
@@ -40,8 +49,8 @@ namespace ompl_ip
             defaultKeypointStep(). */
         PathVerifier(const ompl::base::SpaceInformationPtr &si, ScenePtr scene, double keypointStep = 0.0);
 
-        /** \brief Check \e path; with \e computeClearance also measure the minimum clearance along it. */
-        PathVerification verify(const ompl::geometric::PathGeometric &path, bool computeClearance = true) const;
+        /** \brief Check \e path. */
+        PathVerification verify(const ompl::geometric::PathGeometric &path) const;
 
         /** \brief The largest keypoint displacement between checked states. */
         double keypointStep() const { return keypointStep_; }
@@ -56,8 +65,8 @@ namespace ompl_ip
         /** \brief Keypoint displacement between checked states. */
         double keypointStep_;
 
-        /** \brief The state-space distance between checked states. */
-        double segmentLength_;
+        /** \brief Keypoint displacement per unit of state-space distance. */
+        double displacementPerDistance_;
     };
 }  // namespace ompl_ip
 

@@ -1,0 +1,66 @@
+#ifndef OMPL_IP_IO_PROBLEM_FILE_
+#define OMPL_IP_IO_PROBLEM_FILE_
+
+#include "ompl_ip/geometry/Scene.h"
+
+#include <Eigen/Geometry>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ompl_ip
+{
+    /** \brief The `[benchmark]` section of a problem file; unset values take the benchmark tool's defaults. */
+    struct BenchmarkSettings
+    {
+        std::optional<double> timeLimit;       //!< `time_limit`, seconds per run
+        std::optional<double> memoryLimit;     //!< `mem_limit`, MB per run
+        std::optional<unsigned int> runCount;  //!< `run_count`
+        std::optional<std::string> output;     //!< `output`, where the log goes (relative to the cfg's folder)
+        std::optional<bool> simplify;          //!< `simplify`, whether OMPL's simplifier post-processes paths
+    };
+
+    /** \brief A planner configuration of the `[planner]` section: `rrtconnect=` enables one, `rrtconnect.range=0.5`
+        sets a parameter, `rrtconnect.name=...` names the configuration in benchmark logs. */
+    struct PlannerConfiguration
+    {
+        std::string planner;                            //!< the key as written (`rrtconnect`)
+        std::string label;                              //!< `.name`, empty when not given
+        std::map<std::string, std::string> parameters;  //!< parameter name to value, as written
+    };
+
+    /** \brief A motion planning problem read from an OMPL.app-style `.cfg` file (DESIGN.md §6), with our
+        extension sections for box worlds and sphere robots (`[obstacles]`, `[robot]`) and for goal sets
+        (`[goal_set]`). Poses are 3D isometries; planar ones lie in z = 0 and turn about z. */
+    struct Problem
+    {
+        std::string file;                            //!< the file it was read from
+        std::string name;                            //!< `[problem] name` (default: the file's stem)
+        ScenePtr scene;                              //!< bounds, obstacles, robot
+        std::vector<std::string> obstacleKeys;       //!< the `[obstacles]` key of each obstacle, for messages
+        Eigen::Isometry3d start;                     //!< `start.*`
+        Eigen::Isometry3d goal;                      //!< `goal.*`
+        std::vector<Eigen::Isometry3d> goalSet;      //!< the `[goal_set]` grid (empty when absent)
+        std::optional<double> threshold;             //!< `threshold`: goal tolerance in the state space's metric
+        BenchmarkSettings benchmark;                 //!< `[benchmark]`
+        std::vector<PlannerConfiguration> planners;  //!< `[planner]`, in file order
+    };
+
+    /** \brief Read a problem file. Throws ompl_ip::InputError whose message names the file, the line, the key
+        and the value at fault: malformed INI syntax, a missing required key, a value that is not a finite
+        number, a box with a non-positive extent, a sphere with a non-positive radius, inconsistent 2D/3D keys.
+        Unknown keys and sections are ignored with one warning each, as OMPL.app does. */
+    Problem loadProblem(const std::string &file);
+
+    /** \brief Parse problem text; \e file is used in messages and to resolve relative paths. */
+    Problem parseProblem(const std::string &text, const std::string &file);
+
+    /** \brief Check what needs the scene: the start, the goal and every goal of the goal set must be in bounds
+        and collision-free. Throws ompl_ip::InputError naming the key (`start`, `goal`, `goal_set` entry) and
+        the pose. */
+    void validateProblem(const Problem &problem);
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,25 @@
+#ifndef OMPL_IP_CLI_COMMANDS_
+#define OMPL_IP_CLI_COMMANDS_
+
+#include <string>
+#include <vector>
+
+namespace ompl_ip
+{
+    namespace cli
+    {
+        /** \brief Exit codes of the command-line program. */
+        enum ExitCode
+        {
+            SUCCESS = 0,      //!< an exact, independently valid solution
+            NO_SOLUTION = 1,  //!< no exact valid solution (or an internal failure)
+            BAD_INPUT = 2     //!< bad input: one line on stderr says what
+        };
+
+        /** \brief `ompl_ip plan FILE.cfg [--planner NAME] [--time S] [--seed N] [--path-out F] [--svg F] [--json]`.
+            Throws InputError on bad input. */
+        int plan(const std::vector<std::string> &arguments);
+    }  // namespace cli
+}  // namespace ompl_ip
+
+#endif

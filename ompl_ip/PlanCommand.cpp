@@ -1,0 +1,185 @@
+#include "Commands.h"
+
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/JsonObject.h"
+#include "ompl_ip/io/PathFile.h"
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/io/SvgWriter.h"
+#include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <boost/program_options.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+namespace po = boost::program_options;
+
+namespace
+{
+    double positiveSeconds(const std::string &option, double value)
+    {
+        if (!std::isfinite(value) || value <= 0.0)
+            throw ompl_ip::InputError("--" + option + " " + std::to_string(value) +
+                                      ": must be a positive number of seconds");
+        return value;
+    }
+
+    std::optional<long long> plannerIterations(const ompl::base::Planner &planner)
+    {
+        const auto &properties = planner.getPlannerProgressProperties();
+        auto it = properties.find("iterations INTEGER");
+        if (it == properties.end())
+            return std::nullopt;
+        try
+        {
+            return std::stoll(it->second());
+        }
+        catch (const std::exception &)
+        {
+            return std::nullopt;
+        }
+    }
+}  // namespace
+
+int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
+{
+    po::options_description options("ompl_ip plan FILE.cfg [options]");
+    // clang-format off
+    options.add_options()
+        ("help,h", "this help")
+        ("problem", po::value<std::string>(), "the problem file (.cfg)")
+        ("planner", po::value<std::string>()->default_value("RRTConnect"), "planner, NAME or NAME[key=value,...]")
+        ("time", po::value<double>()->default_value(10.0), "planning time limit, seconds")
+        ("seed", po::value<unsigned long>(), "random seed (default: OMPL picks one)")
+        ("goal-index", po::value<int>(), "plan to goal N of the [goal_set] instead of the cfg goal")
+        ("simplify-time", po::value<double>()->default_value(1.0), "time for OMPL's path simplifier, 0 to skip it")
+        ("path-out", po::value<std::string>(), "write the path in OMPL.app's path format")
+        ("svg", po::value<std::string>(), "write a picture of the scene and the path")
+        ("json", "print a JSON summary on stdout")
+        ("verbose,v", "print OMPL's informational messages on stderr");
+    // clang-format on
+    po::positional_options_description positional;
+    positional.add("problem", 1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(arguments).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help"))
+    {
+        std::cout << options << "\n";
+        return SUCCESS;
+    }
+    if (!vm.count("problem"))
+        throw InputError("plan: no problem file given (ompl_ip plan FILE.cfg)");
+    if (vm.count("verbose"))
+        ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+    if (vm.count("seed"))
+        ompl::RNG::setSeed(vm["seed"].as<unsigned long>());
+    const double timeLimit = positiveSeconds("time", vm["time"].as<double>());
+    const double simplifyTime = vm["simplify-time"].as<double>();
+    if (!std::isfinite(simplifyTime) || simplifyTime < 0.0)
+        throw InputError("--simplify-time " + std::to_string(simplifyTime) + ": must be a number of seconds >= 0");
+
+    // Everything that can be wrong with the input is checked before planning starts.
+    const Problem problem = loadProblem(vm["problem"].as<std::string>());
+    validateProblem(problem);
+    Eigen::Isometry3d goalPose = problem.goal;
+    if (vm.count("goal-index"))
+    {
+        const int index = vm["goal-index"].as<int>();
+        if (index < 0 || index >= static_cast<int>(problem.goalSet.size()))
+            throw InputError("--goal-index " + std::to_string(index) + ": " + problem.file + " has " +
+                             std::to_string(problem.goalSet.size()) + " goals in its [goal_set]");
+        goalPose = problem.goalSet[index];
+    }
+    const PlannerSpec spec = PlannerSpec::parse(vm["planner"].as<std::string>());
+    const unsigned int dim = problem.scene->dimension();
+    auto si = createSpaceInformation(problem.scene);
+    ompl::base::PlannerPtr planner = PlannerRegistry::instance().create(spec, si);
+
+    auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+    ompl::base::ScopedState<> start(si), goal(si);
+    rigid_body::poseToState(problem.start, start.get(), dim);
+    rigid_body::poseToState(goalPose, goal.get(), dim);
+    pdef->setStartAndGoalStates(start, goal, problem.threshold.value_or(std::numeric_limits<double>::epsilon()));
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+
+    const ompl::time::point begin = ompl::time::now();
+    const ompl::base::PlannerStatus status = planner->solve(timeLimit);
+    const double solveTime = ompl::time::seconds(ompl::time::now() - begin);
+
+    ompl::geometric::PathGeometric path(si);
+    double simplifyDuration = 0.0;
+    const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    if (pdef->hasSolution())
+    {
+        path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        if (exact && simplifyTime > 0.0)
+        {
+            const ompl::time::point simplifyBegin = ompl::time::now();
+            ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, simplifyTime);
+            simplifyDuration = ompl::time::seconds(ompl::time::now() - simplifyBegin);
+        }
+    }
+    const PathVerifier verifier(si, problem.scene);
+    const PathVerification verification = path.getStateCount() > 0 ? verifier.verify(path) : PathVerification{};
+    const bool valid = exact && verification.valid;
+    if (exact && !verification.valid)
+        OMPL_WARN("%s reported an exact solution that fails the independent check: %s", planner->getName().c_str(),
+                  verification.reason.c_str());
+
+    if (vm.count("path-out") && path.getStateCount() > 0)
+        path_file::write(vm["path-out"].as<std::string>(), path, dim);
+    if (vm.count("svg"))
+    {
+        SvgDrawing drawing;
+        drawing.scene = problem.scene;
+        drawing.start = problem.start;
+        drawing.goal = goalPose;
+        drawing.goalSet = problem.goalSet;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            drawing.path.push_back(rigid_body::stateToPose(path.getState(i), dim));
+        char title[256];
+        std::snprintf(title, sizeof(title), "%s: %s, %s, %.3f s, length %.3f", problem.name.c_str(),
+                      planner->getName().c_str(), valid ? "exact, valid" : status.asString().c_str(), solveTime,
+                      path.getStateCount() ? path.length() : 0.0);
+        drawing.title = title;
+        writeSvg(vm["svg"].as<std::string>(), drawing);
+    }
+
+    if (vm.count("json"))
+    {
+        JsonObject json;
+        json.add("problem", problem.name)
+            .add("planner", planner->getName())
+            .add("planner_spec", spec.str())
+            .add("status", status.asString())
+            .add("solved", static_cast<bool>(status))
+            .add("exact", exact)
+            .add("valid", valid)
+            .add("time", solveTime)
+            .add("simplify_time", simplifyDuration)
+            .add("length", path.getStateCount() ? path.length() : NAN)
+            .add("smoothness", path.getStateCount() > 2 ? path.smoothness() : (path.getStateCount() ? 0.0 : NAN))
+            .add("clearance_min", verification.minClearance)
+            .add("states", static_cast<long long>(path.getStateCount()))
+            .add("iterations", plannerIterations(*planner))
+            .add("goal_distance", pdef->hasSolution() ? pdef->getSolutionDifference() : NAN)
+            .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
+        if (!verification.reason.empty())
+            json.add("invalid_reason", verification.reason);
+        std::cout << json.str() << std::endl;
+    }
+    return valid ? SUCCESS : NO_SOLUTION;
+}

@@ -1,0 +1,537 @@
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Console.h>
+
+#include <boost/algorithm/string.hpp>
+#include <boost/property_tree/ini_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace
+{
+    using ompl_ip::InputError;
+
+    /** The file name shown in messages: as given. */
+    struct Source
+    {
+        std::string file;
+        std::map<std::pair<std::string, std::string>, int> lines;  //!< (section, key) -> line number
+
+        std::string where(const std::string &section, const std::string &key) const
+        {
+            auto it = lines.find({section, key});
+            return file + (it == lines.end() ? "" : ":" + std::to_string(it->second)) + ": [" + section + "] " + key;
+        }
+    };
+
+    /** Line numbers of every key; the text is already known to be valid INI. */
+    std::map<std::pair<std::string, std::string>, int> keyLines(const std::string &text)
+    {
+        std::map<std::pair<std::string, std::string>, int> lines;
+        std::istringstream in(text);
+        std::string line, section;
+        for (int number = 1; std::getline(in, line); ++number)
+        {
+            boost::algorithm::trim(line);
+            if (line.empty() || line[0] == ';' || line[0] == '#')
+                continue;
+            if (line[0] == '[')
+                section = boost::algorithm::trim_copy(line.substr(1, line.find(']') - 1));
+            else if (line.find('=') != std::string::npos)
+                lines[{section, boost::algorithm::trim_copy(line.substr(0, line.find('=')))}] = number;
+        }
+        return lines;
+    }
+
+    /** One section of the file, with typed accessors that report errors with file, line, key and value. */
+    class Section
+    {
+    public:
+        Section(const Source &source, std::string name, const boost::property_tree::ptree *tree)
+            : source_(source), name_(std::move(name))
+        {
+            if (tree)
+                for (const auto &child : *tree)
+                    values_.emplace_back(child.first, child.second.data());
+        }
+
+        bool has(const std::string &key) const { return find(key) != nullptr; }
+
+        const std::string *find(const std::string &key) const
+        {
+            for (const auto &kv : values_)
+                if (kv.first == key)
+                    return &kv.second;
+            return nullptr;
+        }
+
+        std::string text(const std::string &key) const
+        {
+            use(key);
+            const std::string *value = find(key);
+            if (!value)
+                throw InputError(source_.file + ": [" + name_ + "] " + key + " is missing");
+            return boost::algorithm::trim_copy(*value);
+        }
+
+        std::vector<double> numbers(const std::string &key, std::initializer_list<std::size_t> counts) const
+        {
+            const std::string value = text(key);
+            std::vector<std::string> tokens;
+            boost::algorithm::split(tokens, value, boost::algorithm::is_space(), boost::algorithm::token_compress_on);
+            if (value.empty())
+                tokens.clear();
+            std::vector<double> result;
+            for (const std::string &token : tokens)
+                result.push_back(parseNumber(key, value, token));
+            if (std::find(counts.begin(), counts.end(), result.size()) == counts.end())
+            {
+                std::string expected;
+                for (std::size_t c : counts)
+                    expected += (expected.empty() ? "" : " or ") + std::to_string(c);
+                throw InputError(source_.where(name_, key) + " = \"" + value + "\": expected " + expected +
+                                 " numbers, found " + std::to_string(result.size()));
+            }
+            return result;
+        }
+
+        double number(const std::string &key) const { return numbers(key, {1})[0]; }
+
+        std::optional<double> optionalNumber(const std::string &key) const
+        {
+            if (!has(key))
+                return std::nullopt;
+            return number(key);
+        }
+
+        double positive(const std::string &key) const
+        {
+            const double value = number(key);
+            if (!(value > 0.0))
+                throw InputError(source_.where(name_, key) + " = " + text(key) + ": must be positive");
+            return value;
+        }
+
+        unsigned int count(const std::string &key, double value) const
+        {
+            if (value < 1.0 || value != std::floor(value) || value > 1e6)
+                throw InputError(source_.where(name_, key) + " = \"" + text(key) + "\": must be a whole number >= 1");
+            return static_cast<unsigned int>(value);
+        }
+
+        bool boolean(const std::string &key) const
+        {
+            const std::string value = boost::algorithm::to_lower_copy(text(key));
+            if (value == "1" || value == "true" || value == "yes" || value == "on")
+                return true;
+            if (value == "0" || value == "false" || value == "no" || value == "off")
+                return false;
+            throw InputError(source_.where(name_, key) + " = \"" + value + "\": expected 0 or 1");
+        }
+
+        /** Keys starting with \e prefix, in file order. */
+        std::vector<std::string> keysWithPrefix(const std::string &prefix) const
+        {
+            std::vector<std::string> keys;
+            for (const auto &kv : values_)
+                if (boost::algorithm::starts_with(kv.first, prefix))
+                    keys.push_back(kv.first);
+            return keys;
+        }
+
+        const std::vector<std::pair<std::string, std::string>> &entries() const { return values_; }
+
+        void use(const std::string &key) const { used_.insert(key); }
+
+        /** One warning per key nobody asked for, as OMPL.app ignores unknown keys. */
+        void warnUnused() const
+        {
+            for (const auto &kv : values_)
+                if (used_.count(kv.first) == 0)
+                    OMPL_WARN("%s: unknown key, ignored", source_.where(name_, kv.first).c_str());
+        }
+
+        const std::string &name() const { return name_; }
+
+        std::string where(const std::string &key) const { return source_.where(name_, key); }
+
+    private:
+        double parseNumber(const std::string &key, const std::string &value, const std::string &token) const
+        {
+            const char *begin = token.c_str();
+            char *end = nullptr;
+            const double x = std::strtod(begin, &end);
+            if (end == begin || *end != '\0')
+                throw InputError(source_.where(name_, key) + " = \"" + value + "\": \"" + token + "\" is not a number");
+            if (!std::isfinite(x))
+                throw InputError(source_.where(name_, key) + " = \"" + value + "\": \"" + token +
+                                 "\" is not a finite number");
+            return x;
+        }
+
+        const Source &source_;
+        std::string name_;
+        std::vector<std::pair<std::string, std::string>> values_;
+        mutable std::set<std::string> used_;
+    };
+
+    /** The pose given by prefix.x, prefix.y, prefix.theta (2D) or prefix.x/y/z, prefix.axis.x/y/z, prefix.theta. */
+    Eigen::Isometry3d readPose(const Section &problem, const std::string &prefix, unsigned int dimension)
+    {
+        if (dimension == 2)
+            return ompl_ip::rigid_body::planarPose(problem.number(prefix + ".x"), problem.number(prefix + ".y"),
+                                                   problem.number(prefix + ".theta"));
+        const Eigen::Vector3d position(problem.number(prefix + ".x"), problem.number(prefix + ".y"),
+                                       problem.number(prefix + ".z"));
+        const Eigen::Vector3d axis(problem.number(prefix + ".axis.x"), problem.number(prefix + ".axis.y"),
+                                   problem.number(prefix + ".axis.z"));
+        const double angle = problem.number(prefix + ".theta");
+        if (axis.norm() == 0.0 && angle != 0.0)
+            throw InputError(problem.where(prefix + ".axis.x") + ": the rotation axis of " + prefix +
+                             " is zero but its angle is not");
+        return ompl_ip::rigid_body::axisAnglePose(position, axis, angle);
+    }
+
+    /** Keys prefix.N sorted by N; N must be a whole number. */
+    std::vector<std::pair<long, std::string>> numberedKeys(const Section &section, const std::string &prefix)
+    {
+        std::vector<std::pair<long, std::string>> keys;
+        for (const std::string &key : section.keysWithPrefix(prefix))
+        {
+            const std::string suffix = key.substr(prefix.size());
+            char *end = nullptr;
+            const long n = std::strtol(suffix.c_str(), &end, 10);
+            if (suffix.empty() || *end != '\0')
+                throw InputError(section.where(key) + ": expected " + prefix + "N with a whole number N");
+            keys.emplace_back(n, key);
+        }
+        std::sort(keys.begin(), keys.end());
+        return keys;
+    }
+
+    ompl_ip::KeypointRobot readRobot(const Section &robot, unsigned int dimension)
+    {
+        std::vector<ompl_ip::Keypoint> keypoints;
+        std::vector<long> ids;
+        if (robot.has("bar"))
+        {
+            const std::vector<double> bar = robot.numbers("bar", {3});
+            if (!(bar[0] > 0.0 && bar[1] > 0.0 && bar[1] <= bar[0]))
+                throw InputError(robot.where("bar") + " = \"" + robot.text("bar") +
+                                 "\": needs length >= thickness > 0");
+            const ompl_ip::KeypointRobot r =
+                ompl_ip::KeypointRobot::bar(dimension, bar[0], bar[1], robot.count("bar", bar[2]));
+            keypoints = r.keypoints();
+            for (std::size_t i = 0; i < keypoints.size(); ++i)
+                ids.push_back(static_cast<long>(i));
+        }
+        for (const auto &[id, key] : numberedKeys(robot, "sphere."))
+        {
+            const std::vector<double> v = robot.numbers(key, {dimension + 1});
+            ompl_ip::Keypoint k;
+            k.position.head(dimension) = Eigen::Map<const Eigen::VectorXd>(v.data(), dimension);
+            k.radius = v[dimension];
+            if (!(k.radius > 0.0))
+                throw InputError(robot.where(key) + " = \"" + robot.text(key) + "\": the radius must be positive");
+            keypoints.push_back(k);
+            ids.push_back(id);
+        }
+        if (keypoints.empty())
+            throw InputError(robot.where("sphere.1") +
+                             " is missing: the robot needs `bar = length thickness count` "
+                             "or `sphere.N = x y" +
+                             std::string(dimension == 3 ? " z" : "") + " r` keys");
+        unsigned int endEffector = static_cast<unsigned int>(keypoints.size() / 2);
+        if (robot.has("end_effector"))
+        {
+            const double id = robot.number("end_effector");
+            auto it = std::find(ids.begin(), ids.end(), static_cast<long>(id));
+            if (it == ids.end() || id != std::floor(id))
+                throw InputError(robot.where("end_effector") + " = " + robot.text("end_effector") +
+                                 ": no sphere has that number");
+            endEffector = static_cast<unsigned int>(it - ids.begin());
+        }
+        return ompl_ip::KeypointRobot(dimension, keypoints, endEffector);
+    }
+
+    void readObstacles(const Section &obstacles, unsigned int dimension, std::vector<ompl_ip::OrientedBox> &boxes,
+                       std::vector<std::string> &keys)
+    {
+        for (const auto &entry : numberedKeys(obstacles, "box."))
+        {
+            const std::string &key = entry.second;
+            ompl_ip::OrientedBox box;
+            if (dimension == 2)
+            {
+                const std::vector<double> v = obstacles.numbers(key, {4, 5});
+                box = ompl_ip::OrientedBox::planar(v[0], v[1], v[2], v[3], v.size() == 5 ? v[4] : 0.0);
+            }
+            else
+            {
+                const std::vector<double> v = obstacles.numbers(key, {6, 9});
+                box = ompl_ip::OrientedBox::spatial(Eigen::Vector3d(v[0], v[1], v[2]),
+                                                    Eigen::Vector3d(v[3], v[4], v[5]), v.size() == 9 ? v[6] : 0.0,
+                                                    v.size() == 9 ? v[7] : 0.0, v.size() == 9 ? v[8] : 0.0);
+            }
+            if (box.extents.head(dimension).minCoeff() <= 0.0)
+                throw InputError(obstacles.where(key) + " = \"" + obstacles.text(key) +
+                                 "\": box extents must be positive");
+            boxes.push_back(box);
+            keys.push_back(key);
+        }
+    }
+
+    std::vector<Eigen::Isometry3d> readGoalSet(const Section &goals, unsigned int dimension,
+                                               const Eigen::Isometry3d &goal)
+    {
+        const std::size_t d = dimension;
+        const std::vector<double> lo = goals.numbers("grid.min", {d});
+        const std::vector<double> hi = goals.numbers("grid.max", {d});
+        const std::vector<double> n = goals.numbers("grid.count", {d});
+        std::vector<unsigned int> counts;
+        for (std::size_t i = 0; i < d; ++i)
+        {
+            counts.push_back(goals.count("grid.count", n[i]));
+            if (hi[i] < lo[i])
+                throw InputError(goals.where("grid.max") + " = \"" + goals.text("grid.max") +
+                                 "\": must not be below grid.min");
+        }
+        std::vector<Eigen::Isometry3d> set;
+        const unsigned int nz = d == 3 ? counts[2] : 1;
+        for (unsigned int i = 0; i < counts[0]; ++i)
+            for (unsigned int j = 0; j < counts[1]; ++j)
+                for (unsigned int k = 0; k < nz; ++k)
+                {
+                    auto at = [&](std::size_t axis, unsigned int index) {
+                        return counts[axis] == 1 ? lo[axis]
+                                                 : lo[axis] + (hi[axis] - lo[axis]) * index / (counts[axis] - 1);
+                    };
+                    Eigen::Isometry3d pose = goal;
+                    pose.translation() = Eigen::Vector3d(at(0, i), at(1, j), d == 3 ? at(2, k) : 0.0);
+                    set.push_back(pose);
+                }
+        return set;
+    }
+
+    std::vector<ompl_ip::PlannerConfiguration> readPlanners(const Section &planners)
+    {
+        std::vector<ompl_ip::PlannerConfiguration> result;
+        auto configuration = [&](const std::string &name) -> ompl_ip::PlannerConfiguration &
+        {
+            for (auto &c : result)
+                if (c.planner == name)
+                    return c;
+            result.push_back({name, "", {}});
+            return result.back();
+        };
+        for (const auto &[key, value] : planners.entries())
+        {
+            planners.use(key);
+            const std::size_t dot = key.find('.');
+            if (dot == std::string::npos)
+            {
+                configuration(key);
+                continue;
+            }
+            const std::string name = key.substr(0, dot), parameter = key.substr(dot + 1);
+            if (name.empty() || parameter.empty())
+                throw InputError(planners.where(key) + ": expected `planner=` or `planner.parameter=value`");
+            if (parameter == "name")
+                configuration(name).label = boost::algorithm::trim_copy(value);
+            else
+                configuration(name).parameters[parameter] = boost::algorithm::trim_copy(value);
+        }
+        return result;
+    }
+
+    ompl_ip::BenchmarkSettings readBenchmark(const Section &benchmark)
+    {
+        ompl_ip::BenchmarkSettings settings;
+        if (benchmark.has("time_limit"))
+            settings.timeLimit = benchmark.positive("time_limit");
+        if (benchmark.has("mem_limit"))
+            settings.memoryLimit = benchmark.positive("mem_limit");
+        if (benchmark.has("run_count"))
+            settings.runCount = benchmark.count("run_count", benchmark.number("run_count"));
+        if (benchmark.has("output"))
+            settings.output = benchmark.text("output");
+        if (benchmark.has("simplify"))
+            settings.simplify = benchmark.boolean("simplify");
+        return settings;
+    }
+}  // namespace
+
+ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::string &file)
+{
+    boost::property_tree::ptree tree;
+    try
+    {
+        std::istringstream in(text);
+        boost::property_tree::read_ini(in, tree);
+    }
+    catch (const boost::property_tree::ini_parser_error &e)
+    {
+        throw InputError(file + ":" + std::to_string(e.line()) + ": " + e.message());
+    }
+    Source source{file, keyLines(text)};
+
+    static const std::set<std::string> known{"problem", "benchmark", "planner", "obstacles", "robot", "goal_set"};
+    for (const auto &section : tree)
+    {
+        if (section.second.empty() && !section.second.data().empty())
+            throw InputError(file + ": \"" + section.first + " = " + section.second.data() +
+                             "\" stands outside any [section]");
+        if (known.count(section.first) == 0)
+            OMPL_WARN("%s: unknown section [%s], ignored", file.c_str(), section.first.c_str());
+    }
+    auto sectionTree = [&](const std::string &name) -> const boost::property_tree::ptree *
+    {
+        auto it = tree.find(name);
+        return it == tree.not_found() ? nullptr : &it->second;
+    };
+    if (!sectionTree("problem"))
+        throw InputError(file + ": the [problem] section is missing");
+    const Section problemSection(source, "problem", sectionTree("problem"));
+    const Section robotSection(source, "robot", sectionTree("robot"));
+    const Section obstacleSection(source, "obstacles", sectionTree("obstacles"));
+
+    Problem problem;
+    problem.file = file;
+    const std::string stem = file.substr(file.find_last_of('/') + 1);
+    problem.name = problemSection.has("name") ? problemSection.text("name") : stem.substr(0, stem.rfind(".cfg"));
+
+    // SE(3) when any z or axis key is present (OMPL.app's rule).
+    bool spatial = false;
+    for (const auto &kv : problemSection.entries())
+        for (const char *marker : {".z", ".axis."})
+            if ((boost::algorithm::starts_with(kv.first, "start") || boost::algorithm::starts_with(kv.first, "goal")) &&
+                kv.first.find(marker) != std::string::npos)
+                spatial = true;
+    const unsigned int dimension = spatial ? 3 : 2;
+
+    if (!sectionTree("robot"))
+    {
+        const std::string mesh = problemSection.has("robot") ? " (robot = " + problemSection.text("robot") + ")" : "";
+        throw InputError(file + ": the [robot] section is missing" + mesh +
+                         "; this version plans for sphere robots given by `[robot] bar = ...` or `sphere.N = ...`");
+    }
+    for (const char *meshKey : {"robot", "world"})
+        if (problemSection.has(meshKey))
+        {
+            problemSection.use(meshKey);
+            OMPL_WARN("%s: mesh files are not read by this version; the [robot] and [obstacles] sections are used",
+                      problemSection.where(meshKey).c_str());
+        }
+
+    problem.start = readPose(problemSection, "start", dimension);
+    problem.goal = readPose(problemSection, "goal", dimension);
+    if (problemSection.has("threshold"))
+    {
+        const double threshold = problemSection.number("threshold");
+        if (threshold < 0.0)
+            throw InputError(problemSection.where("threshold") + " = " + problemSection.text("threshold") +
+                             ": must not be negative");
+        problem.threshold = threshold;
+    }
+
+    Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();
+    const char *axes[] = {"x", "y", "z"};
+    for (unsigned int i = 0; i < dimension; ++i)
+    {
+        lower[i] = problemSection.number(std::string("volume.min.") + axes[i]);
+        upper[i] = problemSection.number(std::string("volume.max.") + axes[i]);
+        if (!(lower[i] < upper[i]))
+            throw InputError(problemSection.where(std::string("volume.max.") + axes[i]) + " = " +
+                             problemSection.text(std::string("volume.max.") + axes[i]) + ": must exceed volume.min." +
+                             axes[i]);
+    }
+
+    std::vector<OrientedBox> boxes;
+    readObstacles(obstacleSection, dimension, boxes, problem.obstacleKeys);
+    problem.scene = std::make_shared<Scene>(dimension, lower, upper, boxes, readRobot(robotSection, dimension));
+
+    if (const auto *goals = sectionTree("goal_set"))
+    {
+        const Section goalSection(source, "goal_set", goals);
+        problem.goalSet = readGoalSet(goalSection, dimension, problem.goal);
+        goalSection.warnUnused();
+    }
+    if (const auto *benchmark = sectionTree("benchmark"))
+    {
+        const Section benchmarkSection(source, "benchmark", benchmark);
+        problem.benchmark = readBenchmark(benchmarkSection);
+        benchmarkSection.warnUnused();
+    }
+    if (const auto *planners = sectionTree("planner"))
+        problem.planners = readPlanners(Section(source, "planner", planners));
+
+    problemSection.use("name");
+    problemSection.warnUnused();
+    robotSection.warnUnused();
+    obstacleSection.warnUnused();
+    return problem;
+}
+
+ompl_ip::Problem ompl_ip::loadProblem(const std::string &file)
+{
+    std::ifstream in(file);
+    if (!in)
+        throw InputError(file + ": cannot open the problem file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parseProblem(text.str(), file);
+}
+
+void ompl_ip::validateProblem(const Problem &problem)
+{
+    const Scene &scene = *problem.scene;
+    auto si = createSpaceInformation(problem.scene);
+    ompl::base::ScopedState<> state(si);
+    auto describe = [&](const Eigen::Isometry3d &pose)
+    {
+        std::ostringstream out;
+        const Eigen::Vector3d p = pose.translation();
+        if (scene.dimension() == 2)
+            out << "(" << p.x() << " " << p.y() << " " << rigid_body::yaw(pose) << ")";
+        else
+            out << "(" << p.x() << " " << p.y() << " " << p.z() << ")";
+        return out.str();
+    };
+    auto check = [&](const Eigen::Isometry3d &pose, const std::string &what)
+    {
+        rigid_body::poseToState(pose, state.get(), scene.dimension());
+        if (!si->satisfiesBounds(state.get()))
+            throw InputError(problem.file + ": " + what + " " + describe(pose) +
+                             " is outside the [problem] volume.* bounds");
+        if (!si->isValid(state.get()))
+        {
+            // Name the obstacle the robot hits.
+            std::string hit;
+            double worst = 0.0;
+            for (std::size_t i = 0; i < scene.obstacles().size(); ++i)
+                for (const Keypoint &k : scene.robot().keypoints())
+                {
+                    const double c = scene.obstacleDistances()[i].compute(pose * k.position) - k.radius;
+                    if (c < worst)
+                    {
+                        worst = c;
+                        hit = problem.obstacleKeys[i];
+                    }
+                }
+            throw InputError(problem.file + ": " + what + " " + describe(pose) + " is in collision" +
+                             (hit.empty() ? std::string() : " with [obstacles] " + hit));
+        }
+    };
+    check(problem.start, "[problem] start");
+    check(problem.goal, "[problem] goal");
+    for (std::size_t i = 0; i < problem.goalSet.size(); ++i)
+        check(problem.goalSet[i], "[goal_set] grid goal " + std::to_string(i));
+}
