@@ -46,8 +46,10 @@ TEST(PlannerRegistry, NamesAreCaseInsensitiveWithOmplAppAliases)
     EXPECT_EQ(registry.create(PlannerSpec::parse("rrtconnect"), si)->getName(), "RRTConnect");
     EXPECT_EQ(registry.create(PlannerSpec::parse("kpiece"), si)->getName(), "KPIECE1");
     // BIT* (which benchmark logs may call kBITstar in OMPL 1.5.2) by either name.
-    EXPECT_TRUE(std::dynamic_pointer_cast<ompl::geometric::BITstar>(registry.create(PlannerSpec::parse("BITstar"), si)));
-    EXPECT_TRUE(std::dynamic_pointer_cast<ompl::geometric::BITstar>(registry.create(PlannerSpec::parse("kBITstar"), si)));
+    EXPECT_TRUE(
+        std::dynamic_pointer_cast<ompl::geometric::BITstar>(registry.create(PlannerSpec::parse("BITstar"), si)));
+    EXPECT_TRUE(
+        std::dynamic_pointer_cast<ompl::geometric::BITstar>(registry.create(PlannerSpec::parse("kBITstar"), si)));
     auto rrt = registry.create(PlannerSpec::parse("RRT[range=0.25]"), si);
     EXPECT_EQ(rrt->params().getParams().at("range")->getValue(), "0.25");
 }

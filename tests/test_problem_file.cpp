@@ -68,7 +68,7 @@ kpiece.goal_bias = 0.1
 [extras]
 whatever = 1
 )";
-}
+}  // namespace
 
 TEST(ProblemFile, ReadsEverySpatialKey)
 {
@@ -155,7 +155,8 @@ TEST(ProblemFile, ThePassagesAreNarrowerThanTheRobotAndWiderThanItsThickness)
 
 TEST(ProblemFile, RejectsInconsistentOrBadValues)
 {
-    auto expectError = [](const std::string &text, std::initializer_list<std::string> mentions) {
+    auto expectError = [](const std::string &text, std::initializer_list<std::string> mentions)
+    {
         try
         {
             parseProblem(text, "bad.cfg");
@@ -168,14 +169,16 @@ TEST(ProblemFile, RejectsInconsistentOrBadValues)
         }
     };
     const std::string base = spatialCfg;
-    auto replace = [&](const std::string &from, const std::string &to) {
+    auto replace = [&](const std::string &from, const std::string &to)
+    {
         std::string s = base;
         const std::size_t at = s.find(from);
         EXPECT_NE(at, std::string::npos) << from;
         return s.replace(at, from.size(), to);
     };
     expectError(replace("start.z = 0.25\n", ""), {"bad.cfg", "start.z", "missing"});
-    expectError(replace("sphere.2 = 0.3 0.0 0.0 0.05", "sphere.2 = 0.3 0.0 0.0 -0.05"), {"bad.cfg:28", "sphere.2", "radius"});
+    expectError(replace("sphere.2 = 0.3 0.0 0.0 0.05", "sphere.2 = 0.3 0.0 0.0 -0.05"),
+                {"bad.cfg:28", "sphere.2", "radius"});
     expectError(replace("end_effector = 10", "end_effector = 4"), {"end_effector", "4", "no sphere"});
     expectError(replace("grid.count = 2 3 1", "grid.count = 2 3.5 1"), {"grid.count", "whole number"});
     expectError(replace("run_count = 7", "run_count = 0"), {"run_count", "whole number"});
@@ -187,7 +190,9 @@ TEST(ProblemFile, RejectsInconsistentOrBadValues)
     expectError(replace("start.axis.z = 2.0", "start.axis.z = 0.0"), {"start", "axis", "zero"});
     expectError("name = outside\n[problem]\n", {"bad.cfg", "outside any [section]"});
     expectError("[robot]\nbar = 1 0.1 3\n", {"bad.cfg", "[problem] section is missing"});
-    expectError(replace("[robot]\nsphere.1 = 0.0 0.0 0.0 0.1\nsphere.2 = 0.3 0.0 0.0 0.05\nsphere.10 = 0.0 0.3 0.0 0.05\nend_effector = 10\n", ""),
+    expectError(replace("[robot]\nsphere.1 = 0.0 0.0 0.0 0.1\nsphere.2 = 0.3 0.0 0.0 0.05\nsphere.10 = 0.0 0.3 0.0 "
+                        "0.05\nend_effector = 10\n",
+                        ""),
                 {"[robot] section is missing"});
 }
 

@@ -26,7 +26,8 @@ int main()
     planner->setProblemDefinition(pdef);
     if (planner->solve(5.0) != ompl::base::PlannerStatus::EXACT_SOLUTION)
         return 1;
-    const auto verification = ompl_ip::PathVerifier(si, scene).verify(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+    const auto verification =
+        ompl_ip::PathVerifier(si, scene).verify(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
     std::cout << "consumer: solved, valid = " << verification.valid << "\n";
     return verification.valid ? 0 : 1;
 }
