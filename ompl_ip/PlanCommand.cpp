@@ -82,7 +82,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     if (!vm.count("problem"))
         throw InputError("plan: no problem file given (ompl_ip plan FILE.cfg)");
     if (vm.count("verbose"))
-        ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+        ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
     if (vm.count("seed"))
         ompl::RNG::setSeed(vm["seed"].as<unsigned long>());
     const double timeLimit = positiveSeconds("time", vm["time"].as<double>());

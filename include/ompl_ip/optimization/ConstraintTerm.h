@@ -1,0 +1,47 @@
+#ifndef OMPL_IP_OPTIMIZATION_CONSTRAINT_TERM_
+#define OMPL_IP_OPTIMIZATION_CONSTRAINT_TERM_
+
+#include "ompl_ip/optimization/TrajectoryEvaluation.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_ip
+{
+    /** \brief A block of constraint rows \f$ l \le g(x) \le u \f$ of the trajectory NLP (equalities have l = u).
+
+        Like CostTerm, a constraint declares its Jacobian entries once and writes values in that order, so the
+        NLP's sparsity pattern is fixed (the active keypoint or obstacle may change; the pattern does not). */
+    class ConstraintTerm
+    {
+    public:
+        /** \brief A constraint block called \e name. */
+        explicit ConstraintTerm(std::string name) : name_(std::move(name)) {}
+        virtual ~ConstraintTerm() = default;
+
+        /** \brief The block's name (for messages and tests). */
+        const std::string &name() const { return name_; }
+
+        /** \brief The number of rows. */
+        virtual unsigned int rowCount() const = 0;
+
+        /** \brief Lower and upper bounds of every row (+-infinity allowed). */
+        virtual void bounds(double *lower, double *upper) const = 0;
+
+        /** \brief Append the Jacobian's entries as (row, variable column) pairs, in evaluation order. */
+        virtual void pattern(std::vector<int> &rows, std::vector<int> &columns) const = 0;
+
+        /** \brief Write the values and, when \e jacobian is not null, the Jacobian values in pattern order. */
+        virtual void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const = 0;
+
+    private:
+        /** \brief Name. */
+        std::string name_;
+    };
+
+    /** \brief Shared pointer to a constraint term. */
+    using ConstraintTermPtr = std::shared_ptr<const ConstraintTerm>;
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,48 @@
+#ifndef OMPL_IP_OPTIMIZATION_MOTION_PROBLEM_
+#define OMPL_IP_OPTIMIZATION_MOTION_PROBLEM_
+
+#include "ompl_ip/geometry/Scene.h"
+#include "ompl_ip/optimization/TrajectoryNlp.h"
+
+#include <memory>
+
+namespace ompl_ip
+{
+    /** \brief Where the trajectory must end. */
+    struct MotionGoal
+    {
+        /** \brief The kind of goal constraint. */
+        enum class Type
+        {
+            POSE,     //!< the full goal state (OMPL's GoalState): GoalPoseConstraint
+            KEYPOINT  //!< the end effector at a point, orientation free (KeypointGoal): KeypointPositionConstraint
+        };
+
+        Type type{Type::POSE};                                  //!< which constraint
+        Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  //!< POSE: the goal pose
+        double angle{0.0};                                      //!< POSE in 2D: the goal angle, unwrapped
+        Eigen::Vector3d point{Eigen::Vector3d::Zero()};         //!< KEYPOINT: the end effector's target
+    };
+
+    /** \brief The terms and their weights: every knob of the motion optimization problem. */
+    struct MotionProblemSettings
+    {
+        double accelerationWeight{1.0};  //!< C-space acceleration (CliqueCost::acceleration)
+        double velocityWeight{0.0};      //!< C-space velocity
+        double posturalWeight{0.0};      //!< final configuration towards posturalPose
+        Eigen::Isometry3d posturalPose{Eigen::Isometry3d::Identity()};  //!< q_default of the postural term
+        double rotationScale{0.0};       //!< L of the C-space metric; 0: the robot's lever arm
+        double margin{0.01};             //!< collision constraint lower bound m (clearance kept at every step)
+        double softminTemperature{300};  //!< softmin temperature beta (1/length)
+        bool collisionMidpoints{true};   //!< also constrain the midpoints between steps
+    };
+
+    /** \brief The motion optimization problem (paper, Tables I and II) for \e scene from \e initial (whose q_0
+        is the start; in 3D with a POSE goal its last chart must be centred on the goal orientation): objective
+        terms with nonzero weight, the collision constraint when there are obstacles, the goal constraint;
+        variables bounded by the scene's bounds. Set up, ready to solve. */
+    std::unique_ptr<TrajectoryNlp> buildMotionProblem(const ScenePtr &scene, const Trajectory &initial,
+                                                      const MotionProblemSettings &settings, const MotionGoal &goal);
+}  // namespace ompl_ip
+
+#endif

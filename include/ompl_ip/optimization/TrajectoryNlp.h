@@ -1,0 +1,150 @@
+#ifndef OMPL_IP_OPTIMIZATION_TRAJECTORY_NLP_
+#define OMPL_IP_OPTIMIZATION_TRAJECTORY_NLP_
+
+#include "ompl_ip/optimization/ConstraintTerm.h"
+#include "ompl_ip/optimization/CostTerm.h"
+#include "ompl_ip/optimization/TrajectoryEvaluation.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ompl_ip
+{
+    /** \brief The motion optimization problem of the paper (KOMO-style), assembled from term blocks:
+        \f[ \min_x \; \sum_i \frac{w_i}{2} \| r_i(x) \|^2 \quad \text{s.t.} \quad l \le g(x) \le u, \;
+            x_l \le x \le x_u , \f]
+        with \f$ x = (q_1, \ldots, q_T) \f$ (q_0 fixed).
+
+        It knows nothing of Ipopt: it offers what any sparse interior-point solver asks for, in Ipopt's shapes.
+        The constraint Jacobian is sparse with a pattern fixed at setup() (the terms' blocks stitched by row
+        offsets). The Hessian of the Lagrangian is the Gauss-Newton matrix \f$ \sigma \sum_i w_i J_i^T J_i \f$
+        of the objective, banded (half bandwidth 2n for acceleration cliques), lower triangle only; the
+        constraints' curvature is left to the solver's multipliers (not added). Evaluations are cached per
+        point: setVariables() is the only place a new point enters, and everything asked at that point is
+        computed once. After setup(), evaluation allocates nothing. */
+    class TrajectoryNlp
+    {
+    public:
+        /** \brief A problem for \e robot starting from \e initial (its q_0 is fixed; its chart centres are
+            used), with per-coordinate variable bounds \e lower and \e upper (size n, +-infinity allowed). */
+        TrajectoryNlp(const KeypointRobot &robot, const Trajectory &initial, const Eigen::VectorXd &lower,
+                      const Eigen::VectorXd &upper);
+
+        /** \brief The evaluation the terms read; terms are built against it. */
+        const TrajectoryEvaluation &evaluation() const { return evaluation_; }
+
+        /** \brief Add an objective term (before setup()). */
+        void addCost(CostTermPtr term);
+
+        /** \brief Add a constraint block (before setup()). */
+        void addConstraint(ConstraintTermPtr term);
+
+        /** \brief Freeze the problem: patterns, offsets, storage. */
+        void setup();
+
+        /** \brief T n. */
+        unsigned int variableCount() const { return static_cast<unsigned int>(initial_.size()); }
+
+        /** \brief Total constraint rows. */
+        unsigned int constraintCount() const { return constraintRows_; }
+
+        /** \brief Nonzeros of the constraint Jacobian. */
+        unsigned int jacobianNonzeroCount() const { return static_cast<unsigned int>(jacobianRows_.size()); }
+
+        /** \brief Nonzeros of the lower triangle of the Hessian. */
+        unsigned int hessianNonzeroCount() const { return static_cast<unsigned int>(hessianRows_.size()); }
+
+        /** \brief Variable bounds. */
+        void variableBounds(double *lower, double *upper) const;
+
+        /** \brief Constraint bounds. */
+        void constraintBounds(double *lower, double *upper) const;
+
+        /** \brief The starting point (the initial trajectory). */
+        void initialPoint(double *x) const;
+
+        /** \brief Move to a new point; nothing is evaluated until asked. */
+        void setVariables(const double *x);
+
+        /** \brief The objective at the current point. */
+        double objective();
+
+        /** \brief The objective's gradient at the current point. */
+        void gradient(double *g);
+
+        /** \brief The constraint values at the current point. */
+        void constraints(double *g);
+
+        /** \brief The constraint Jacobian's (row, column) pattern. */
+        void jacobianStructure(int *rows, int *columns) const;
+
+        /** \brief The constraint Jacobian's values at the current point, in pattern order. */
+        void jacobianValues(double *values);
+
+        /** \brief The Hessian's lower-triangle pattern (row >= column). */
+        void hessianStructure(int *rows, int *columns) const;
+
+        /** \brief The Gauss-Newton Hessian of the Lagrangian scaled by \e objectiveFactor, in pattern order
+            (the multipliers are accepted for the solver's interface; constraint curvature is not added). */
+        void hessianValues(double objectiveFactor, const double *multipliers, double *values);
+
+        /** \brief The largest bound violation of the constraints at the current point (0 when feasible). */
+        double constraintViolation();
+
+        /** \brief The trajectory at the current point. */
+        const Trajectory &trajectory() const { return evaluation_.trajectory(); }
+
+        /** \brief The value \f$ \frac{w}{2} \|r\|^2 \f$ of every cost term at the current point. */
+        std::vector<std::pair<std::string, double>> costBreakdown();
+
+        /** \brief The constraint rows of each block: (name, first row, row count). */
+        std::vector<std::tuple<std::string, unsigned int, unsigned int>> constraintBlocks() const;
+
+        /** \brief All weighted residuals \f$ \sqrt{w_i} r_i \f$ stacked, and their Jacobian (dense, for
+            tests): the objective is half their squared norm and the Gauss-Newton Hessian is J^T J. */
+        void weightedResiduals(Eigen::VectorXd &residuals, Eigen::MatrixXd *jacobian);
+
+    private:
+        /** \brief A cost term with its pattern and storage. */
+        struct CostBlock
+        {
+            CostTermPtr term;
+            std::vector<int> rows, columns;
+            Eigen::VectorXd residuals;
+            std::vector<double> jacobian;
+            std::vector<std::array<int, 3>> products;  //!< (entry a, entry b, Hessian index) with col a >= col b
+        };
+
+        /** \brief A constraint term with its place. */
+        struct ConstraintBlock
+        {
+            ConstraintTermPtr term;
+            unsigned int firstRow;
+            unsigned int firstEntry;
+            unsigned int entries;
+        };
+
+        /** \brief Evaluate every cost term (residuals and Jacobians) if not done at this point. */
+        void evaluateCosts();
+
+        /** \brief Evaluate every constraint (values and Jacobian) if not done at this point. */
+        void evaluateConstraints();
+
+        TrajectoryEvaluation evaluation_;
+        Eigen::VectorXd initial_, lower_, upper_;
+        std::vector<CostBlock> costs_;
+        std::vector<ConstraintBlock> constraintBlocks_;
+        std::vector<ConstraintTermPtr> constraintTerms_;
+        unsigned int constraintRows_{0};
+        std::vector<int> jacobianRows_, jacobianColumns_;
+        std::vector<int> hessianRows_, hessianColumns_;
+        Eigen::VectorXd constraintValues_, constraintLower_, constraintUpper_;
+        std::vector<double> jacobianValues_;
+        bool setup_{false}, costsCurrent_{false}, constraintsCurrent_{false};
+    };
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,58 @@
+#ifndef OMPL_IP_OPTIMIZATION_TRAJECTORY_OPTIMIZER_
+#define OMPL_IP_OPTIMIZATION_TRAJECTORY_OPTIMIZER_
+
+#include "ompl_ip/optimization/IpoptOptions.h"
+#include "ompl_ip/optimization/TrajectoryNlp.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <functional>
+#include <string>
+
+namespace ompl_ip
+{
+    /** \brief What became of an optimization, from Ipopt's return status. */
+    enum class OptimizationStatus
+    {
+        SOLVED,           //!< converged to the tolerance (Solve_Succeeded, Feasible_Point_Found)
+        ACCEPTABLE,       //!< converged to the acceptable tolerance
+        INFEASIBLE,       //!< Ipopt found the constraints locally infeasible
+        ITERATION_LIMIT,  //!< the iteration cap was reached
+        STOPPED,          //!< the termination condition fired (or a CPU time limit)
+        FAILED            //!< anything else: restoration failed, too few degrees of freedom, bad numbers, errors
+    };
+
+    /** \brief A readable name of a status. */
+    const char *toString(OptimizationStatus status);
+
+    /** \brief The outcome of TrajectoryOptimizer::optimize(). */
+    struct OptimizationResult
+    {
+        OptimizationStatus status{OptimizationStatus::FAILED};  //!< our outcome
+        int ipoptStatus{0};                                     //!< Ipopt's ApplicationReturnStatus
+        unsigned int iterations{0};                             //!< Ipopt iterations
+        double objective{0.0};                                  //!< objective at the final point
+        double constraintViolation{0.0};                        //!< largest constraint violation there
+        double time{0.0};                                       //!< wall time of the solve, s
+        double evaluationTime{0.0};                             //!< of which in our callbacks, s
+    };
+
+    /** \brief Solves a TrajectoryNlp with Ipopt (interior point, sparse, MUMPS), silently unless asked.
+
+        The termination condition is polled from Ipopt's intermediate callback after every iteration, so a
+        planner's time limit stops a solve within one iteration (about a millisecond at T = 50). On return the
+        NLP is at the final point (its trajectory() is the result). Ipopt's headers stay inside the library. */
+    class TrajectoryOptimizer
+    {
+    public:
+        /** \brief Called after every iteration with (iteration, objective, constraint violation). */
+        using Progress = std::function<void(unsigned int, double, double)>;
+
+        /** \brief Run Ipopt on \e nlp (set up) from its initial point. */
+        static OptimizationResult optimize(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
+                                           const IpoptOptions &options = IpoptOptions(),
+                                           const Progress &progress = Progress());
+    };
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,172 @@
+#ifndef OMPL_IP_PLANNERS_INTERIOR_POINT_
+#define OMPL_IP_PLANNERS_INTERIOR_POINT_
+
+#include "ompl_ip/geometry/Scene.h"
+#include "ompl_ip/optimization/IpoptOptions.h"
+#include "ompl_ip/optimization/MotionProblem.h"
+#include "ompl_ip/optimization/Trajectory.h"
+#include "ompl_ip/optimization/TrajectoryOptimizer.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace ompl_ip
+{
+    /** \brief Interior-point trajectory optimization as an OMPL planner.
+
+        \par Short description
+        The motion planning problem is solved as one nonlinear program over a discrete trajectory
+        (KOMO-style cliques, C-space acceleration objective, one softmin collision inequality per time step and
+        per midpoint, an equality goal constraint) by Ipopt's primal-dual interior-point method with a sparse
+        constraint Jacobian and a banded Gauss-Newton Hessian. It starts from the straight line in C-space (or
+        a path given by setInitialPath()); when a solve fails, it restarts from a randomly perturbed straight
+        line, until the termination condition fires. Every result is checked independently (PathVerifier on the
+        true geometry, and OMPL's own motion validator): only a path that passes is reported as an exact
+        solution. If the optimum clips an obstacle between time steps, the trajectory is refined (twice the
+        time steps, up to max_time_steps) and solved again rather than reported.
+
+        Goals: ompl::base::GoalState (the trajectory ends exactly at the goal state), KeypointGoal (the end
+        effector at a point, orientation free), and any other GoalSampleableRegion (a sampled goal state).
+
+        The SpaceInformation must come from ompl_ip::createSpaceInformation() (its validity checker carries the
+        scene), or the scene is given to the constructor.
+
+        \par External documentation
+        J. Mainprice, N. Ratliff, M. Toussaint, S. Schaal, An Interior Point Method Solving Motion Planning
+        Problems with Narrow Passages, IEEE RO-MAN 2020. DOI: 10.1109/RO-MAN47096.2020.9223516 */
+    class InteriorPoint : public ompl::base::Planner
+    {
+    public:
+        /** \brief A planner for \e si; \e scene when the space's validity checker is not ompl_ip's. */
+        explicit InteriorPoint(const ompl::base::SpaceInformationPtr &si, ScenePtr scene = nullptr);
+        ~InteriorPoint() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** \brief Start the first solve from \e path (resampled to the time steps) instead of the straight line. */
+        void setInitialPath(const ompl::geometric::PathGeometric &path);
+
+        /** \brief Number of time steps T (>= 2). */
+        void setTimeSteps(unsigned int steps);
+        /** \brief Number of time steps T. */
+        unsigned int getTimeSteps() const { return timeSteps_; }
+        /** \brief The largest T that refinement may reach. */
+        void setMaxTimeSteps(unsigned int steps);
+        /** \brief The largest T that refinement may reach. */
+        unsigned int getMaxTimeSteps() const { return maxTimeSteps_; }
+        /** \brief Weight of the C-space acceleration term. */
+        void setAccelerationWeight(double w);
+        /** \brief Weight of the C-space acceleration term. */
+        double getAccelerationWeight() const { return settings_.accelerationWeight; }
+        /** \brief Weight of the C-space velocity term. */
+        void setVelocityWeight(double w);
+        /** \brief Weight of the C-space velocity term. */
+        double getVelocityWeight() const { return settings_.velocityWeight; }
+        /** \brief Weight of the joint postural term (final configuration towards the start's orientation). */
+        void setPosturalWeight(double w);
+        /** \brief Weight of the joint postural term. */
+        double getPosturalWeight() const { return settings_.posturalWeight; }
+        /** \brief Clearance every step and midpoint keeps (>= 0). */
+        void setMargin(double margin);
+        /** \brief Clearance every step and midpoint keeps. */
+        double getMargin() const { return settings_.margin; }
+        /** \brief Softmin temperature (1/length; larger tracks the minimum more closely). */
+        void setSoftminTemperature(double temperature);
+        /** \brief Softmin temperature. */
+        double getSoftminTemperature() const { return settings_.softminTemperature; }
+        /** \brief Whether midpoints between steps are constrained too. */
+        void setCollisionMidpoints(bool midpoints) { settings_.collisionMidpoints = midpoints; }
+        /** \brief Whether midpoints between steps are constrained too. */
+        bool getCollisionMidpoints() const { return settings_.collisionMidpoints; }
+        /** \brief Ipopt's convergence tolerance. */
+        void setTolerance(double tolerance);
+        /** \brief Ipopt's convergence tolerance. */
+        double getTolerance() const { return ipopt_.tolerance; }
+        /** \brief Ipopt's iteration cap per solve. */
+        void setMaxIterations(unsigned int iterations);
+        /** \brief Ipopt's iteration cap per solve. */
+        unsigned int getMaxIterations() const { return static_cast<unsigned int>(ipopt_.maxIterations); }
+        /** \brief `gauss_newton` (exact Gauss-Newton Hessian, the default) or `limited_memory` (Ipopt's L-BFGS). */
+        void setHessianMode(const std::string &mode);
+        /** \brief The Hessian mode. */
+        std::string getHessianMode() const { return ipopt_.limitedMemory ? "limited_memory" : "gauss_newton"; }
+        /** \brief How many restarts after the first solve (0: none; the termination condition limits them too). */
+        void setRestarts(unsigned int restarts) { restarts_ = restarts; }
+        /** \brief How many restarts after the first solve. */
+        unsigned int getRestarts() const { return restarts_; }
+        /** \brief Size of restart perturbations, as a fraction of the workspace extent (positions) and of pi
+            (rotations). */
+        void setPerturbation(double perturbation);
+        /** \brief Size of restart perturbations. */
+        double getPerturbation() const { return perturbation_; }
+        /** \brief Seed of the restart perturbations (0: OMPL's seed). */
+        void setRandomSeed(unsigned long seed);
+        /** \brief Seed of the restart perturbations. */
+        unsigned long getRandomSeed() const { return randomSeed_; }
+        /** \brief Keep restarting after a valid solution, keeping the cheapest (anytime). */
+        void setAnytime(bool anytime) { anytime_ = anytime; }
+        /** \brief Keep restarting after a valid solution. */
+        bool getAnytime() const { return anytime_; }
+        /** \brief Ipopt's print level (0: silent). */
+        void setPrintLevel(int level) { ipopt_.printLevel = level; }
+        /** \brief Ipopt's print level. */
+        int getPrintLevel() const { return ipopt_.printLevel; }
+
+        /** \brief All Ipopt options (for options that have no planner parameter). */
+        IpoptOptions &ipoptOptions() { return ipopt_; }
+
+        /** \brief The motion problem's settings (for the terms that have no planner parameter). */
+        MotionProblemSettings &problemSettings() { return settings_; }
+
+        /** \brief The result of the last Ipopt solve. */
+        const OptimizationResult &lastResult() const { return lastResult_; }
+
+        /** \brief Solves run by the last solve() call. */
+        unsigned int solveCount() const { return solves_; }
+
+        /** \brief The scene planned in. */
+        const ScenePtr &scene() const { return scene_; }
+
+    private:
+        /** \brief The goal of the current problem as the optimizer sees it, or a status why not. */
+        std::optional<ompl::base::PlannerStatus> readGoal(const ompl::base::State *start, MotionGoal &goal,
+                                                          Eigen::Isometry3d &goalPose);
+
+        /** \brief The straight line from start to goal, randomly perturbed when \e perturb. */
+        Trajectory initialTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
+                                     const MotionGoal &goal, bool perturb);
+
+        /** \brief Whether \e path is valid: independent check plus OMPL's motion validator. */
+        bool pathIsValid(const ompl::geometric::PathGeometric &path, std::string &reason) const;
+
+        ScenePtr scene_;
+        MotionProblemSettings settings_;
+        IpoptOptions ipopt_;
+        unsigned int timeSteps_{50};
+        unsigned int maxTimeSteps_{200};
+        unsigned int restarts_{1000};
+        double perturbation_{0.3};
+        unsigned long randomSeed_{0};
+        bool anytime_{false};
+        std::optional<ompl::geometric::PathGeometric> initialPath_;
+        std::optional<ompl::geometric::PathGeometric> bestPath_;
+        OptimizationResult lastResult_;
+        unsigned int solves_{0};
+        std::unique_ptr<ompl::RNG> rng_;
+
+        std::atomic<unsigned long> iterations_{0};
+        std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
+        std::atomic<double> constraintViolation_{std::numeric_limits<double>::infinity()};
+    };
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,79 @@
+#ifndef OMPL_IP_SRC_OPTIMIZATION_IPOPT_ADAPTER_
+#define OMPL_IP_SRC_OPTIMIZATION_IPOPT_ADAPTER_
+
+// Private to the library: the only place that includes Ipopt's headers besides TrajectoryOptimizer.cpp.
+
+#include "ompl_ip/optimization/TrajectoryOptimizer.h"
+
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <vector>
+
+namespace ompl_ip
+{
+    /** \brief Pure translation of Ipopt's TNLP calls to TrajectoryNlp calls: a new point enters only when Ipopt
+        says new_x, the termination condition is polled in intermediate_callback, and the time spent in our
+        evaluations is measured. */
+    class IpoptAdapter : public Ipopt::TNLP
+    {
+    public:
+        IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
+                     const TrajectoryOptimizer::Progress &progress);
+
+        bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g, Ipopt::Index &nnz_h_lag,
+                          IndexStyleEnum &index_style) override;
+        bool get_bounds_info(Ipopt::Index n, Ipopt::Number *x_l, Ipopt::Number *x_u, Ipopt::Index m, Ipopt::Number *g_l,
+                             Ipopt::Number *g_u) override;
+        bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number *x, bool init_z, Ipopt::Number *z_L,
+                                Ipopt::Number *z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number *lambda) override;
+        bool eval_f(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Number &obj_value) override;
+        bool eval_grad_f(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Number *grad_f) override;
+        bool eval_g(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Index m, Ipopt::Number *g) override;
+        bool eval_jac_g(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
+                        Ipopt::Index *iRow, Ipopt::Index *jCol, Ipopt::Number *values) override;
+        bool eval_h(Ipopt::Index n, const Ipopt::Number *x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
+                    const Ipopt::Number *lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index *iRow,
+                    Ipopt::Index *jCol, Ipopt::Number *values) override;
+        bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                                   Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                                   Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                                   Ipopt::Index ls_trials, const Ipopt::IpoptData *ip_data,
+                                   Ipopt::IpoptCalculatedQuantities *ip_cq) override;
+        void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number *x,
+                               const Ipopt::Number *z_L, const Ipopt::Number *z_U, Ipopt::Index m,
+                               const Ipopt::Number *g, const Ipopt::Number *lambda, Ipopt::Number obj_value,
+                               const Ipopt::IpoptData *ip_data, Ipopt::IpoptCalculatedQuantities *ip_cq) override;
+
+        /** \brief Iterations seen by the callback. */
+        unsigned int iterations() const { return iterations_; }
+
+        /** \brief Seconds spent in our evaluation callbacks. */
+        double evaluationTime() const { return evaluationTime_; }
+
+        /** \brief Whether finalize_solution() delivered a point. */
+        bool finalized() const { return finalized_; }
+
+    private:
+        /** \brief Enter x when Ipopt says it is new. */
+        void enter(const Ipopt::Number *x, bool new_x);
+
+        /** \brief Measures one callback's duration into evaluationTime_. */
+        struct Timer
+        {
+            explicit Timer(double &total) : total_(total), begin_(std::chrono::steady_clock::now()) {}
+            ~Timer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count(); }
+            double &total_;
+            std::chrono::steady_clock::time_point begin_;
+        };
+
+        TrajectoryNlp &nlp_;
+        const ompl::base::PlannerTerminationCondition &ptc_;
+        const TrajectoryOptimizer::Progress &progress_;
+        unsigned int iterations_{0};
+        double evaluationTime_{0.0};
+        bool finalized_{false};
+    };
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,257 @@
+#include "ompl_ip/optimization/TrajectoryNlp.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+ompl_ip::TrajectoryNlp::TrajectoryNlp(const KeypointRobot &robot, const Trajectory &initial,
+                                      const Eigen::VectorXd &lower, const Eigen::VectorXd &upper)
+    : evaluation_(robot, initial)
+{
+    const unsigned int n = initial.configurationSize(), T = initial.steps();
+    OMPL_IP_REQUIRE(lower.size() == n && upper.size() == n, "Variable bounds have one value per coordinate");
+    OMPL_IP_REQUIRE(robot.dimension() == initial.dimension(), "The robot and the trajectory differ in dimension");
+    initial_ = Eigen::Map<const Eigen::VectorXd>(initial.configurations().data() + n, T * n);
+    lower_ = lower.replicate(T, 1);
+    upper_ = upper.replicate(T, 1);
+    evaluation_.update(initial_.data());
+}
+
+void ompl_ip::TrajectoryNlp::addCost(CostTermPtr term)
+{
+    OMPL_IP_REQUIRE(!setup_, "Terms are added before setup()");
+    CostBlock block;
+    block.term = std::move(term);
+    costs_.push_back(std::move(block));
+}
+
+void ompl_ip::TrajectoryNlp::addConstraint(ConstraintTermPtr term)
+{
+    OMPL_IP_REQUIRE(!setup_, "Terms are added before setup()");
+    constraintTerms_.push_back(std::move(term));
+}
+
+void ompl_ip::TrajectoryNlp::setup()
+{
+    OMPL_IP_REQUIRE(!setup_, "setup() runs once");
+    const int N = static_cast<int>(variableCount());
+    auto checkPattern = [N](const std::string &name, const std::vector<int> &rows, const std::vector<int> &columns,
+                            unsigned int rowCount)
+    {
+        std::set<std::pair<int, int>> seen;
+        for (std::size_t e = 0; e < rows.size(); ++e)
+        {
+            OMPL_IP_REQUIRE(rows[e] >= 0 && rows[e] < static_cast<int>(rowCount) && columns[e] >= 0 && columns[e] < N,
+                            "Term " + name + " declares an entry out of range");
+            OMPL_IP_REQUIRE(seen.insert({rows[e], columns[e]}).second, "Term " + name + " declares an entry twice");
+        }
+    };
+
+    // Constraint blocks, stitched by row offsets.
+    for (const ConstraintTermPtr &term : constraintTerms_)
+    {
+        std::vector<int> rows, columns;
+        term->pattern(rows, columns);
+        checkPattern(term->name(), rows, columns, term->rowCount());
+        ConstraintBlock block{term, constraintRows_, static_cast<unsigned int>(jacobianRows_.size()),
+                              static_cast<unsigned int>(rows.size())};
+        for (std::size_t e = 0; e < rows.size(); ++e)
+        {
+            jacobianRows_.push_back(rows[e] + static_cast<int>(constraintRows_));
+            jacobianColumns_.push_back(columns[e]);
+        }
+        constraintRows_ += term->rowCount();
+        constraintBlocks_.push_back(block);
+    }
+    constraintValues_.resize(constraintRows_);
+    constraintLower_.resize(constraintRows_);
+    constraintUpper_.resize(constraintRows_);
+    jacobianValues_.resize(jacobianRows_.size());
+    for (const ConstraintBlock &block : constraintBlocks_)
+        block.term->bounds(constraintLower_.data() + block.firstRow, constraintUpper_.data() + block.firstRow);
+
+    // Cost blocks, and the Gauss-Newton products J_a J_b of entries in the same residual row.
+    std::map<std::pair<int, int>, int> hessianIndex;
+    for (CostBlock &block : costs_)
+    {
+        block.term->pattern(block.rows, block.columns);
+        checkPattern(block.term->name(), block.rows, block.columns, block.term->residualCount());
+        block.residuals.resize(block.term->residualCount());
+        block.jacobian.resize(block.rows.size());
+        std::map<int, std::vector<int>> entriesOfRow;
+        for (std::size_t e = 0; e < block.rows.size(); ++e)
+            entriesOfRow[block.rows[e]].push_back(static_cast<int>(e));
+        for (const auto &row : entriesOfRow)
+            for (int a : row.second)
+                for (int b : row.second)
+                {
+                    if (block.columns[a] < block.columns[b])
+                        continue;
+                    const std::pair<int, int> key(block.columns[a], block.columns[b]);
+                    auto it = hessianIndex.find(key);
+                    if (it == hessianIndex.end())
+                        it = hessianIndex.emplace(key, static_cast<int>(hessianIndex.size())).first;
+                    block.products.push_back({a, b, it->second});
+                }
+    }
+    hessianRows_.resize(hessianIndex.size());
+    hessianColumns_.resize(hessianIndex.size());
+    for (const auto &[key, index] : hessianIndex)
+    {
+        hessianRows_[index] = key.first;
+        hessianColumns_[index] = key.second;
+    }
+    setup_ = true;
+    costsCurrent_ = constraintsCurrent_ = false;
+}
+
+void ompl_ip::TrajectoryNlp::variableBounds(double *lower, double *upper) const
+{
+    Eigen::Map<Eigen::VectorXd>(lower, lower_.size()) = lower_;
+    Eigen::Map<Eigen::VectorXd>(upper, upper_.size()) = upper_;
+}
+
+void ompl_ip::TrajectoryNlp::constraintBounds(double *lower, double *upper) const
+{
+    Eigen::Map<Eigen::VectorXd>(lower, constraintLower_.size()) = constraintLower_;
+    Eigen::Map<Eigen::VectorXd>(upper, constraintUpper_.size()) = constraintUpper_;
+}
+
+void ompl_ip::TrajectoryNlp::initialPoint(double *x) const
+{
+    Eigen::Map<Eigen::VectorXd>(x, initial_.size()) = initial_;
+}
+
+void ompl_ip::TrajectoryNlp::setVariables(const double *x)
+{
+    evaluation_.update(x);
+    costsCurrent_ = constraintsCurrent_ = false;
+}
+
+void ompl_ip::TrajectoryNlp::evaluateCosts()
+{
+    OMPL_IP_REQUIRE(setup_, "TrajectoryNlp::setup() must run before evaluation");
+    if (costsCurrent_)
+        return;
+    for (CostBlock &block : costs_)
+        block.term->evaluate(evaluation_, block.residuals.data(), block.jacobian.data());
+    costsCurrent_ = true;
+}
+
+void ompl_ip::TrajectoryNlp::evaluateConstraints()
+{
+    OMPL_IP_REQUIRE(setup_, "TrajectoryNlp::setup() must run before evaluation");
+    if (constraintsCurrent_)
+        return;
+    for (const ConstraintBlock &block : constraintBlocks_)
+        block.term->evaluate(evaluation_, constraintValues_.data() + block.firstRow,
+                             jacobianValues_.data() + block.firstEntry);
+    constraintsCurrent_ = true;
+}
+
+double ompl_ip::TrajectoryNlp::objective()
+{
+    evaluateCosts();
+    double value = 0.0;
+    for (const CostBlock &block : costs_)
+        value += 0.5 * block.term->weight() * block.residuals.squaredNorm();
+    return value;
+}
+
+void ompl_ip::TrajectoryNlp::gradient(double *g)
+{
+    evaluateCosts();
+    Eigen::Map<Eigen::VectorXd>(g, variableCount()).setZero();
+    for (const CostBlock &block : costs_)
+    {
+        const double w = block.term->weight();
+        for (std::size_t e = 0; e < block.rows.size(); ++e)
+            g[block.columns[e]] += w * block.jacobian[e] * block.residuals[block.rows[e]];
+    }
+}
+
+void ompl_ip::TrajectoryNlp::constraints(double *g)
+{
+    evaluateConstraints();
+    Eigen::Map<Eigen::VectorXd>(g, constraintRows_) = constraintValues_;
+}
+
+void ompl_ip::TrajectoryNlp::jacobianStructure(int *rows, int *columns) const
+{
+    std::copy(jacobianRows_.begin(), jacobianRows_.end(), rows);
+    std::copy(jacobianColumns_.begin(), jacobianColumns_.end(), columns);
+}
+
+void ompl_ip::TrajectoryNlp::jacobianValues(double *values)
+{
+    evaluateConstraints();
+    std::copy(jacobianValues_.begin(), jacobianValues_.end(), values);
+}
+
+void ompl_ip::TrajectoryNlp::hessianStructure(int *rows, int *columns) const
+{
+    std::copy(hessianRows_.begin(), hessianRows_.end(), rows);
+    std::copy(hessianColumns_.begin(), hessianColumns_.end(), columns);
+}
+
+void ompl_ip::TrajectoryNlp::hessianValues(double objectiveFactor, const double * /*multipliers*/, double *values)
+{
+    evaluateCosts();
+    std::fill(values, values + hessianRows_.size(), 0.0);
+    for (const CostBlock &block : costs_)
+    {
+        const double w = objectiveFactor * block.term->weight();
+        for (const auto &[a, b, index] : block.products)
+            values[index] += w * block.jacobian[a] * block.jacobian[b];
+    }
+}
+
+double ompl_ip::TrajectoryNlp::constraintViolation()
+{
+    evaluateConstraints();
+    double violation = 0.0;
+    for (unsigned int i = 0; i < constraintRows_; ++i)
+        violation = std::max(
+            {violation, constraintLower_[i] - constraintValues_[i], constraintValues_[i] - constraintUpper_[i]});
+    return violation;
+}
+
+std::vector<std::pair<std::string, double>> ompl_ip::TrajectoryNlp::costBreakdown()
+{
+    evaluateCosts();
+    std::vector<std::pair<std::string, double>> breakdown;
+    for (const CostBlock &block : costs_)
+        breakdown.emplace_back(block.term->name(), 0.5 * block.term->weight() * block.residuals.squaredNorm());
+    return breakdown;
+}
+
+std::vector<std::tuple<std::string, unsigned int, unsigned int>> ompl_ip::TrajectoryNlp::constraintBlocks() const
+{
+    std::vector<std::tuple<std::string, unsigned int, unsigned int>> blocks;
+    for (const ConstraintBlock &block : constraintBlocks_)
+        blocks.emplace_back(block.term->name(), block.firstRow, block.term->rowCount());
+    return blocks;
+}
+
+void ompl_ip::TrajectoryNlp::weightedResiduals(Eigen::VectorXd &residuals, Eigen::MatrixXd *jacobian)
+{
+    evaluateCosts();
+    Eigen::Index total = 0;
+    for (const CostBlock &block : costs_)
+        total += block.residuals.size();
+    residuals.resize(total);
+    if (jacobian)
+        jacobian->setZero(total, variableCount());
+    Eigen::Index offset = 0;
+    for (const CostBlock &block : costs_)
+    {
+        const double s = std::sqrt(block.term->weight());
+        residuals.segment(offset, block.residuals.size()) = s * block.residuals;
+        if (jacobian)
+            for (std::size_t e = 0; e < block.rows.size(); ++e)
+                (*jacobian)(offset + block.rows[e], block.columns[e]) = s * block.jacobian[e];
+        offset += block.residuals.size();
+    }
+}

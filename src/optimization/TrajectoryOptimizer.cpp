@@ -1,0 +1,138 @@
+#include "ompl_ip/optimization/TrajectoryOptimizer.h"
+#include "IpoptAdapter.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <malloc.h>
+
+#include <chrono>
+#include <mutex>
+
+namespace
+{
+    /** glibc returns MUMPS's workspace to the OS after every factorization; keeping it saves up to a third of
+        a solve (DESIGN.md §5). Done once per process. */
+    void keepAllocatorWorkspace()
+    {
+        static std::once_flag once;
+        std::call_once(once,
+                       []
+                       {
+                           mallopt(M_TOP_PAD, 16 * 1024 * 1024);
+                           mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+                       });
+    }
+
+    ompl_ip::OptimizationStatus mapStatus(Ipopt::ApplicationReturnStatus status)
+    {
+        using S = ompl_ip::OptimizationStatus;
+        switch (status)
+        {
+            case Ipopt::Solve_Succeeded:
+            case Ipopt::Feasible_Point_Found:
+                return S::SOLVED;
+            case Ipopt::Solved_To_Acceptable_Level:
+                return S::ACCEPTABLE;
+            case Ipopt::Infeasible_Problem_Detected:
+                return S::INFEASIBLE;
+            case Ipopt::Maximum_Iterations_Exceeded:
+                return S::ITERATION_LIMIT;
+            case Ipopt::User_Requested_Stop:
+            case Ipopt::Maximum_CpuTime_Exceeded:
+                return S::STOPPED;
+            case Ipopt::Search_Direction_Becomes_Too_Small:
+            case Ipopt::Diverging_Iterates:
+            case Ipopt::Restoration_Failed:
+            case Ipopt::Error_In_Step_Computation:
+            case Ipopt::Not_Enough_Degrees_Of_Freedom:
+            case Ipopt::Invalid_Problem_Definition:
+            case Ipopt::Invalid_Option:
+            case Ipopt::Invalid_Number_Detected:
+            case Ipopt::Unrecoverable_Exception:
+            case Ipopt::NonIpopt_Exception_Thrown:
+            case Ipopt::Insufficient_Memory:
+            case Ipopt::Internal_Error:
+            default:
+                return S::FAILED;
+        }
+    }
+}  // namespace
+
+const char *ompl_ip::toString(OptimizationStatus status)
+{
+    switch (status)
+    {
+        case OptimizationStatus::SOLVED:
+            return "solved";
+        case OptimizationStatus::ACCEPTABLE:
+            return "acceptable";
+        case OptimizationStatus::INFEASIBLE:
+            return "infeasible";
+        case OptimizationStatus::ITERATION_LIMIT:
+            return "iteration limit";
+        case OptimizationStatus::STOPPED:
+            return "stopped";
+        case OptimizationStatus::FAILED:
+        default:
+            return "failed";
+    }
+}
+
+ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp &nlp,
+                                                                   const ompl::base::PlannerTerminationCondition &ptc,
+                                                                   const IpoptOptions &options,
+                                                                   const Progress &progress)
+{
+    keepAllocatorWorkspace();
+    auto it = options.stringOptions.find("linear_solver");
+    if (it != options.stringOptions.end() && it->second != "mumps")
+        OMPL_IP_THROW("Ipopt's linear_solver must be mumps on this stack, not " + it->second);
+
+    const auto begin = std::chrono::steady_clock::now();
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    Ipopt::OptionsList &list = *app->Options();
+    list.SetIntegerValue("print_level", options.printLevel);
+    list.SetStringValue("sb", "yes");
+    list.SetNumericValue("tol", options.tolerance);
+    list.SetNumericValue("constr_viol_tol", options.constraintTolerance);
+    list.SetNumericValue("acceptable_tol", options.acceptableTolerance);
+    list.SetIntegerValue("acceptable_iter", options.acceptableIterations);
+    list.SetIntegerValue("max_iter", options.maxIterations);
+    list.SetStringValue("mu_strategy", options.muStrategy);
+    if (options.muStrategy == "adaptive")
+        list.SetStringValue("mu_oracle", options.muOracle);
+    list.SetStringValue("hessian_approximation", options.limitedMemory ? "limited-memory" : "exact");
+    for (const auto &[key, value] : options.stringOptions)
+        list.SetStringValue(key, value);
+    for (const auto &[key, value] : options.integerOptions)
+        list.SetIntegerValue(key, value);
+    for (const auto &[key, value] : options.numericOptions)
+        list.SetNumericValue(key, value);
+
+    OptimizationResult result;
+    if (app->Initialize() != Ipopt::Solve_Succeeded)
+    {
+        result.ipoptStatus = Ipopt::Invalid_Option;
+        return result;
+    }
+    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress);
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
+    result.ipoptStatus = static_cast<int>(status);
+    result.status = mapStatus(status);
+    result.iterations = adapter->iterations();
+    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics(); Ipopt::IsValid(statistics))
+        result.iterations = static_cast<unsigned int>(statistics->IterationCount());
+    if (!adapter->finalized())
+    {
+        std::vector<double> x(nlp.variableCount());
+        nlp.initialPoint(x.data());
+        nlp.setVariables(x.data());
+    }
+    result.objective = nlp.objective();
+    result.constraintViolation = nlp.constraintViolation();
+    result.evaluationTime = adapter->evaluationTime();
+    result.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return result;
+}

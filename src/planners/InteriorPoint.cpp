@@ -1,0 +1,381 @@
+#include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/planners/KeypointGoal.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/robot/Rotation.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePtr scene)
+    : ob::Planner(si, "InteriorPoint"), scene_(std::move(scene))
+{
+    specs_.approximateSolutions = true;
+    specs_.optimizingPaths = false;
+    specs_.directed = true;
+
+    using P = InteriorPoint;
+    declareParam<unsigned int>("time_steps", this, &P::setTimeSteps, &P::getTimeSteps, "4:1:400");
+    declareParam<unsigned int>("max_time_steps", this, &P::setMaxTimeSteps, &P::getMaxTimeSteps, "4:1:1000");
+    declareParam<double>("acceleration_weight", this, &P::setAccelerationWeight, &P::getAccelerationWeight,
+                         "0.:1.:100.");
+    declareParam<double>("velocity_weight", this, &P::setVelocityWeight, &P::getVelocityWeight, "0.:1.:100.");
+    declareParam<double>("postural_weight", this, &P::setPosturalWeight, &P::getPosturalWeight, "0.:1.:100.");
+    declareParam<double>("margin", this, &P::setMargin, &P::getMargin, "0.:0.005:0.1");
+    declareParam<double>("softmin_temperature", this, &P::setSoftminTemperature, &P::getSoftminTemperature,
+                         "10.:10.:2000.");
+    declareParam<bool>("collision_midpoints", this, &P::setCollisionMidpoints, &P::getCollisionMidpoints, "0,1");
+    declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
+    declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
+    declareParam<std::string>("hessian_mode", this, &P::setHessianMode, &P::getHessianMode,
+                              "gauss_newton,limited_memory");
+    declareParam<unsigned int>("restarts", this, &P::setRestarts, &P::getRestarts, "0:1:10000");
+    declareParam<double>("perturbation", this, &P::setPerturbation, &P::getPerturbation, "0.:0.05:1.");
+    declareParam<unsigned long>("random_seed", this, &P::setRandomSeed, &P::getRandomSeed, "0:1:1000000");
+    declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
+    declareParam<int>("print_level", this, &P::setPrintLevel, &P::getPrintLevel, "0:1:12");
+
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+    addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
+    addPlannerProgressProperty("constraint violation REAL",
+                               [this] { return std::to_string(constraintViolation_.load()); });
+}
+
+ompl_ip::InteriorPoint::~InteriorPoint() = default;
+
+void ompl_ip::InteriorPoint::setTimeSteps(unsigned int steps)
+{
+    OMPL_IP_REQUIRE(steps >= 2, "InteriorPoint needs at least 2 time steps");
+    timeSteps_ = steps;
+    maxTimeSteps_ = std::max(maxTimeSteps_, steps);
+}
+
+void ompl_ip::InteriorPoint::setMaxTimeSteps(unsigned int steps)
+{
+    OMPL_IP_REQUIRE(steps >= 2, "InteriorPoint needs at least 2 time steps");
+    maxTimeSteps_ = steps;
+}
+
+void ompl_ip::InteriorPoint::setAccelerationWeight(double w)
+{
+    OMPL_IP_REQUIRE(w >= 0.0 && std::isfinite(w), "acceleration_weight must be >= 0");
+    settings_.accelerationWeight = w;
+}
+
+void ompl_ip::InteriorPoint::setVelocityWeight(double w)
+{
+    OMPL_IP_REQUIRE(w >= 0.0 && std::isfinite(w), "velocity_weight must be >= 0");
+    settings_.velocityWeight = w;
+}
+
+void ompl_ip::InteriorPoint::setPosturalWeight(double w)
+{
+    OMPL_IP_REQUIRE(w >= 0.0 && std::isfinite(w), "postural_weight must be >= 0");
+    settings_.posturalWeight = w;
+}
+
+void ompl_ip::InteriorPoint::setMargin(double margin)
+{
+    OMPL_IP_REQUIRE(margin >= 0.0 && std::isfinite(margin), "margin must be >= 0");
+    settings_.margin = margin;
+}
+
+void ompl_ip::InteriorPoint::setSoftminTemperature(double temperature)
+{
+    OMPL_IP_REQUIRE(temperature > 0.0 && std::isfinite(temperature), "softmin_temperature must be > 0");
+    settings_.softminTemperature = temperature;
+}
+
+void ompl_ip::InteriorPoint::setTolerance(double tolerance)
+{
+    OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "tolerance must be > 0");
+    ipopt_.tolerance = tolerance;
+    ipopt_.constraintTolerance = tolerance;
+}
+
+void ompl_ip::InteriorPoint::setMaxIterations(unsigned int iterations)
+{
+    OMPL_IP_REQUIRE(iterations >= 1, "max_iterations must be >= 1");
+    ipopt_.maxIterations = static_cast<int>(iterations);
+}
+
+void ompl_ip::InteriorPoint::setHessianMode(const std::string &mode)
+{
+    OMPL_IP_REQUIRE(mode == "gauss_newton" || mode == "limited_memory",
+                    "hessian_mode is gauss_newton or limited_memory, not " + mode);
+    ipopt_.limitedMemory = mode == "limited_memory";
+}
+
+void ompl_ip::InteriorPoint::setPerturbation(double perturbation)
+{
+    OMPL_IP_REQUIRE(perturbation >= 0.0 && std::isfinite(perturbation), "perturbation must be >= 0");
+    perturbation_ = perturbation;
+}
+
+void ompl_ip::InteriorPoint::setRandomSeed(unsigned long seed)
+{
+    randomSeed_ = seed;
+    rng_.reset();
+}
+
+void ompl_ip::InteriorPoint::setInitialPath(const og::PathGeometric &path)
+{
+    OMPL_IP_REQUIRE(path.getStateCount() >= 2, "An initial path needs at least two states");
+    initialPath_ = path;
+}
+
+void ompl_ip::InteriorPoint::setup()
+{
+    ob::Planner::setup();
+    if (!scene_)
+    {
+        auto checker = std::dynamic_pointer_cast<FclStateValidityChecker>(si_->getStateValidityChecker());
+        if (!checker)
+            throw Exception(getName() +
+                            ": the SpaceInformation must come from ompl_ip::createSpaceInformation(), or "
+                            "the scene be given to the constructor");
+        scene_ = checker->scene();
+    }
+}
+
+void ompl_ip::InteriorPoint::clear()
+{
+    ob::Planner::clear();
+    bestPath_.reset();
+    lastResult_ = OptimizationResult();
+    solves_ = 0;
+    iterations_ = 0;
+    bestCost_ = std::numeric_limits<double>::infinity();
+    constraintViolation_ = std::numeric_limits<double>::infinity();
+}
+
+void ompl_ip::InteriorPoint::getPlannerData(ob::PlannerData &data) const
+{
+    ob::Planner::getPlannerData(data);
+    if (!bestPath_)
+        return;
+    const std::size_t n = bestPath_->getStateCount();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const ob::PlannerDataVertex vertex(bestPath_->getState(i));
+        if (i == 0)
+            data.addStartVertex(vertex);
+        else if (i + 1 == n)
+            data.addGoalVertex(vertex);
+        else
+            data.addVertex(vertex);
+        if (i > 0)
+            data.addEdge(ob::PlannerDataVertex(bestPath_->getState(i - 1)), vertex);
+    }
+}
+
+std::optional<ob::PlannerStatus> ompl_ip::InteriorPoint::readGoal(const ob::State *start, MotionGoal &goal,
+                                                                  Eigen::Isometry3d &goalPose)
+{
+    const unsigned int d = scene_->dimension();
+    const ob::Goal *g = pdef_->getGoal().get();
+    if (const auto *keypoint = dynamic_cast<const KeypointGoal *>(g))
+    {
+        goal.type = MotionGoal::Type::KEYPOINT;
+        goal.point = keypoint->target();
+        // Aim the initial trajectory at the start's orientation with the end effector on the target.
+        goalPose = rigid_body::stateToPose(start, d);
+        goalPose.translation() +=
+            goal.point - goalPose * scene_->robot().keypoints()[scene_->robot().endEffector()].position;
+        return std::nullopt;
+    }
+    const ob::State *goalState = nullptr;
+    if (const auto *state = dynamic_cast<const ob::GoalState *>(g))
+        goalState = state->getState();
+    else if (dynamic_cast<const ob::GoalSampleableRegion *>(g))
+        goalState = pis_.nextGoal();
+    else
+    {
+        OMPL_ERROR("%s: unsupported goal type (GoalState, KeypointGoal or a GoalSampleableRegion)", getName().c_str());
+        return ob::PlannerStatus(ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    }
+    if (!goalState || !si_->isValid(goalState))
+    {
+        OMPL_ERROR("%s: the goal state is invalid", getName().c_str());
+        return ob::PlannerStatus(ob::PlannerStatus::INVALID_GOAL);
+    }
+    goal.type = MotionGoal::Type::POSE;
+    goalPose = goal.pose = rigid_body::stateToPose(goalState, d);
+    return std::nullopt;
+}
+
+ompl_ip::Trajectory ompl_ip::InteriorPoint::initialTrajectory(const Eigen::Isometry3d &start,
+                                                              const Eigen::Isometry3d &goalPose, const MotionGoal &goal,
+                                                              bool perturb)
+{
+    const unsigned int d = scene_->dimension(), T = timeSteps_;
+    Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
+    if (!perturb || perturbation_ <= 0.0)
+        return trajectory;
+    // A smooth random bump, zero at both ends: positions by a fraction of the workspace, rotations of pi.
+    const double extent = (scene_->upperBound() - scene_->lowerBound()).head(d).norm();
+    Eigen::VectorXd amplitude(trajectory.configurationSize());
+    for (unsigned int i = 0; i < trajectory.configurationSize(); ++i)
+        amplitude[i] = rng_->gaussian(0.0, perturbation_ * (i < d ? extent : M_PI));
+    // In the plane, also wind the other way round (or once more) now and then: another homotopy class.
+    double winding = 0.0;
+    if (d == 2 && goal.type == MotionGoal::Type::POSE)
+    {
+        const int draw = rng_->uniformInt(0, 3);  // half the time as it is, a quarter each way round
+        winding = draw == 1 ? 2.0 * M_PI : draw == 2 ? -2.0 * M_PI : 0.0;
+    }
+    for (unsigned int t = 1; t <= T; ++t)
+    {
+        if (t < T)
+            trajectory.configurations().col(t) += std::sin(M_PI * t / T) * amplitude;
+        if (d == 2)
+            trajectory.configurations()(2, t) += winding * t / T;
+    }
+    if (goal.type == MotionGoal::Type::KEYPOINT)  // the free final pose may move too
+        trajectory.configurations().col(T).tail(trajectory.configurationSize() - d) +=
+            0.5 * amplitude.tail(trajectory.configurationSize() - d);
+    for (unsigned int t = 1; t <= T; ++t)
+        trajectory.configurations().col(t).head(d) = trajectory.configurations()
+                                                         .col(t)
+                                                         .head(d)
+                                                         .cwiseMax(scene_->lowerBound().head(d))
+                                                         .cwiseMin(scene_->upperBound().head(d));
+    trajectory.rebase();
+    return trajectory;
+}
+
+bool ompl_ip::InteriorPoint::pathIsValid(const og::PathGeometric &path, std::string &reason) const
+{
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        if (!si_->isValid(path.getState(i + 1)) || !si_->checkMotion(path.getState(i), path.getState(i + 1)))
+        {
+            reason = "OMPL's motion validator rejects segment " + std::to_string(i);
+            return false;
+        }
+    const PathVerification verification = PathVerifier(si_, scene_).verify(path);
+    reason = verification.reason;
+    return verification.valid;
+}
+
+ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    const ob::State *start = pis_.nextStart();
+    if (!start || !si_->isValid(start))
+    {
+        OMPL_ERROR("%s: no valid start state", getName().c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    const unsigned int d = scene_->dimension();
+    const Eigen::Isometry3d startPose = rigid_body::stateToPose(start, d);
+    MotionGoal goal;
+    Eigen::Isometry3d goalPose;
+    if (auto status = readGoal(start, goal, goalPose))
+        return *status;
+    if (!rng_)
+        rng_ = randomSeed_ ? std::make_unique<ompl::RNG>(randomSeed_) : std::make_unique<ompl::RNG>();
+
+    bestPath_.reset();
+    solves_ = 0;
+    iterations_ = 0;
+    bestCost_ = std::numeric_limits<double>::infinity();
+    std::optional<og::PathGeometric> approximate;
+    double approximateDistance = std::numeric_limits<double>::infinity();
+
+    // Keep the goal where the optimizer needs it: the last chart on the goal orientation (SE(3)), the goal
+    // angle at the trajectory's winding (SE(2)).
+    auto anchor = [&](Trajectory &trajectory)
+    {
+        if (goal.type != MotionGoal::Type::POSE)
+            return;
+        const unsigned int T = trajectory.steps();
+        if (d == 3)
+        {
+            trajectory.references()[T] = goalPose.linear();
+            trajectory.configurations().col(T).tail<3>().setZero();
+        }
+        else
+            goal.angle = trajectory.configurations()(2, T);
+    };
+
+    Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, timeSteps_)
+                                         : initialTrajectory(startPose, goalPose, goal, false);
+    anchor(trajectory);
+
+    unsigned int restarts = 0;
+    while (!ptc())
+    {
+        auto nlp = buildMotionProblem(scene_, trajectory, settings_, goal);
+        lastResult_ = TrajectoryOptimizer::optimize(*nlp, ptc, ipopt_,
+                                                    [this](unsigned int, double, double violation)
+                                                    {
+                                                        ++iterations_;
+                                                        constraintViolation_ = violation;
+                                                    });
+        ++solves_;
+        constraintViolation_ = lastResult_.constraintViolation;
+        Trajectory result = nlp->trajectory();
+        result.rebase();
+        og::PathGeometric path = result.toPath(si_);
+        if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
+            rigid_body::poseToState(goalPose, path.getState(path.getStateCount() - 1), d);
+        double distance = 0.0;
+        const bool reached = pdef_->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1), &distance);
+        std::string reason;
+        const bool converged =
+            lastResult_.status == OptimizationStatus::SOLVED || lastResult_.status == OptimizationStatus::ACCEPTABLE;
+        const bool valid = pathIsValid(path, reason);
+        OMPL_DEBUG("%s: solve %u (T = %u): %s after %u iterations, %.1f ms; path %s%s", getName().c_str(), solves_,
+                   result.steps(), toString(lastResult_.status), lastResult_.iterations, 1e3 * lastResult_.time,
+                   valid ? "valid" : "invalid: ", reason.c_str());
+        if (valid && reached)
+        {
+            if (lastResult_.objective < bestCost_)
+            {
+                bestPath_ = path;
+                bestCost_ = lastResult_.objective;
+            }
+            if (!anytime_)
+                break;
+        }
+        else if (valid && distance < approximateDistance)
+        {
+            approximate = path;
+            approximateDistance = distance;
+        }
+        if (converged && !valid && reached && result.steps() < maxTimeSteps_)
+        {
+            // The optimum clips an obstacle between steps: refine the same trajectory rather than report it.
+            trajectory = result.resampled(std::min(2 * result.steps(), maxTimeSteps_));
+            anchor(trajectory);
+            continue;
+        }
+        if (restarts >= restarts_)
+            break;
+        ++restarts;
+        trajectory = initialTrajectory(startPose, goalPose, goal, true);
+        anchor(trajectory);
+    }
+
+    if (bestPath_)
+    {
+        pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*bestPath_), false, 0.0, getName());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    if (approximate)
+    {
+        pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*approximate), true, approximateDistance, getName());
+        return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
+    return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+}
