@@ -1,10 +1,11 @@
 #include "IpoptAdapter.h"
 
+#include <algorithm>
 #include <cmath>
 
 ompl_ip::IpoptAdapter::IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
-                                    const TrajectoryOptimizer::Progress &progress)
-    : nlp_(nlp), ptc_(ptc), progress_(progress)
+                                    const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options)
+    : nlp_(nlp), ptc_(ptc), progress_(progress), options_(options)
 {
 }
 
@@ -100,9 +101,8 @@ bool ompl_ip::IpoptAdapter::eval_h(Ipopt::Index /*n*/, const Ipopt::Number *x, b
     return true;
 }
 
-bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Ipopt::Index iter,
-                                                  Ipopt::Number obj_value, Ipopt::Number inf_pr,
-                                                  Ipopt::Number /*inf_du*/, Ipopt::Number /*mu*/,
+bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                                                  Ipopt::Number inf_pr, Ipopt::Number /*inf_du*/, Ipopt::Number /*mu*/,
                                                   Ipopt::Number /*d_norm*/, Ipopt::Number /*regularization_size*/,
                                                   Ipopt::Number /*alpha_du*/, Ipopt::Number /*alpha_pr*/,
                                                   Ipopt::Index /*ls_trials*/, const Ipopt::IpoptData * /*ip_data*/,
@@ -111,6 +111,21 @@ bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode /*mode*/,
     iterations_ = static_cast<unsigned int>(iter);
     if (progress_)
         progress_(iterations_, obj_value, inf_pr);
+    // Feasible and no longer improving: what remains is Ipopt polishing multipliers; the path is final.
+    if (mode == Ipopt::RegularMode && inf_pr <= options_.constraintTolerance)
+        objectives_.push_back(obj_value);
+    else
+        objectives_.clear();
+    const std::size_t window = static_cast<std::size_t>(std::max(options_.stallIterations, 1));
+    if (options_.stallTolerance > 0.0 && objectives_.size() > window)
+    {
+        const double then = objectives_[objectives_.size() - 1 - window];
+        if (std::abs(then - obj_value) <= options_.stallTolerance * std::max(1.0, std::abs(obj_value)))
+        {
+            stalled_ = true;
+            return false;
+        }
+    }
     return !ptc_();
 }
 

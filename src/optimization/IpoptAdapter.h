@@ -19,7 +19,7 @@ namespace ompl_ip
     {
     public:
         IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
-                     const TrajectoryOptimizer::Progress &progress);
+                     const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options);
 
         bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g, Ipopt::Index &nnz_h_lag,
                           IndexStyleEnum &index_style) override;
@@ -51,6 +51,9 @@ namespace ompl_ip
         /** \brief Seconds spent in our evaluation callbacks. */
         double evaluationTime() const { return evaluationTime_; }
 
+        /** \brief Whether the solve was stopped because it was feasible and its objective had stalled. */
+        bool stalled() const { return stalled_; }
+
         /** \brief Whether finalize_solution() delivered a point. */
         bool finalized() const { return finalized_; }
 
@@ -73,6 +76,9 @@ namespace ompl_ip
         unsigned int iterations_{0};
         double evaluationTime_{0.0};
         bool finalized_{false};
+        const IpoptOptions &options_;
+        std::vector<double> objectives_;  //!< objective of every feasible iteration in a row
+        bool stalled_{false};
     };
 }  // namespace ompl_ip
 

@@ -2,6 +2,7 @@
 #include "ompl_ip/optimization/constraints/CollisionConstraint.h"
 #include "ompl_ip/optimization/constraints/GoalPoseConstraint.h"
 #include "ompl_ip/optimization/constraints/KeypointPositionConstraint.h"
+#include "ompl_ip/optimization/constraints/StepBoundConstraint.h"
 #include "ompl_ip/optimization/costs/CliqueCost.h"
 
 #include <limits>
@@ -28,8 +29,14 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         nlp->addCost(CliqueCost::postural(settings.posturalWeight, evaluation, scale, settings.posturalPose));
 
     if (!scene->obstacles().empty())
-        nlp->addConstraint(std::make_shared<CollisionConstraint>(
-            scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionMidpoints));
+        nlp->addConstraint(
+            std::make_shared<CollisionConstraint>(scene, evaluation, settings.margin, settings.softminTemperature,
+                                                  settings.collisionMidpoints, settings.constraintCurvature));
+    if (settings.maxStep >= 0.0 && !scene->obstacles().empty())
+    {
+        const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();
+        nlp->addConstraint(std::make_shared<StepBoundConstraint>(evaluation, step, scale));
+    }
     if (goal.type == MotionGoal::Type::POSE)
         nlp->addConstraint(std::make_shared<GoalPoseConstraint>(evaluation, goal.pose, goal.angle));
     else

@@ -55,8 +55,11 @@ void ompl_ip::TrajectoryNlp::setup()
         std::vector<int> rows, columns;
         term->pattern(rows, columns);
         checkPattern(term->name(), rows, columns, term->rowCount());
-        ConstraintBlock block{term, constraintRows_, static_cast<unsigned int>(jacobianRows_.size()),
-                              static_cast<unsigned int>(rows.size())};
+        ConstraintBlock block{term,
+                              constraintRows_,
+                              static_cast<unsigned int>(jacobianRows_.size()),
+                              static_cast<unsigned int>(rows.size()),
+                              {}};
         for (std::size_t e = 0; e < rows.size(); ++e)
         {
             jacobianRows_.push_back(rows[e] + static_cast<int>(constraintRows_));
@@ -96,6 +99,27 @@ void ompl_ip::TrajectoryNlp::setup()
                     block.products.push_back({a, b, it->second});
                 }
     }
+    // Constraint curvature entries join the same lower-triangle pattern.
+    std::size_t curvatureEntries = 0;
+    for (ConstraintBlock &block : constraintBlocks_)
+    {
+        if (!block.term->hasCurvature())
+            continue;
+        std::vector<int> rows, columns;
+        block.term->curvaturePattern(rows, columns);
+        for (std::size_t e = 0; e < rows.size(); ++e)
+        {
+            OMPL_IP_REQUIRE(rows[e] >= columns[e] && rows[e] < N && columns[e] >= 0,
+                            "Term " + block.term->name() + " declares curvature outside the lower triangle");
+            const std::pair<int, int> key(rows[e], columns[e]);
+            auto it = hessianIndex.find(key);
+            if (it == hessianIndex.end())
+                it = hessianIndex.emplace(key, static_cast<int>(hessianIndex.size())).first;
+            block.curvatureIndex.push_back(it->second);
+        }
+        curvatureEntries = std::max(curvatureEntries, rows.size());
+    }
+    curvatureValues_.resize(curvatureEntries);
     hessianRows_.resize(hessianIndex.size());
     hessianColumns_.resize(hessianIndex.size());
     for (const auto &[key, index] : hessianIndex)
@@ -196,7 +220,7 @@ void ompl_ip::TrajectoryNlp::hessianStructure(int *rows, int *columns) const
     std::copy(hessianColumns_.begin(), hessianColumns_.end(), columns);
 }
 
-void ompl_ip::TrajectoryNlp::hessianValues(double objectiveFactor, const double * /*multipliers*/, double *values)
+void ompl_ip::TrajectoryNlp::hessianValues(double objectiveFactor, const double *multipliers, double *values)
 {
     evaluateCosts();
     std::fill(values, values + hessianRows_.size(), 0.0);
@@ -205,6 +229,17 @@ void ompl_ip::TrajectoryNlp::hessianValues(double objectiveFactor, const double 
         const double w = objectiveFactor * block.term->weight();
         for (const auto &[a, b, index] : block.products)
             values[index] += w * block.jacobian[a] * block.jacobian[b];
+    }
+    if (!multipliers)
+        return;
+    evaluateConstraints();
+    for (const ConstraintBlock &block : constraintBlocks_)
+    {
+        if (block.curvatureIndex.empty())
+            continue;
+        block.term->curvature(evaluation_, multipliers + block.firstRow, curvatureValues_.data());
+        for (std::size_t e = 0; e < block.curvatureIndex.size(); ++e)
+            values[block.curvatureIndex[e]] += curvatureValues_[e];
     }
 }
 

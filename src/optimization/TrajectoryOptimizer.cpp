@@ -117,10 +117,10 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
         result.ipoptStatus = Ipopt::Invalid_Option;
         return result;
     }
-    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress);
+    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress, options);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
     result.ipoptStatus = static_cast<int>(status);
-    result.status = mapStatus(status);
+    result.status = adapter->stalled() ? OptimizationStatus::ACCEPTABLE : mapStatus(status);
     result.iterations = adapter->iterations();
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics(); Ipopt::IsValid(statistics))
         result.iterations = static_cast<unsigned int>(statistics->IterationCount());

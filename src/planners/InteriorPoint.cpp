@@ -35,6 +35,9 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<double>("softmin_temperature", this, &P::setSoftminTemperature, &P::getSoftminTemperature,
                          "10.:10.:2000.");
     declareParam<bool>("collision_midpoints", this, &P::setCollisionMidpoints, &P::getCollisionMidpoints, "0,1");
+    declareParam<bool>("constraint_curvature", this, &P::setConstraintCurvature, &P::getConstraintCurvature, "0,1");
+    declareParam<double>("max_step", this, &P::setMaxStep, &P::getMaxStep, "-1.:0.05:1.");
+    declareParam<std::string>("mu_strategy", this, &P::setMuStrategy, &P::getMuStrategy, "adaptive,monotone");
     declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
     declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
     declareParam<std::string>("hessian_mode", this, &P::setHessianMode, &P::getHessianMode,
@@ -101,6 +104,13 @@ void ompl_ip::InteriorPoint::setTolerance(double tolerance)
     OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "tolerance must be > 0");
     ipopt_.tolerance = tolerance;
     ipopt_.constraintTolerance = tolerance;
+}
+
+void ompl_ip::InteriorPoint::setMuStrategy(const std::string &strategy)
+{
+    OMPL_IP_REQUIRE(strategy == "adaptive" || strategy == "monotone",
+                    "mu_strategy is adaptive or monotone, not " + strategy);
+    ipopt_.muStrategy = strategy;
 }
 
 void ompl_ip::InteriorPoint::setMaxIterations(unsigned int iterations)
@@ -287,6 +297,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
 
     bestPath_.reset();
     solves_ = 0;
+    optimizationTime_ = evaluationTime_ = 0.0;
     iterations_ = 0;
     bestCost_ = std::numeric_limits<double>::infinity();
     std::optional<og::PathGeometric> approximate;
@@ -323,6 +334,8 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
                                                         constraintViolation_ = violation;
                                                     });
         ++solves_;
+        optimizationTime_ += lastResult_.time;
+        evaluationTime_ += lastResult_.evaluationTime;
         constraintViolation_ = lastResult_.constraintViolation;
         Trajectory result = nlp->trajectory();
         result.rebase();

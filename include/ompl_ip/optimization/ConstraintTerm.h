@@ -35,6 +35,20 @@ namespace ompl_ip
         /** \brief Write the values and, when \e jacobian is not null, the Jacobian values in pattern order. */
         virtual void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const = 0;
 
+        /** \brief Whether the block adds curvature to the Hessian of the Lagrangian (curvature()). */
+        virtual bool hasCurvature() const { return false; }
+
+        /** \brief Append the lower-triangle (row >= column) variable pairs that curvature() writes, in order. */
+        virtual void curvaturePattern(std::vector<int> & /*rows*/, std::vector<int> & /*columns*/) const {}
+
+        /** \brief Write \f$ \sum_i \lambda_i C_i \f$ in curvature pattern order, where \f$ C_i \f$ is the block's
+            approximation of \f$ \nabla^2 g_i \f$ and \e multipliers are Ipopt's (one per row of this block). Called
+            after evaluate() at the same point. */
+        virtual void curvature(const TrajectoryEvaluation & /*evaluation*/, const double * /*multipliers*/,
+                               double * /*values*/) const
+        {
+        }
+
     private:
         /** \brief Name. */
         std::string name_;

@@ -21,8 +21,9 @@ namespace ompl_ip
         It knows nothing of Ipopt: it offers what any sparse interior-point solver asks for, in Ipopt's shapes.
         The constraint Jacobian is sparse with a pattern fixed at setup() (the terms' blocks stitched by row
         offsets). The Hessian of the Lagrangian is the Gauss-Newton matrix \f$ \sigma \sum_i w_i J_i^T J_i \f$
-        of the objective, banded (half bandwidth 2n for acceleration cliques), lower triangle only; the
-        constraints' curvature is left to the solver's multipliers (not added). Evaluations are cached per
+        of the objective, banded (half bandwidth 2n for acceleration cliques), lower triangle only, plus the
+        curvature that constraint blocks offer (ConstraintTerm::curvature), weighted by the multipliers.
+        Evaluations are cached per
         point: setVariables() is the only place a new point enters, and everything asked at that point is
         computed once. After setup(), evaluation allocates nothing. */
     class TrajectoryNlp
@@ -87,8 +88,8 @@ namespace ompl_ip
         /** \brief The Hessian's lower-triangle pattern (row >= column). */
         void hessianStructure(int *rows, int *columns) const;
 
-        /** \brief The Gauss-Newton Hessian of the Lagrangian scaled by \e objectiveFactor, in pattern order
-            (the multipliers are accepted for the solver's interface; constraint curvature is not added). */
+        /** \brief The Hessian of the Lagrangian: the objective's Gauss-Newton matrix scaled by
+            \e objectiveFactor plus the constraint blocks' curvature weighted by \e multipliers (null: none). */
         void hessianValues(double objectiveFactor, const double *multipliers, double *values);
 
         /** \brief The largest bound violation of the constraints at the current point (0 when feasible). */
@@ -125,6 +126,7 @@ namespace ompl_ip
             unsigned int firstRow;
             unsigned int firstEntry;
             unsigned int entries;
+            std::vector<int> curvatureIndex;  //!< Hessian index of each curvature pattern entry
         };
 
         /** \brief Evaluate every cost term (residuals and Jacobians) if not done at this point. */
@@ -143,6 +145,7 @@ namespace ompl_ip
         std::vector<int> hessianRows_, hessianColumns_;
         Eigen::VectorXd constraintValues_, constraintLower_, constraintUpper_;
         std::vector<double> jacobianValues_;
+        std::vector<double> curvatureValues_;
         bool setup_{false}, costsCurrent_{false}, constraintsCurrent_{false};
     };
 }  // namespace ompl_ip

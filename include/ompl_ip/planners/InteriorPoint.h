@@ -47,6 +47,7 @@ namespace ompl_ip
         explicit InteriorPoint(const ompl::base::SpaceInformationPtr &si, ScenePtr scene = nullptr);
         ~InteriorPoint() override;
 
+        using ompl::base::Planner::solve;  // solve(double seconds) too
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;
@@ -87,6 +88,18 @@ namespace ompl_ip
         void setCollisionMidpoints(bool midpoints) { settings_.collisionMidpoints = midpoints; }
         /** \brief Whether midpoints between steps are constrained too. */
         bool getCollisionMidpoints() const { return settings_.collisionMidpoints; }
+        /** \brief Add the softmin's curvature to the Hessian of the Lagrangian. */
+        void setConstraintCurvature(bool curvature) { settings_.constraintCurvature = curvature; }
+        /** \brief Whether the softmin's curvature is added. */
+        bool getConstraintCurvature() const { return settings_.constraintCurvature; }
+        /** \brief Largest position change per time step (0: four keypoint radii; negative: unbounded). */
+        void setMaxStep(double step) { settings_.maxStep = step; }
+        /** \brief Largest position change per time step. */
+        double getMaxStep() const { return settings_.maxStep; }
+        /** \brief Ipopt's barrier parameter strategy: `adaptive` (with the loqo oracle) or `monotone`. */
+        void setMuStrategy(const std::string &strategy);
+        /** \brief Ipopt's barrier parameter strategy. */
+        std::string getMuStrategy() const { return ipopt_.muStrategy; }
         /** \brief Ipopt's convergence tolerance. */
         void setTolerance(double tolerance);
         /** \brief Ipopt's convergence tolerance. */
@@ -130,6 +143,9 @@ namespace ompl_ip
         /** \brief The result of the last Ipopt solve. */
         const OptimizationResult &lastResult() const { return lastResult_; }
 
+        /** \brief Seconds the last solve() call spent in Ipopt, and of those in our evaluation callbacks. */
+        std::pair<double, double> optimizationTime() const { return {optimizationTime_, evaluationTime_}; }
+
         /** \brief Solves run by the last solve() call. */
         unsigned int solveCount() const { return solves_; }
 
@@ -161,6 +177,7 @@ namespace ompl_ip
         std::optional<ompl::geometric::PathGeometric> bestPath_;
         OptimizationResult lastResult_;
         unsigned int solves_{0};
+        double optimizationTime_{0.0}, evaluationTime_{0.0};
         std::unique_ptr<ompl::RNG> rng_;
 
         std::atomic<unsigned long> iterations_{0};

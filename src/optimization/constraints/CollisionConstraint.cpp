@@ -2,17 +2,19 @@
 #include "ompl_ip/geometry/Softmin.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <algorithm>
 #include <limits>
 
 ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation,
-                                                  double margin, double temperature, bool midpoints)
+                                                  double margin, double temperature, bool midpoints, bool curvature)
     : ConstraintTerm("collision"),
       scene_(scene),
       steps_(evaluation.steps()),
       n_(evaluation.configurationSize()),
       margin_(margin),
       temperature_(temperature),
-      midpoints_(midpoints)
+      midpoints_(midpoints),
+      curvature_(curvature)
 {
     OMPL_IP_REQUIRE(!scene->obstacles().empty(), "A collision constraint needs obstacles");
     OMPL_IP_REQUIRE(temperature > 0.0, "The softmin temperature must be positive");
@@ -22,6 +24,97 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     pairGradients_.resize(pairs);
     points_.resize(K);
     gradients_.resize(K);
+    pairQ_.resize(2 * n_, static_cast<Eigen::Index>(pairs));
+    block_.resize(2 * n_, 2 * n_);
+}
+
+std::pair<unsigned int, unsigned int> ompl_ip::CollisionConstraint::rowSteps(unsigned int row) const
+{
+    if (row < steps_)
+        return {row + 1, row + 1};
+    const unsigned int t = row - steps_ + 1;  // midpoint of (t - 1, t)
+    return {t == 1 ? 1 : t - 1, t};
+}
+
+void ompl_ip::CollisionConstraint::curvaturePattern(std::vector<int> &rows, std::vector<int> &columns) const
+{
+    for (unsigned int row = 0; row < rowCount(); ++row)
+    {
+        const auto [first, last] = rowSteps(row);
+        const int begin = static_cast<int>((first - 1) * n_), end = static_cast<int>(last * n_);
+        for (int a = begin; a < end; ++a)
+            for (int b = begin; b <= a; ++b)
+            {
+                rows.push_back(a);
+                columns.push_back(b);
+            }
+    }
+}
+
+void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row,
+                                                Eigen::MatrixXd &block) const
+{
+    const auto &keypoints = scene_->robot().keypoints();
+    const auto &sdfs = scene_->obstacleDistances();
+    const unsigned int K = evaluation.keypointCount();
+    const std::size_t M = sdfs.size();
+    const bool midpoint = row >= steps_;
+    const unsigned int t = midpoint ? row - steps_ + 1 : row + 1;
+    const auto [first, last] = rowSteps(row);
+    const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
+
+    // Pair distances and their gradients with respect to the row's variables.
+    for (unsigned int k = 0; k < K; ++k)
+    {
+        const Eigen::Vector3d point =
+            midpoint ? Eigen::Vector3d(0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k)))
+                     : evaluation.keypoint(t, k);
+        for (std::size_t j = 0; j < M; ++j)
+        {
+            const Eigen::Index p = static_cast<Eigen::Index>(k * M + j);
+            Eigen::Vector3d gradient;
+            values_[p] = sdfs[j].compute(point, &gradient) - keypoints[k].radius;
+            auto column = pairQ_.col(p).head(width);
+            if (!midpoint)
+                column = evaluation.keypointJacobian(t, k).transpose() * gradient;
+            else
+            {
+                Eigen::Index offset = 0;
+                for (unsigned int s = first; s <= last; ++s, offset += n_)
+                    column.segment(offset, n_) = 0.5 * evaluation.keypointJacobian(s, k).transpose() * gradient;
+            }
+        }
+    }
+    Eigen::Ref<Eigen::VectorXd> w(weights_);
+    Softmin::compute(values_, temperature_, &w);
+    const Eigen::VectorXd mean = pairQ_.topRows(width) * weights_;
+    block.topLeftCorner(width, width).setZero();
+    for (Eigen::Index p = 0; p < weights_.size(); ++p)
+        if (weights_[p] > 1e-12)
+        {
+            const Eigen::VectorXd deviation = pairQ_.col(p).head(width) - mean;
+            block.topLeftCorner(width, width).noalias() += weights_[p] * deviation * deviation.transpose();
+        }
+    block.topLeftCorner(width, width) *= -temperature_;
+}
+
+void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
+                                             double *values) const
+{
+    std::size_t entry = 0;
+    for (unsigned int row = 0; row < rowCount(); ++row)
+    {
+        const auto [first, last] = rowSteps(row);
+        const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
+        const double lambda = std::min(multipliers[row], 0.0);
+        if (lambda == 0.0)
+            block_.topLeftCorner(width, width).setZero();
+        else
+            rowCurvature(evaluation, row, block_);
+        for (Eigen::Index a = 0; a < width; ++a)
+            for (Eigen::Index b = 0; b <= a; ++b)
+                values[entry++] = lambda * block_(a, b);
+    }
 }
 
 unsigned int ompl_ip::CollisionConstraint::rowCount() const

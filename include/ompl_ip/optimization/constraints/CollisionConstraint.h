@@ -14,19 +14,31 @@ namespace ompl_ip
         time steps.
 
         Rows: T (plus T with midpoints). Jacobian: n entries per step row, 2n per midpoint row (n for the first,
-        whose q_0 is fixed); the pattern does not depend on which pair is closest. */
+        whose q_0 is fixed); the pattern does not depend on which pair is closest.
+
+        Curvature (optional): with pair distances \f$ d_p \f$, softmin weights \f$ w_p \f$ and
+        \f$ \nabla g = \sum_p w_p \nabla d_p \f$, the Hessian is
+        \f$ \nabla^2 g = \sum_p w_p \nabla^2 d_p - \beta \sum_p w_p (\nabla d_p - \nabla g)(\nabla d_p - \nabla g)^T
+       \f$. The second part is the softmin's concavity, which is large (beta) exactly where the closest pair switches;
+       it is added exactly, weighted by \f$ \min(\lambda, 0) \f$ (Ipopt's multipliers of lower-bounded rows), so the
+       Lagrangian's Hessian stays positive semidefinite. The first part (box and kinematic curvature, bounded near
+       edges) is left out. */
     class CollisionConstraint : public ConstraintTerm
     {
     public:
         /** \brief The constraint for the obstacles of \e scene, margin \e margin, softmin temperature
             \e temperature, for trajectories shaped like \e evaluation's. */
         CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation, double margin,
-                            double temperature, bool midpoints);
+                            double temperature, bool midpoints, bool curvature = true);
 
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
         void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        bool hasCurvature() const override { return curvature_; }
+        void curvaturePattern(std::vector<int> &rows, std::vector<int> &columns) const override;
+        void curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
+                       double *values) const override;
 
         /** \brief The softmin clearance of the keypoints at \e points (one per keypoint), and when
             \e gradients is not null, d/d point for each keypoint. */
@@ -50,6 +62,19 @@ namespace ompl_ip
 
         /** \brief Whether midpoint rows exist. */
         bool midpoints_;
+
+        /** \brief Whether curvature() contributes. */
+        bool curvature_;
+
+        /** \brief The variable steps a row depends on (first, last; first = last for step rows). */
+        std::pair<unsigned int, unsigned int> rowSteps(unsigned int row) const;
+
+        /** \brief Add the softmin curvature of one row (points at the given steps and factors) into \e block. */
+        void rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row, Eigen::MatrixXd &block) const;
+
+        /** \brief Scratch of curvature(): per-pair gradients in configuration space. */
+        mutable Eigen::MatrixXd pairQ_;
+        mutable Eigen::MatrixXd block_;
 
         /** \brief Scratch: pair values, softmin weights, keypoint points and gradients. */
         mutable Eigen::VectorXd values_, weights_;

@@ -1,0 +1,108 @@
+// Solve time and success of InteriorPoint and RRTConnect on the goal sets of the paper scenes, in one run on
+// one core, each run checked independently. Prints a Markdown table (the figures of benchmarks/README.md).
+//
+//   goal_set_benchmark [TIME_LIMIT=5] [PLANNER_SPEC...]   (default planners: InteriorPoint RRTConnect)
+
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+    double median(std::vector<double> v)
+    {
+        if (v.empty())
+            return NAN;
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(1);
+    const double limit = argc > 1 ? std::stod(argv[1]) : 5.0;
+    std::vector<std::string> planners;
+    for (int i = 2; i < argc; ++i)
+        planners.push_back(argv[i]);
+    if (planners.empty())
+        planners = {"InteriorPoint", "RRTConnect"};
+
+    std::printf(
+        "| scene | planner | goals | success | median time (s) | 90th pct time (s) | median length | Ipopt "
+        "iterations (median) | evaluation share |\n|---|---|---|---|---|---|---|---|---|\n");
+    for (const char *scene : {"planar_narrow", "cartesian_narrow", "cartesian_maze"})
+    {
+        const ompl_ip::Problem problem =
+            ompl_ip::loadProblem(std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/" + scene + ".cfg");
+        const unsigned int d = problem.scene->dimension();
+        for (const std::string &name : planners)
+        {
+            std::vector<double> times, lengths, iterations;
+            double optimization = 0.0, evaluation = 0.0;
+            unsigned int successes = 0;
+            for (const Eigen::Isometry3d &goalPose : problem.goalSet)
+            {
+                auto si = ompl_ip::createSpaceInformation(problem.scene);
+                auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+                ompl::base::ScopedState<> start(si), goal(si);
+                ompl_ip::rigid_body::poseToState(problem.start, start.get(), d);
+                ompl_ip::rigid_body::poseToState(goalPose, goal.get(), d);
+                pdef->setStartAndGoalStates(start, goal, 1e-6);
+                auto planner = ompl_ip::PlannerRegistry::instance().create(ompl_ip::PlannerSpec::parse(name), si);
+                planner->setProblemDefinition(pdef);
+                planner->setup();
+                const ompl::time::point begin = ompl::time::now();
+                const ompl::base::PlannerStatus status = planner->solve(limit);
+                const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
+                bool ok = false;
+                if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+                {
+                    const auto &path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+                    ok = ompl_ip::PathVerifier(si, problem.scene).verify(path).valid;
+                    if (ok)
+                        lengths.push_back(path.length());
+                }
+                successes += ok;
+                times.push_back(ok ? elapsed : limit);  // a failure counts as the whole limit
+                if (auto ip = std::dynamic_pointer_cast<ompl_ip::InteriorPoint>(planner))
+                {
+                    iterations.push_back(std::stod(ip->getPlannerProgressProperties().at("iterations INTEGER")()));
+                    optimization += ip->optimizationTime().first;
+                    evaluation += ip->optimizationTime().second;
+                }
+            }
+            std::vector<double> sorted = times;
+            std::sort(sorted.begin(), sorted.end());
+            const double p90 = sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(0.9 * sorted.size()))];
+            char iterationText[32] = "-", shareText[32] = "-";
+            if (!iterations.empty())
+            {
+                std::snprintf(iterationText, sizeof(iterationText), "%.0f", median(iterations));
+                std::snprintf(shareText, sizeof(shareText), "%.0f %%",
+                              100.0 * evaluation / std::max(optimization, 1e-12));
+            }
+            std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.3f | %s | %s |\n", scene, name.c_str(),
+                        problem.goalSet.size(), static_cast<double>(successes) / problem.goalSet.size(), median(times),
+                        p90, median(lengths), iterationText, shareText);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}

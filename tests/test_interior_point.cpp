@@ -1,0 +1,330 @@
+// InteriorPoint as an OMPL planner: known solutions, the paper scenes, goals, termination, repeated solves,
+// parameters, progress properties from another thread, and failure statuses.
+
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/KeypointGoal.h"
+#include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/robot/Rotation.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/util/Time.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+using namespace ompl_ip;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    const std::string problems = std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/";
+
+    /** A problem definition from start to goal poses. */
+    ob::ProblemDefinitionPtr definition(const ob::SpaceInformationPtr &si, const Eigen::Isometry3d &start,
+                                        const Eigen::Isometry3d &goal, unsigned int d, double threshold = 1e-6)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> s(si), g(si);
+        rigid_body::poseToState(start, s.get(), d);
+        rigid_body::poseToState(goal, g.get(), d);
+        pdef->setStartAndGoalStates(s, g, threshold);
+        return pdef;
+    }
+
+    struct Harness
+    {
+        ScenePtr scene;
+        ob::SpaceInformationPtr si;
+        ob::ProblemDefinitionPtr pdef;
+        std::shared_ptr<InteriorPoint> planner;
+    };
+
+    Harness plannerFor(const Problem &problem, const Eigen::Isometry3d &goal)
+    {
+        Harness s;
+        s.scene = problem.scene;
+        s.si = createSpaceInformation(problem.scene);
+        s.pdef = definition(s.si, problem.start, goal, problem.scene->dimension());
+        s.planner = std::make_shared<InteriorPoint>(s.si);
+        s.planner->setProblemDefinition(s.pdef);
+        s.planner->setup();
+        return s;
+    }
+
+    ScenePtr emptyScene(unsigned int d)
+    {
+        return std::make_shared<Scene>(d, Eigen::Vector3d::Constant(-3), Eigen::Vector3d::Constant(3),
+                                       std::vector<OrientedBox>{}, KeypointRobot::bar(d, 1.0, 0.1, 10));
+    }
+
+    /** Exact, and the independent check agrees. */
+    void expectValidExact(const Harness &s, ob::PlannerStatus status)
+    {
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        const auto &path = *s.pdef->getSolutionPath()->as<og::PathGeometric>();
+        const PathVerification check = PathVerifier(s.si, s.scene).verify(path);
+        EXPECT_TRUE(check.valid) << check.reason;
+        EXPECT_TRUE(s.pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+        EXPECT_LT(s.si->distance(path.getState(0), s.pdef->getStartState(0)), 1e-12);
+    }
+}  // namespace
+
+TEST(InteriorPoint, FreeSpaceOptimumIsTheStraightLineInFewIterations)
+{
+    for (unsigned int d : {2u, 3u})
+    {
+        const ScenePtr scene = emptyScene(d);
+        auto si = createSpaceInformation(scene);
+        const Eigen::Isometry3d start =
+            d == 2 ? rigid_body::planarPose(-1, -1, 0.3) : rigid_body::axisAnglePose({-1, -1, 0}, {1, 2, 3}, 0.4);
+        const Eigen::Isometry3d goal =
+            d == 2 ? rigid_body::planarPose(1.5, 0.5, 1.2) : rigid_body::axisAnglePose({1, 1, 1}, {0, 1, 0}, 1.0);
+        auto pdef = definition(si, start, goal, d);
+        InteriorPoint planner(si);
+        planner.setProblemDefinition(pdef);
+        ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(planner.solveCount(), 1u);
+        EXPECT_LE(planner.lastResult().iterations, 20u);
+        // Every state lies on the C-space straight line between start and goal (geodesic in SO(3)).
+        const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+        ob::ScopedState<> onLine(si);
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const Eigen::Isometry3d pose = rigid_body::stateToPose(path.getState(i), d);
+            const Eigen::Vector3d dp = goal.translation() - start.translation();
+            const double s = (pose.translation() - start.translation()).dot(dp) / dp.squaredNorm();
+            EXPECT_LT((pose.translation() - (start.translation() + s * dp)).norm(), 1e-4) << "state " << i;
+            const Eigen::Quaterniond expected =
+                Eigen::Quaterniond(start.linear()).slerp(s, Eigen::Quaterniond(goal.linear()));
+            // The C-space metric on rotations is chordal (rotation-matrix columns), so its optimum follows the
+            // geodesic rotation with a slightly different timing: within a few milliradians.
+            EXPECT_LT(Eigen::AngleAxisd(expected.toRotationMatrix().transpose() * pose.linear()).angle(), 1e-2)
+                << "state " << i;
+        }
+    }
+}
+
+TEST(InteriorPoint, SolvesThePaperNarrowPassagesFromTheStraightLine)
+{
+    for (const char *file : {"planar_narrow.cfg", "cartesian_narrow.cfg"})
+    {
+        const Problem problem = loadProblem(problems + file);
+        Harness s = plannerFor(problem, problem.goal);
+        expectValidExact(s, s.planner->solve(20.0));
+    }
+}
+
+TEST(InteriorPoint, PlanarAnglesDoNotJumpAtPi)
+{
+    // From yaw 3.0 to yaw -3.0: 0.28 rad the short way, across +-pi.
+    const ScenePtr scene = emptyScene(2);
+    auto si = createSpaceInformation(scene);
+    auto pdef = definition(si, rigid_body::planarPose(-1, 0, 3.0), rigid_body::planarPose(1, 0, -3.0), 2);
+    InteriorPoint planner(si);
+    planner.setProblemDefinition(pdef);
+    ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        const double a = rigid_body::yaw(rigid_body::stateToPose(path.getState(i), 2));
+        const double b = rigid_body::yaw(rigid_body::stateToPose(path.getState(i + 1), 2));
+        EXPECT_LT(std::abs(rotation::wrapAngle(b - a)), 0.05) << "step " << i;
+    }
+}
+
+TEST(InteriorPoint, SpatialOrientationsHaveNoGimbalLock)
+{
+    // Start and goal pitched by 90 degrees, where Euler angles are singular.
+    const ScenePtr scene = emptyScene(3);
+    auto si = createSpaceInformation(scene);
+    auto pdef = definition(si, rigid_body::axisAnglePose({-1, 0, 0}, {0, 1, 0}, M_PI / 2),
+                           rigid_body::axisAnglePose({1, 0.5, 0}, {0.2, 1, 0.1}, M_PI / 2 + 0.3), 3);
+    InteriorPoint planner(si);
+    planner.setProblemDefinition(pdef);
+    ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LE(planner.lastResult().iterations, 20u);
+}
+
+TEST(InteriorPoint, ReachesAKeypointGoalWithAFreeOrientation)
+{
+    const Problem problem = loadProblem(problems + "planar_easy.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(si);
+    rigid_body::poseToState(problem.start, start.get(), 2);
+    pdef->addStartState(start);
+    const Eigen::Vector3d target(1.2, 0.3, 0.0);
+    pdef->setGoal(std::make_shared<KeypointGoal>(si, problem.scene, target, 1e-3));
+    InteriorPoint planner(si);
+    planner.setProblemDefinition(pdef);
+    ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    const Eigen::Isometry3d last = rigid_body::stateToPose(path.getState(path.getStateCount() - 1), 2);
+    const Keypoint &ee = problem.scene->robot().keypoints()[problem.scene->robot().endEffector()];
+    EXPECT_LT((last * ee.position - target).norm(), 1e-3);
+}
+
+TEST(InteriorPoint, HonoursShortTimeLimitsAndSolvesRepeatedly)
+{
+    const Problem problem = loadProblem(problems + "cartesian_maze.cfg");
+    Harness s = plannerFor(problem, problem.goal);
+    for (double limit : {0.01, 0.001})
+    {
+        const ompl::time::point begin = ompl::time::now();
+        const ob::PlannerStatus status = s.planner->solve(limit);
+        const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
+        EXPECT_LT(elapsed, 0.06) << "limit " << limit;
+        EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);  // not in that time
+        EXPECT_FALSE(s.pdef->hasExactSolution());
+        s.planner->clear();
+    }
+    // Solve, clear, solve again: the same answer.
+    const Problem easy = loadProblem(problems + "planar_easy.cfg");
+    Harness e = plannerFor(easy, easy.goal);
+    expectValidExact(e, e.planner->solve(5.0));
+    const double length = e.pdef->getSolutionPath()->length();
+    e.planner->clear();
+    e.pdef->clearSolutionPaths();
+    expectValidExact(e, e.planner->solve(5.0));
+    EXPECT_NEAR(e.pdef->getSolutionPath()->length(), length, 1e-9);
+    // getPlannerData has the trajectory.
+    ob::PlannerData data(e.si);
+    e.planner->getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), e.planner->getTimeSteps() + 1);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+}
+
+TEST(InteriorPoint, ReportsInvalidStartGoalAndUnsupportedGoals)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    const Eigen::Isometry3d inWall = rigid_body::planarPose(0.0, 1.0, 0.0);
+    {
+        InteriorPoint planner(si);
+        planner.setProblemDefinition(definition(si, inWall, problem.goal, 2));
+        EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_START);
+    }
+    {
+        InteriorPoint planner(si);
+        planner.setProblemDefinition(definition(si, problem.start, inWall, 2));
+        EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    }
+    {
+        struct Anywhere : ob::GoalRegion
+        {
+            explicit Anywhere(const ob::SpaceInformationPtr &si) : ob::GoalRegion(si) {}
+            double distanceGoal(const ob::State *) const override { return 0.0; }
+        };
+        auto pdef = definition(si, problem.start, problem.goal, 2);
+        pdef->setGoal(std::make_shared<Anywhere>(si));
+        InteriorPoint planner(si);
+        planner.setProblemDefinition(pdef);
+        EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+    }
+}
+
+TEST(InteriorPoint, UnreachableGoalEndsWithoutAnExactSolution)
+{
+    // A wall with no gap: Ipopt fails (infeasible), the planner restarts until the limit, nothing colliding is
+    // reported.
+    auto scene = std::make_shared<Scene>(2, Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 0),
+                                         std::vector<OrientedBox>{OrientedBox::planar(0, 0, 0.2, 8.0)},
+                                         KeypointRobot::bar(2, 0.5, 0.1, 5));
+    auto si = createSpaceInformation(scene);
+    auto pdef = definition(si, rigid_body::planarPose(-1, 0, 0), rigid_body::planarPose(1, 0, 0), 2);
+    InteriorPoint planner(si);
+    planner.setProblemDefinition(pdef);
+    const ob::PlannerStatus status = planner.solve(1.0);
+    EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_FALSE(pdef->hasExactSolution());
+    if (pdef->hasSolution())  // an approximate one must still be collision-free
+    {
+        EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+        const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+        EXPECT_TRUE(PathVerifier(si, scene).verify(path).valid);
+    }
+    EXPECT_GE(planner.solveCount(), 1u);
+}
+
+TEST(InteriorPoint, EveryParameterIsSettableByName)
+{
+    auto si = createSpaceInformation(emptyScene(2));
+    auto planner = PlannerRegistry::instance().create(PlannerSpec::parse("InteriorPoint"), si);
+    const std::map<std::string, std::string> values = {{"time_steps", "30"},
+                                                       {"max_time_steps", "120"},
+                                                       {"acceleration_weight", "2"},
+                                                       {"velocity_weight", "0.5"},
+                                                       {"postural_weight", "0.1"},
+                                                       {"margin", "0.02"},
+                                                       {"softmin_temperature", "500"},
+                                                       {"collision_midpoints", "0"},
+                                                       {"constraint_curvature", "1"},
+                                                       {"max_step", "0.3"},
+                                                       {"mu_strategy", "monotone"},
+                                                       {"tolerance", "0.001"},
+                                                       {"max_iterations", "50"},
+                                                       {"hessian_mode", "limited_memory"},
+                                                       {"restarts", "3"},
+                                                       {"perturbation", "0.2"},
+                                                       {"random_seed", "7"},
+                                                       {"anytime", "1"},
+                                                       {"print_level", "0"}};
+    std::vector<std::string> declared;
+    planner->params().getParamNames(declared);
+    EXPECT_EQ(declared.size(), values.size());
+    for (const auto &[key, value] : values)
+    {
+        ASSERT_TRUE(planner->params().hasParam(key)) << key;
+        EXPECT_TRUE(planner->params().setParam(key, value)) << key;
+    }
+    auto ip = std::dynamic_pointer_cast<InteriorPoint>(planner);
+    EXPECT_EQ(ip->getTimeSteps(), 30u);
+    EXPECT_DOUBLE_EQ(ip->getMargin(), 0.02);
+    EXPECT_EQ(ip->getHessianMode(), "limited_memory");
+    EXPECT_FALSE(ip->getCollisionMidpoints());
+    // Bad values are refused with an error, the old value kept.
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);
+    EXPECT_EQ(ip->getTimeSteps(), 30u);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"no_such_knob", "1"}}), InputError);
+}
+
+TEST(InteriorPoint, ProgressPropertiesAreReadableWhileSolving)
+{
+    const Problem problem = loadProblem(problems + "cartesian_maze.cfg");
+    Harness s = plannerFor(problem, problem.goal);
+    const auto properties = s.planner->getPlannerProgressProperties();
+    for (const char *name : {"iterations INTEGER", "best cost REAL", "constraint violation REAL"})
+        ASSERT_TRUE(properties.count(name)) << name;
+    std::atomic<bool> done{false};
+    std::atomic<int> reads{0};
+    std::thread reader(
+        [&]
+        {
+            while (!done)
+            {
+                for (const auto &entry : properties)
+                    EXPECT_FALSE(entry.second().empty());
+                ++reads;
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+        });
+    s.planner->solve(0.5);
+    done = true;
+    reader.join();
+    EXPECT_GT(reads.load(), 10);
+    EXPECT_GT(std::stol(properties.at("iterations INTEGER")()), 0);
+}
