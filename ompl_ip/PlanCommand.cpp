@@ -6,6 +6,7 @@
 #include "ompl_ip/io/PathFile.h"
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/io/SvgWriter.h"
+#include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
@@ -63,7 +64,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         ("time", po::value<double>()->default_value(10.0), "planning time limit, seconds")
         ("seed", po::value<unsigned long>(), "random seed (default: OMPL picks one)")
         ("goal-index", po::value<int>(), "plan to goal N of the [goal_set] instead of the cfg goal")
-        ("simplify-time", po::value<double>()->default_value(1.0), "time for OMPL's path simplifier, 0 to skip it")
+        ("simplify-time", po::value<double>()->default_value(1.0), "time for OMPL's path simplifier, 0 to skip it (our planners: only when given)")
         ("path-out", po::value<std::string>(), "write the path in OMPL.app's path format")
         ("svg", po::value<std::string>(), "write a picture of the scene and the path")
         ("json", "print a JSON summary on stdout")
@@ -125,7 +126,10 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     if (pdef->hasSolution())
     {
         path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        if (exact && simplifyTime > 0.0)
+        // Our optimizer's paths are smooth already: OMPL's shortcutting would make them polylines again, so they
+        // are simplified only when asked explicitly.
+        const bool ours = std::dynamic_pointer_cast<InteriorPoint>(planner) != nullptr;
+        if (exact && simplifyTime > 0.0 && (!ours || !vm["simplify-time"].defaulted()))
         {
             const ompl::time::point simplifyBegin = ompl::time::now();
             ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, simplifyTime);

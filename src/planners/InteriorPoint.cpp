@@ -17,6 +17,16 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace
+{
+    /** \e value, or an ompl_ip::Exception naming the parameter when it is negative or not finite. */
+    double nonNegative(const char *parameter, double value)
+    {
+        OMPL_IP_REQUIRE(value >= 0.0 && std::isfinite(value), std::string(parameter) + " must be a number >= 0");
+        return value;
+    }
+}  // namespace
+
 ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePtr scene)
     : ob::Planner(si, "InteriorPoint"), scene_(std::move(scene))
 {
@@ -71,26 +81,22 @@ void ompl_ip::InteriorPoint::setMaxTimeSteps(unsigned int steps)
 
 void ompl_ip::InteriorPoint::setAccelerationWeight(double w)
 {
-    OMPL_IP_REQUIRE(w >= 0.0 && std::isfinite(w), "acceleration_weight must be >= 0");
-    settings_.accelerationWeight = w;
+    settings_.accelerationWeight = nonNegative("acceleration_weight", w);
 }
 
 void ompl_ip::InteriorPoint::setVelocityWeight(double w)
 {
-    OMPL_IP_REQUIRE(w >= 0.0 && std::isfinite(w), "velocity_weight must be >= 0");
-    settings_.velocityWeight = w;
+    settings_.velocityWeight = nonNegative("velocity_weight", w);
 }
 
 void ompl_ip::InteriorPoint::setPosturalWeight(double w)
 {
-    OMPL_IP_REQUIRE(w >= 0.0 && std::isfinite(w), "postural_weight must be >= 0");
-    settings_.posturalWeight = w;
+    settings_.posturalWeight = nonNegative("postural_weight", w);
 }
 
 void ompl_ip::InteriorPoint::setMargin(double margin)
 {
-    OMPL_IP_REQUIRE(margin >= 0.0 && std::isfinite(margin), "margin must be >= 0");
-    settings_.margin = margin;
+    settings_.margin = nonNegative("margin", margin);
 }
 
 void ompl_ip::InteriorPoint::setSoftminTemperature(double temperature)
@@ -128,8 +134,7 @@ void ompl_ip::InteriorPoint::setHessianMode(const std::string &mode)
 
 void ompl_ip::InteriorPoint::setPerturbation(double perturbation)
 {
-    OMPL_IP_REQUIRE(perturbation >= 0.0 && std::isfinite(perturbation), "perturbation must be >= 0");
-    perturbation_ = perturbation;
+    perturbation_ = nonNegative("perturbation", perturbation);
 }
 
 void ompl_ip::InteriorPoint::setRandomSeed(unsigned long seed)
