@@ -1,7 +1,8 @@
 // Solve time and success of InteriorPoint and RRTConnect on the goal sets of the paper scenes, in one run on
 // one core, each run checked independently. Prints a Markdown table (the figures of benchmarks/README.md).
 //
-//   goal_set_benchmark [TIME_LIMIT=5] [PLANNER_SPEC...]   (default planners: InteriorPoint RRTConnect)
+//   goal_set_benchmark [TIME_LIMIT=5] [--scene NAME]... [PLANNER_SPEC...]
+//   (default: the three paper scenes; planners InteriorPoint RRTConnect)
 
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
@@ -38,16 +39,23 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(1);
     const double limit = argc > 1 ? std::stod(argv[1]) : 5.0;
-    std::vector<std::string> planners;
+    std::vector<std::string> planners, scenes;
     for (int i = 2; i < argc; ++i)
-        planners.push_back(argv[i]);
+    {
+        if (std::string(argv[i]) == "--scene" && i + 1 < argc)
+            scenes.push_back(argv[++i]);
+        else
+            planners.push_back(argv[i]);
+    }
+    if (scenes.empty())
+        scenes = {"planar_narrow", "cartesian_narrow", "cartesian_maze"};
     if (planners.empty())
         planners = {"InteriorPoint", "RRTConnect"};
 
     std::printf(
         "| scene | planner | goals | success | median time (s) | 90th pct time (s) | median length | Ipopt "
         "iterations (median) | evaluation share |\n|---|---|---|---|---|---|---|---|---|\n");
-    for (const char *scene : {"planar_narrow", "cartesian_narrow", "cartesian_maze"})
+    for (const std::string &scene : scenes)
     {
         const ompl_ip::Problem problem =
             ompl_ip::loadProblem(std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/" + scene + ".cfg");
@@ -98,7 +106,7 @@ int main(int argc, char **argv)
                 std::snprintf(shareText, sizeof(shareText), "%.0f %%",
                               100.0 * evaluation / std::max(optimization, 1e-12));
             }
-            std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.3f | %s | %s |\n", scene, name.c_str(),
+            std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.3f | %s | %s |\n", scene.c_str(), name.c_str(),
                         problem.goalSet.size(), static_cast<double>(successes) / problem.goalSet.size(), median(times),
                         p90, median(lengths), iterationText, shareText);
             std::fflush(stdout);

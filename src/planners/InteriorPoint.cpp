@@ -109,7 +109,6 @@ void ompl_ip::InteriorPoint::setTolerance(double tolerance)
 {
     OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "tolerance must be > 0");
     ipopt_.tolerance = tolerance;
-    ipopt_.constraintTolerance = tolerance;
 }
 
 void ompl_ip::InteriorPoint::setMuStrategy(const std::string &strategy)

@@ -11,7 +11,7 @@ namespace ompl_ip
         in Debian's Ipopt 3.11: another `linear_solver` is refused, because ma97 would call exit(1). */
     struct IpoptOptions
     {
-        double tolerance{1e-4};              //!< `tol`: the desired convergence tolerance
+        double tolerance{1e-3};              //!< `tol`: the desired convergence tolerance
         double constraintTolerance{1e-4};    //!< `constr_viol_tol`
         double acceptableTolerance{1e-2};    //!< `acceptable_tol`
         int acceptableIterations{5};         //!< `acceptable_iter`
