@@ -19,6 +19,10 @@ namespace ompl_ip
         /** \brief `ompl_ip plan FILE.cfg [--planner NAME] [--time S] [--seed N] [--path-out F] [--svg F] [--json]`.
             Throws InputError on bad input. */
         int plan(const std::vector<std::string> &arguments);
+
+        /** \brief `ompl_ip field FILE.cfg --svg F [--diffusion] [--goal-index K] [--resolution N]`: the geodesic
+            distance field of the problem's goal as a picture. Throws InputError on bad input. */
+        int field(const std::vector<std::string> &arguments);
     }  // namespace cli
 }  // namespace ompl_ip
 

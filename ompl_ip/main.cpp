@@ -29,6 +29,7 @@ namespace
         "usage: ompl_ip COMMAND [OPTIONS]\n"
         "commands:\n"
         "  plan FILE.cfg [--planner NAME[key=value,...]] [--time S] [--seed N] [--path-out F] [--svg F] [--json]\n"
+        "  field FILE.cfg --svg F [--diffusion] [--goal-index K] [--resolution N]\n"
         "run `ompl_ip COMMAND --help` for the options of a command\n";
 }  // namespace
 
@@ -49,6 +50,8 @@ int main(int argc, char **argv)
     {
         if (command == "plan")
             return ompl_ip::cli::plan(arguments);
+        if (command == "field")
+            return ompl_ip::cli::field(arguments);
         if (command == "--help" || command == "-h" || command == "help")
         {
             std::cout << usage;

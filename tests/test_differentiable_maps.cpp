@@ -6,6 +6,7 @@
 #include "ompl_ip/geometry/BoxSignedDistance.h"
 #include "ompl_ip/util/Exception.h"
 #include "ompl_ip/geometry/Softmin.h"
+#include "ompl_ip/geometry/WorkspaceGeometryMap.h"
 #include "ompl_ip/robot/KeypointKinematics.h"
 #include "ompl_ip/robot/Rotation.h"
 
@@ -43,6 +44,28 @@ namespace
              {
                  return std::make_shared<BoxSignedDistance>(OrientedBox::spatial(
                      Eigen::Vector3d(0.1, 0.2, -0.3), Eigen::Vector3d(0.8, 0.5, 0.3), 0.4, -0.2, 1.1));
+             },
+             1.5},
+            {"WorkspaceGeometryMap 2D",
+             []
+             {
+                 auto scene =
+                     std::make_shared<Scene>(2, Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2),
+                                             std::vector<OrientedBox>{OrientedBox::planar(0.5, 0.2, 0.4, 0.6, 0.3),
+                                                                      OrientedBox::planar(-0.7, -0.4, 0.3, 0.2)},
+                                             KeypointRobot::bar(2, 0.5, 0.1, 3));
+                 return std::make_shared<WorkspaceGeometryMap>(scene, 1.0, 0.3);
+             },
+             1.5},
+            {"WorkspaceGeometryMap 3D",
+             []
+             {
+                 auto scene = std::make_shared<Scene>(
+                     3, Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2),
+                     std::vector<OrientedBox>{OrientedBox::spatial(Eigen::Vector3d(0.2, 0, 0.1),
+                                                                   Eigen::Vector3d(0.4, 0.6, 0.5), 0.1, 0.2, 0.3)},
+                     KeypointRobot::bar(3, 0.5, 0.1, 3));
+                 return std::make_shared<WorkspaceGeometryMap>(scene, 2.0, 1.0);
              },
              1.5},
             {"Softmin cold", [] { return std::make_shared<Softmin>(6, 2.0); }, 1.0},

@@ -281,7 +281,14 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"perturbation", "0.2"},
                                                        {"random_seed", "7"},
                                                        {"anytime", "1"},
-                                                       {"print_level", "0"}};
+                                                       {"print_level", "0"},
+                                                       {"attractor", "geodesic"},
+                                                       {"geodesic_weight", "10"},
+                                                       {"flow_weight", "1"},
+                                                       {"flow_initialization", "1"},
+                                                       {"heat_resolution", "80"},
+                                                       {"heat_inflation", "0.5"},
+                                                       {"geometry_length_scale", "0.5"}};
     std::vector<std::string> declared;
     planner->params().getParamNames(declared);
     EXPECT_EQ(declared.size(), values.size());

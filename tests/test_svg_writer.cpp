@@ -1,4 +1,5 @@
 #include "ompl_ip/io/SvgWriter.h"
+#include "ompl_ip/io/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <gtest/gtest.h>
@@ -429,4 +430,55 @@ TEST(SvgWriter, WriteSvgThrowsAnInputErrorAndLeavesNothingBehind)
 
     EXPECT_THROW(writeSvg((directory.path / "").string(), d), InputError);
     EXPECT_EQ(directory.entries(), std::vector<std::string>{"taken.svg"});
+}
+
+TEST(SvgWriter, FieldUnderlayHasOneCellPerNodeBelowTheObstacles)
+{
+    SvgDrawing d = drawing(planarScene());
+    EXPECT_TRUE(withClass(tags(renderSvg(d), "rect"), "field-cell").empty());
+
+    HeatMethodSettings settings;
+    settings.resolution = 16;
+    d.field = std::make_shared<GeodesicField>(*d.scene, d.goal->translation(), settings);
+    const std::string svg = renderSvg(d);
+    EXPECT_TRUE(wellFormed(svg));
+    const std::vector<std::string> cells = withClass(tags(svg, "rect"), "field-cell");
+    EXPECT_EQ(cells.size(), d.field->interpolation().grid().size());
+    // Below (before) the obstacles and the robot, inside the clipped plot area, and faint.
+    const std::size_t underlay = svg.find("<g class=\"field-underlay\"");
+    ASSERT_NE(underlay, std::string::npos);
+    EXPECT_LT(underlay, svg.find("class=\"obstacle\""));
+    EXPECT_LT(underlay, svg.find("class=\"keypoint\""));
+    EXPECT_GT(underlay, svg.find("clip-path=\"url(#"));
+    const std::string group = svg.substr(underlay, svg.find('>', underlay) - underlay);
+    EXPECT_LT(std::stod(attribute(group + ">", "opacity")), 0.6);
+    // The cell at the goal has the coolest colour; the others keep their counts.
+    EXPECT_GE(count(svg, "fill=\"" + fieldColour(0.0) + "\""), 1u);
+    EXPECT_EQ(withClass(tags(svg, "polygon"), "obstacle").size(), 2u);
+    EXPECT_EQ(withClass(tags(svg, "circle"), "keypoint").size(), 10u * (d.traceCount + 2));
+    EXPECT_NE(svg.find("geodesic distance to the goal"), std::string::npos);
+
+    // The size of a cell is the grid spacing at the picture's scale (the workspace widened by the robot).
+    const std::vector<std::string> workspaces = withClass(tags(svg, "rect"), "workspace");
+    ASSERT_EQ(workspaces.size(), 1u);
+    const double scale = number(workspaces[0], "width") / (4.0 + 2.0 * d.scene->robot().boundingRadius());
+    EXPECT_NEAR(number(cells[0], "width"), d.field->spacing() * scale, 0.15);
+}
+
+TEST(SvgWriter, SpatialFieldUnderlayShowsTheSlicesThroughTheGoal)
+{
+    SvgDrawing d = drawing(spatialScene());
+    HeatMethodSettings settings;
+    settings.resolution = 10;
+    d.field = std::make_shared<GeodesicField>(*d.scene, d.goal->translation(), settings);
+    const std::string svg = renderSvg(d);
+    EXPECT_TRUE(wellFormed(svg));
+    const std::array<int, 3> n = d.field->interpolation().grid().counts;
+    EXPECT_EQ(withClass(tags(svg, "rect"), "field-cell").size(), static_cast<std::size_t>(n[0] * n[1] + n[0] * n[2]));
+    EXPECT_EQ(count(svg, "<g class=\"field-underlay\""), 2u);
+
+    // A field of the wrong dimension is misuse.
+    SvgDrawing planar = drawing(planarScene());
+    planar.field = d.field;
+    EXPECT_THROW(renderSvg(planar), ompl_ip::Exception);
 }

@@ -23,6 +23,8 @@ namespace
     {
         std::string file;
         MotionGoal::Type goal;
+        Attractor attractor{Attractor::EUCLIDEAN};
+        bool riemannian{false};  //!< with the geodesic and flow terms
     };
 
     /** A random trajectory near the straight line of \e problem, T = 8, with random chart centres. */
@@ -42,13 +44,29 @@ namespace
         return trajectory;
     }
 
-    MotionProblemSettings allTerms(const Problem &problem)
+    MotionProblemSettings allTerms(const Problem &problem, const Case &c)
     {
         MotionProblemSettings settings;
         settings.velocityWeight = 0.5;
         settings.posturalWeight = 2.0;
         settings.posturalPose = problem.goal;
         settings.softminTemperature = 20.0;  // smooth enough for central differences
+        settings.attractor = c.attractor;
+        if (c.riemannian)
+        {
+            settings.geodesicWeight = 3.0;
+            settings.flowWeight = 2.0;
+            settings.geometryLengthScale = 0.5;
+        }
+        if (c.riemannian || c.attractor == Attractor::GEODESIC)
+        {
+            HeatMethodSettings heat;
+            heat.resolution = problem.scene->dimension() == 2 ? 100 : 32;
+            heat.inflation = 0.5 * problem.scene->robot().minRadius();
+            const Eigen::Vector3d effector =
+                problem.goal * problem.scene->robot().keypoints()[problem.scene->robot().endEffector()].position;
+            settings.field = std::make_shared<GeodesicField>(*problem.scene, effector, heat);
+        }
         return settings;
     }
 }  // namespace
@@ -72,7 +90,7 @@ TEST_P(TrajectoryNlpDerivatives, MatchFiniteDifferences)
     for (int trial = 0; trial < 5; ++trial)
     {
         const Trajectory initial = randomTrajectory(problem, rng);
-        auto nlp = buildMotionProblem(problem.scene, initial, allTerms(problem), goal);
+        auto nlp = buildMotionProblem(problem.scene, initial, allTerms(problem, GetParam()), goal);
         Eigen::VectorXd x(nlp->variableCount());
         nlp->initialPoint(x.data());
         // Move off the chart centres too, so that the SE(3) right Jacobian is exercised.
@@ -126,16 +144,23 @@ TEST_P(TrajectoryNlpDerivatives, MatchFiniteDifferences)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, TrajectoryNlpDerivatives,
-                         ::testing::Values(Case{"planar_narrow.cfg", MotionGoal::Type::POSE},
-                                           Case{"planar_narrow.cfg", MotionGoal::Type::KEYPOINT},
-                                           Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE},
-                                           Case{"cartesian_maze.cfg", MotionGoal::Type::KEYPOINT}),
-                         [](const ::testing::TestParamInfo<Case> &info)
-                         {
-                             std::string name = info.param.file.substr(0, info.param.file.find('.'));
-                             return name + (info.param.goal == MotionGoal::Type::POSE ? "_pose" : "_keypoint");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, TrajectoryNlpDerivatives,
+    ::testing::Values(Case{"planar_narrow.cfg", MotionGoal::Type::POSE},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::KEYPOINT},
+                      Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE},
+                      Case{"cartesian_maze.cfg", MotionGoal::Type::KEYPOINT},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::NATURAL, true},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true},
+                      Case{"cartesian_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::GEODESIC, true},
+                      Case{"cartesian_maze.cfg", MotionGoal::Type::POSE, Attractor::NATURAL, true}),
+    [](const ::testing::TestParamInfo<Case> &info)
+    {
+        std::string name = info.param.file.substr(0, info.param.file.find('.'));
+        name += info.param.goal == MotionGoal::Type::POSE ? "_pose" : "_keypoint";
+        name += "_" + toString(info.param.attractor);
+        return name + (info.param.riemannian ? "_riemannian" : "");
+    });
 
 TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurvature)
 {

@@ -1,4 +1,5 @@
 #include "ompl_ip/io/SvgWriter.h"
+#include "ompl_ip/io/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <algorithm>
@@ -43,6 +44,9 @@ namespace
     constexpr const char *GOAL_STROKE = "#145214";
     constexpr const char *OBSTACLE_FILL = "#8a8a8a";
     constexpr const char *OBSTACLE_STROKE = "#3c3c3c";
+
+    /** \brief The opacity of the geodesic field's underlay: faint, so that the robot stays readable. */
+    constexpr const char *FIELD_UNDERLAY_OPACITY = "0.4";
 
     /** \brief An RGB colour with components in [0, 255]. */
     struct Colour
@@ -375,6 +379,21 @@ namespace
             drawAxes(panel);
 
             out_ << "<g clip-path=\"url(#" << panel.clipId << ")\">\n";
+            if (drawing_.field)
+            {
+                ompl_ip::FieldView view;
+                view.u = panel.u;
+                view.v = panel.v;
+                view.uMin = panel.uMin;
+                view.vMax = panel.vMax;
+                view.left = panel.left;
+                view.top = panel.top;
+                view.scale = panel.scale;
+                // Group opacity: the cells are composited once, so their shared edges leave no seams.
+                out_ << "<g class=\"field-underlay\" opacity=\"" << FIELD_UNDERLAY_OPACITY
+                     << "\" shape-rendering=\"crispEdges\">\n"
+                     << ompl_ip::fieldCellsSvg(*drawing_.field, view, "field-cell") << "</g>\n";
+            }
             const Eigen::Vector2d low = panel.project(scene_.lowerBound()), high = panel.project(scene_.upperBound());
             out_ << "<rect class=\"bounds\" x=\"" << num(low.x()) << "\" y=\"" << num(high.y()) << "\" width=\""
                  << num(high.x() - low.x()) << "\" height=\"" << num(low.y() - high.y())
@@ -541,6 +560,13 @@ namespace
                 };
             };
             std::vector<LegendEntry> entries;
+            if (drawing_.field)
+            {
+                std::vector<std::array<std::string, 3>> styles;
+                for (double t : {0.0, 0.5, 1.0})
+                    styles.push_back({ompl_ip::fieldColour(t), "none", FIELD_UNDERLAY_OPACITY});
+                entries.push_back({44.0, swatches(styles), "geodesic distance to the goal, near to far"});
+            }
             if (!scene_.obstacles().empty())
                 entries.push_back({12.0, swatches({{OBSTACLE_FILL, OBSTACLE_STROKE, "0.9"}}), "obstacle"});
             if (drawing_.start)
@@ -648,6 +674,8 @@ std::string ompl_ip::renderSvg(const SvgDrawing &drawing)
     requireFinite(drawing.goalSet, "goal set");
     OMPL_IP_REQUIRE(!drawing.start || drawing.start->matrix().allFinite(), "renderSvg: the start is not finite");
     OMPL_IP_REQUIRE(!drawing.goal || drawing.goal->matrix().allFinite(), "renderSvg: the goal is not finite");
+    OMPL_IP_REQUIRE(!drawing.field || drawing.field->interpolation().grid().dimension == drawing.scene->dimension(),
+                    "renderSvg: the geodesic field and the scene have different dimensions");
     return SvgBuilder(drawing).build();
 }
 

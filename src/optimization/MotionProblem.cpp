@@ -1,9 +1,14 @@
 #include "ompl_ip/optimization/MotionProblem.h"
 #include "ompl_ip/optimization/constraints/CollisionConstraint.h"
+#include "ompl_ip/optimization/constraints/GeodesicGoalConstraint.h"
+#include "ompl_ip/optimization/constraints/NaturalGoalConstraint.h"
 #include "ompl_ip/optimization/constraints/GoalPoseConstraint.h"
 #include "ompl_ip/optimization/constraints/KeypointPositionConstraint.h"
 #include "ompl_ip/optimization/constraints/StepBoundConstraint.h"
 #include "ompl_ip/optimization/costs/CliqueCost.h"
+#include "ompl_ip/optimization/costs/FlowAgreementCost.h"
+#include "ompl_ip/optimization/costs/GeodesicTermCost.h"
+#include "ompl_ip/util/Exception.h"
 
 #include <limits>
 
@@ -37,11 +42,70 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();
         nlp->addConstraint(std::make_shared<StepBoundConstraint>(evaluation, step, scale));
     }
+    const unsigned int endEffector = scene->robot().endEffector();
+    std::shared_ptr<const WorkspaceGeometryMap> geometry;
+    if (settings.geodesicWeight > 0.0 || settings.attractor == Attractor::NATURAL)
+        geometry = std::make_shared<WorkspaceGeometryMap>(scene, 1.0, settings.geometryLengthScale);
+    if (settings.geodesicWeight > 0.0)
+        nlp->addCost(std::make_shared<GeodesicTermCost>(settings.geodesicWeight, geometry, evaluation));
+    if (settings.flowWeight > 0.0)
+    {
+        OMPL_IP_REQUIRE(settings.field != nullptr, "The flow term needs a geodesic field");
+        nlp->addCost(std::make_shared<FlowAgreementCost>(settings.flowWeight, settings.field, evaluation, endEffector));
+    }
+
+    // The goal: the full pose (Euclidean), or the attractor on the end effector plus the goal orientation.
+    const Eigen::Vector3d target = goal.type == MotionGoal::Type::POSE
+                                       ? Eigen::Vector3d(goal.pose * scene->robot().keypoints()[endEffector].position)
+                                       : goal.point;
     if (goal.type == MotionGoal::Type::POSE)
-        nlp->addConstraint(std::make_shared<GoalPoseConstraint>(evaluation, goal.pose, goal.angle));
-    else
-        nlp->addConstraint(
-            std::make_shared<KeypointPositionConstraint>(evaluation, scene->robot().endEffector(), goal.point));
+        nlp->addConstraint(std::make_shared<GoalPoseConstraint>(evaluation, goal.pose, goal.angle,
+                                                                settings.attractor != Attractor::EUCLIDEAN));
+    switch (settings.attractor)
+    {
+        case Attractor::EUCLIDEAN:
+            if (goal.type == MotionGoal::Type::KEYPOINT)
+                nlp->addConstraint(std::make_shared<KeypointPositionConstraint>(evaluation, endEffector, target));
+            break;
+        case Attractor::NATURAL:
+            nlp->addConstraint(std::make_shared<NaturalGoalConstraint>(evaluation, geometry, endEffector, target));
+            break;
+        case Attractor::GEODESIC:
+        {
+            OMPL_IP_REQUIRE(settings.field != nullptr, "The geodesic attractor needs a geodesic field");
+            OMPL_IP_REQUIRE((settings.field->goal() - target).norm() < 1e-9,
+                            "The geodesic field must be computed for the end effector's goal");
+            const double h = settings.field->spacing();
+            nlp->addConstraint(
+                std::make_shared<GeodesicGoalConstraint>(evaluation, settings.field, endEffector, 3.0 * h, 6.0 * h));
+            break;
+        }
+    }
     nlp->setup();
     return nlp;
+}
+
+ompl_ip::Attractor ompl_ip::attractorFromString(const std::string &name)
+{
+    if (name == "euclidean")
+        return Attractor::EUCLIDEAN;
+    if (name == "natural")
+        return Attractor::NATURAL;
+    if (name == "geodesic")
+        return Attractor::GEODESIC;
+    OMPL_IP_THROW("attractor is euclidean, natural or geodesic, not " + name);
+}
+
+std::string ompl_ip::toString(Attractor attractor)
+{
+    switch (attractor)
+    {
+        case Attractor::NATURAL:
+            return "natural";
+        case Attractor::GEODESIC:
+            return "geodesic";
+        case Attractor::EUCLIDEAN:
+        default:
+            return "euclidean";
+    }
 }

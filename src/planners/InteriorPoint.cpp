@@ -1,6 +1,7 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/planners/KeypointGoal.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/robot/Rotation.h"
@@ -12,6 +13,9 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 
 namespace ob = ompl::base;
@@ -57,6 +61,14 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<unsigned long>("random_seed", this, &P::setRandomSeed, &P::getRandomSeed, "0:1:1000000");
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
     declareParam<int>("print_level", this, &P::setPrintLevel, &P::getPrintLevel, "0:1:12");
+    declareParam<std::string>("attractor", this, &P::setAttractor, &P::getAttractor, "euclidean,natural,geodesic");
+    declareParam<double>("geodesic_weight", this, &P::setGeodesicWeight, &P::getGeodesicWeight, "0.:10.:100.");
+    declareParam<double>("flow_weight", this, &P::setFlowWeight, &P::getFlowWeight, "0.:1.:100.");
+    declareParam<bool>("flow_initialization", this, &P::setFlowInitialization, &P::getFlowInitialization, "0,1");
+    declareParam<unsigned int>("heat_resolution", this, &P::setHeatResolution, &P::getHeatResolution, "0:10:200");
+    declareParam<double>("heat_inflation", this, &P::setHeatInflation, &P::getHeatInflation, "0.:0.1:1.");
+    declareParam<double>("geometry_length_scale", this, &P::setGeometryLengthScale, &P::getGeometryLengthScale,
+                         "0.05:0.05:5.");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
@@ -142,6 +154,130 @@ void ompl_ip::InteriorPoint::setRandomSeed(unsigned long seed)
     rng_.reset();
 }
 
+void ompl_ip::InteriorPoint::setAttractor(const std::string &attractor)
+{
+    settings_.attractor = attractorFromString(attractor);
+}
+
+void ompl_ip::InteriorPoint::setGeodesicWeight(double w)
+{
+    settings_.geodesicWeight = nonNegative("geodesic_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setFlowWeight(double w)
+{
+    settings_.flowWeight = nonNegative("flow_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setHeatResolution(unsigned int resolution)
+{
+    OMPL_IP_REQUIRE(resolution == 0 || resolution >= 4, "heat_resolution must be 0 (automatic) or >= 4");
+    heatResolution_ = resolution;
+    heat_.reset();
+    field_.reset();
+}
+
+void ompl_ip::InteriorPoint::setHeatInflation(double fraction)
+{
+    heatInflation_ = nonNegative("heat_inflation", fraction);
+    heat_.reset();
+    field_.reset();
+}
+
+void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
+{
+    OMPL_IP_REQUIRE(rho > 0.0 && std::isfinite(rho), "geometry_length_scale must be > 0");
+    settings_.geometryLengthScale = rho;
+}
+
+ompl_ip::GeodesicFieldPtr ompl_ip::InteriorPoint::geodesicField(const Eigen::Vector3d &target)
+{
+    if (field_ && (field_->goal() - target).norm() < 1e-12)
+        return field_;
+    if (!heat_)
+    {
+        HeatMethodSettings settings = heatSettings_;
+        settings.inflation = heatInflation_ * scene_->robot().minRadius();
+        settings.resolution = heatResolution_ > 0        ? static_cast<int>(heatResolution_)
+                              : scene_->dimension() == 2 ? 100
+                                                         : 64;
+        heat_ = std::make_shared<HeatMethodDistance>(*scene_, settings);
+    }
+    field_ = std::make_shared<GeodesicField>(heat_, target);
+    return field_;
+}
+
+std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectory(const Eigen::Isometry3d &start,
+                                                                          const Eigen::Isometry3d &goalPose,
+                                                                          const MotionGoal & /*goal*/)
+{
+    const unsigned int d = scene_->dimension(), T = timeSteps_;
+    const Eigen::Vector3d &b = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
+    const GeodesicFieldPtr field = geodesicField(goalPose * b);
+    const std::vector<Eigen::Vector3d> points = field->streamline(start * b, 0.5 * field->spacing());
+    if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
+        return std::nullopt;
+    std::vector<double> arc(1, 0.0);
+    for (std::size_t i = 1; i < points.size(); ++i)
+        arc.push_back(arc.back() + (points[i] - points[i - 1]).norm());
+    // The robot's principal axis (largest spread of its keypoints), which is turned along the flow in the
+    // middle of the motion, so that elongated bodies enter passages lengthwise.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Keypoint &k : scene_->robot().keypoints())
+        mean += k.position / scene_->robot().keypointCount();
+    Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+    for (const Keypoint &k : scene_->robot().keypoints())
+        spread += (k.position - mean) * (k.position - mean).transpose();
+    const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
+
+    // The end effector along the streamline by arc length; the orientation from the slerp between start and goal
+    // towards the principal axis along the flow's tangent, fully so in the middle.
+    auto pointAt = [&](double s)
+    {
+        std::size_t i = 0;
+        while (i + 2 < arc.size() && arc[i + 1] < s)
+            ++i;
+        const double length = arc[i + 1] - arc[i];
+        const double a = length > 0.0 ? std::clamp((s - arc[i]) / length, 0.0, 1.0) : 0.0;
+        return Eigen::Vector3d((1.0 - a) * points[i] + a * points[i + 1]);
+    };
+    Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
+    double angle = d == 2 ? trajectory.configurations()(2, 0) : 0.0;
+    for (unsigned int t = 1; t < T; ++t)
+    {
+        const double s = static_cast<double>(t) / T;
+        const Eigen::Vector3d ee = pointAt(arc.back() * s);
+        Eigen::Vector3d tangent =
+            pointAt(arc.back() * std::min(1.0, s + 1.0 / T)) - pointAt(arc.back() * std::max(0.0, s - 1.0 / T));
+        const Eigen::Quaterniond reference(trajectory.pose(t).linear());
+        Eigen::Quaterniond orientation = reference;
+        if (tangent.norm() > 1e-12 && axis.allFinite())
+        {
+            tangent.normalize();
+            const Eigen::Vector3d current = reference * axis;
+            if (current.dot(tangent) < 0.0)  // a body axis has two ends: turn the nearer one
+                tangent = -tangent;
+            const Eigen::Quaterniond aligned = Eigen::Quaterniond::FromTwoVectors(current, tangent) * reference;
+            orientation = reference.slerp(std::min(1.0, 2.5 * std::sin(M_PI * s)), aligned);
+        }
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = orientation.toRotationMatrix();
+        pose.translation() = ee - pose.linear() * b;
+        trajectory.setPose(t, pose, angle);
+        if (d == 2)
+            angle = trajectory.configurations()(2, t);
+    }
+    if (d == 2)  // keep the winding continuous to the goal angle
+        trajectory.configurations()(2, T) = angle + rotation::wrapAngle(trajectory.configurations()(2, T) - angle);
+    for (unsigned int t = 1; t < T; ++t)
+        trajectory.configurations().col(t).head(d) = trajectory.configurations()
+                                                         .col(t)
+                                                         .head(d)
+                                                         .cwiseMax(scene_->lowerBound().head(d))
+                                                         .cwiseMin(scene_->upperBound().head(d));
+    return trajectory;
+}
+
 void ompl_ip::InteriorPoint::setInitialPath(const og::PathGeometric &path)
 {
     OMPL_IP_REQUIRE(path.getStateCount() >= 2, "An initial path needs at least two states");
@@ -166,6 +302,8 @@ void ompl_ip::InteriorPoint::clear()
 {
     ob::Planner::clear();
     bestPath_.reset();
+    lastPath_.reset();
+    lastPathValid_ = lastPathReached_ = false;
     lastResult_ = OptimizationResult();
     solves_ = 0;
     iterations_ = 0;
@@ -323,14 +461,40 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             goal.angle = trajectory.configurations()(2, T);
     };
 
+    // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
+    MotionProblemSettings settings = settings_;
+    const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
+    const Eigen::Vector3d target =
+        goal.type == MotionGoal::Type::POSE ? Eigen::Vector3d(goalPose * effector) : goal.point;
+    if (settings.attractor == Attractor::GEODESIC || settings.flowWeight > 0.0 || flowInitialization_)
+    {
+        try
+        {
+            settings.field = geodesicField(target);
+        }
+        catch (const ompl::Exception &e)
+        {
+            OMPL_ERROR("%s: no geodesic field to the goal: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+    }
+
     Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, timeSteps_)
                                          : initialTrajectory(startPose, goalPose, goal, false);
+    if (flowInitialization_ && !initialPath_)
+    {
+        if (auto flow = flowTrajectory(startPose, goalPose, goal))
+            trajectory = *flow;
+        else
+            OMPL_WARN("%s: the geodesic flow does not reach the goal; starting from the straight line",
+                      getName().c_str());
+    }
     anchor(trajectory);
 
     unsigned int restarts = 0;
     while (!ptc())
     {
-        auto nlp = buildMotionProblem(scene_, trajectory, settings_, goal);
+        auto nlp = buildMotionProblem(scene_, trajectory, settings, goal);
         lastResult_ = TrajectoryOptimizer::optimize(*nlp, ptc, ipopt_,
                                                     [this](unsigned int, double, double violation)
                                                     {
@@ -352,6 +516,9 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         const bool converged =
             lastResult_.status == OptimizationStatus::SOLVED || lastResult_.status == OptimizationStatus::ACCEPTABLE;
         const bool valid = pathIsValid(path, reason);
+        lastPath_ = path;
+        lastPathValid_ = valid;
+        lastPathReached_ = reached;
         OMPL_DEBUG("%s: solve %u (T = %u): %s after %u iterations, %.1f ms; path %s%s", getName().c_str(), solves_,
                    result.steps(), toString(lastResult_.status), lastResult_.iterations, 1e3 * lastResult_.time,
                    valid ? "valid" : "invalid: ", reason.c_str());

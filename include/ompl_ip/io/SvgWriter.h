@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_IO_SVG_WRITER_
 #define OMPL_IP_IO_SVG_WRITER_
 
+#include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/geometry/Scene.h"
 
 #include <Eigen/Geometry>
@@ -44,6 +45,12 @@ namespace ompl_ip
             shortest rotation). A path of one pose shows that pose once; an empty path or 0 shows none. Colour
             goes from purple (early) to orange (late) and opacity grows from faint to strong. */
         unsigned int traceCount{20};
+
+        /** \brief An optional underlay: the geodesic distance field as a faint colour map (the colours of
+            renderFieldSvg(), one square per grid node, see fieldCellsSvg()) below the obstacles; in 3D the slices
+            through the field's goal (z = goal z in the top view, y = goal y in the side view). Null: none. Its
+            dimension must be the scene's. */
+        GeodesicFieldPtr field;
     };
 
     /** \brief The SVG document (UTF-8 text, starting with "<svg" and ending with "</svg>\n") that draws
@@ -51,8 +58,9 @@ namespace ompl_ip
         so that the robot fits) with a grid and labelled axis ticks as its scale, the obstacles as filled polygons,
         the path of the origin as a polyline, the robot (one circle per keypoint, a thin line joining consecutive
         keypoints) at the traced poses, at the start and at the goal, the end effector marked at start and goal,
-        the goal-set markers, the title and a legend. Throws ompl_ip::Exception without a scene or on a
-        non-finite pose. */
+        the goal-set markers, the title and a legend; with a field, its colour map below everything but the
+        workspace's background and grid (`<rect class="field-cell">`). Throws ompl_ip::Exception without a scene or on a
+        non-finite pose or a field of another dimension. */
     std::string renderSvg(const SvgDrawing &drawing);
 
     /** \brief Write renderSvg(\e drawing) to \e file atomically: the document goes to a temporary file in the

@@ -129,6 +129,36 @@ namespace ompl_ip
         void setAnytime(bool anytime) { anytime_ = anytime; }
         /** \brief Keep restarting after a valid solution. */
         bool getAnytime() const { return anytime_; }
+        /** \brief The goal constraint: `euclidean`, `natural` or `geodesic` (paper, Table II). */
+        void setAttractor(const std::string &attractor);
+        /** \brief The goal constraint. */
+        std::string getAttractor() const { return toString(settings_.attractor); }
+        /** \brief Weight of the geodesic term (paper, Table I). */
+        void setGeodesicWeight(double w);
+        /** \brief Weight of the geodesic term. */
+        double getGeodesicWeight() const { return settings_.geodesicWeight; }
+        /** \brief Weight of the geodesic flow agreement term. */
+        void setFlowWeight(double w);
+        /** \brief Weight of the geodesic flow agreement term. */
+        double getFlowWeight() const { return settings_.flowWeight; }
+        /** \brief Start from the end effector's streamline of the geodesic flow instead of the straight line. */
+        void setFlowInitialization(bool flow) { flowInitialization_ = flow; }
+        /** \brief Whether the first trajectory follows the geodesic flow. */
+        bool getFlowInitialization() const { return flowInitialization_; }
+        /** \brief Nodes of the heat-method grid along the longest side of the bounds (0: 100 in 2D, 64 in 3D). */
+        void setHeatResolution(unsigned int resolution);
+        /** \brief Nodes of the heat-method grid along the longest side. */
+        unsigned int getHeatResolution() const { return heatResolution_; }
+        /** \brief How much the heat method grows obstacles, as a fraction of the smallest keypoint radius (the
+            end effector's corridor must stay wider than the grid spacing). */
+        void setHeatInflation(double fraction);
+        /** \brief The heat method's obstacle growth as a fraction of the smallest keypoint radius. */
+        double getHeatInflation() const { return heatInflation_; }
+        /** \brief Length scale rho of the workspace geometry map's potentials exp(-sigma / rho). */
+        void setGeometryLengthScale(double rho);
+        /** \brief Length scale of the workspace geometry map. */
+        double getGeometryLengthScale() const { return settings_.geometryLengthScale; }
+
         /** \brief Ipopt's print level (0: silent). */
         void setPrintLevel(int level) { ipopt_.printLevel = level; }
         /** \brief Ipopt's print level. */
@@ -146,6 +176,14 @@ namespace ompl_ip
         /** \brief Seconds the last solve() call spent in Ipopt, and of those in our evaluation callbacks. */
         std::pair<double, double> optimizationTime() const { return {optimizationTime_, evaluationTime_}; }
 
+        /** \brief The path of the last Ipopt solve (whatever its outcome), whether it passed the validity checks
+            and whether it reached the goal: what an ablation study reports for failed runs. */
+        const std::optional<ompl::geometric::PathGeometric> &lastPath() const { return lastPath_; }
+        /** \brief Whether lastPath() passed the independent check and OMPL's motion validator. */
+        bool lastPathValid() const { return lastPathValid_; }
+        /** \brief Whether lastPath() ends in the goal. */
+        bool lastPathReachedGoal() const { return lastPathReached_; }
+
         /** \brief Solves run by the last solve() call. */
         unsigned int solveCount() const { return solves_; }
 
@@ -161,6 +199,14 @@ namespace ompl_ip
         Trajectory initialTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
                                      const MotionGoal &goal, bool perturb);
 
+        /** \brief The geodesic field to \e target (cached; the heat method's factorization is reused). */
+        GeodesicFieldPtr geodesicField(const Eigen::Vector3d &target);
+
+        /** \brief A trajectory whose end effector follows the geodesic flow from the start to \e goalPose's;
+            empty when the streamline does not reach it. */
+        std::optional<Trajectory> flowTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
+                                                 const MotionGoal &goal);
+
         /** \brief Whether \e path is valid: independent check plus OMPL's motion validator. */
         bool pathIsValid(const ompl::geometric::PathGeometric &path, std::string &reason) const;
 
@@ -173,8 +219,16 @@ namespace ompl_ip
         double perturbation_{0.3};
         unsigned long randomSeed_{0};
         bool anytime_{false};
+        bool flowInitialization_{false};
+        double heatInflation_{0.5};
+        unsigned int heatResolution_{0};
+        HeatMethodSettings heatSettings_;
+        std::shared_ptr<const HeatMethodDistance> heat_;
+        GeodesicFieldPtr field_;
         std::optional<ompl::geometric::PathGeometric> initialPath_;
         std::optional<ompl::geometric::PathGeometric> bestPath_;
+        std::optional<ompl::geometric::PathGeometric> lastPath_;
+        bool lastPathValid_{false}, lastPathReached_{false};
         OptimizationResult lastResult_;
         unsigned int solves_{0};
         double optimizationTime_{0.0}, evaluationTime_{0.0};

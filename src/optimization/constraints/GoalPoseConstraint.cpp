@@ -2,17 +2,24 @@
 #include "ompl_ip/util/Exception.h"
 
 ompl_ip::GoalPoseConstraint::GoalPoseConstraint(const TrajectoryEvaluation &evaluation, const Eigen::Isometry3d &goal,
-                                                double goalAngle)
-    : ConstraintTerm("goal pose"), goal_(evaluation.configurationSize()), column_(evaluation.column(evaluation.steps()))
+                                                double goalAngle, bool orientationOnly)
+    : ConstraintTerm(orientationOnly ? "goal orientation" : "goal pose"),
+      column_(evaluation.column(evaluation.steps())),
+      offset_(0)
 {
+    Eigen::VectorXd full(evaluation.configurationSize());
     if (evaluation.dimension() == 2)
-        goal_ << goal.translation().x(), goal.translation().y(), goalAngle;
+        full << goal.translation().x(), goal.translation().y(), goalAngle;
     else
     {
         OMPL_IP_REQUIRE(evaluation.trajectory().references().back().isApprox(goal.linear(), 1e-9),
                         "The chart of the last step must be centred on the goal orientation");
-        goal_ << goal.translation(), Eigen::Vector3d::Zero();
+        full << goal.translation(), Eigen::Vector3d::Zero();
     }
+    if (orientationOnly)
+        offset_ = static_cast<int>(evaluation.dimension());
+    goal_ = full.tail(full.size() - offset_);
+    column_ += offset_;
 }
 
 unsigned int ompl_ip::GoalPoseConstraint::rowCount() const
@@ -38,7 +45,7 @@ void ompl_ip::GoalPoseConstraint::pattern(std::vector<int> &rows, std::vector<in
 void ompl_ip::GoalPoseConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
                                            double *jacobian) const
 {
-    Eigen::Map<Eigen::VectorXd>(values, goal_.size()) = evaluation.q(evaluation.steps()) - goal_;
+    Eigen::Map<Eigen::VectorXd>(values, goal_.size()) = evaluation.q(evaluation.steps()).tail(goal_.size()) - goal_;
     if (jacobian)
         Eigen::Map<Eigen::VectorXd>(jacobian, goal_.size()).setOnes();
 }

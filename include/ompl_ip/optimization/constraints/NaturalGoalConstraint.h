@@ -1,0 +1,40 @@
+#ifndef OMPL_IP_OPTIMIZATION_CONSTRAINTS_NATURAL_GOAL_CONSTRAINT_
+#define OMPL_IP_OPTIMIZATION_CONSTRAINTS_NATURAL_GOAL_CONSTRAINT_
+
+#include "ompl_ip/geometry/WorkspaceGeometryMap.h"
+#include "ompl_ip/optimization/ConstraintTerm.h"
+
+namespace ompl_ip
+{
+    /** \brief The natural attractor (paper, Table II, \f$ c_{t7} \f$): the goal error measured through the
+        workspace geometry map, \f$ \|\phi_{WS}(x(q_T)) - \phi_{WS}(x^*)\| = 0 \f$. As a norm its gradient vanishes
+        at the solution; here it is the equivalent, well-posed vector form
+        \f[ c(x) = J_\phi(x^*)^T \big(\phi_{WS}(x) - \phi_{WS}(x^*)\big) = 0 , \f]
+        the natural gradient of the squared error at the goal: its Jacobian there is the pullback metric
+        \f$ J^T J \f$ (positive definite thanks to the identity block), and it pulls along the metric's
+        geodesics elsewhere.
+
+        Rows: d. Jacobian: d x n on step T. */
+    class NaturalGoalConstraint : public ConstraintTerm
+    {
+    public:
+        /** \brief Keypoint \e keypoint to \e target through \e map. */
+        NaturalGoalConstraint(const TrajectoryEvaluation &evaluation, std::shared_ptr<const WorkspaceGeometryMap> map,
+                              unsigned int keypoint, const Eigen::Vector3d &target);
+
+        unsigned int rowCount() const override;
+        void bounds(double *lower, double *upper) const override;
+        void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+
+    private:
+        std::shared_ptr<const WorkspaceGeometryMap> map_;
+        unsigned int keypoint_, dimension_, n_, steps_;
+        Eigen::VectorXd targetValues_;      //!< phi_WS(x*)
+        Eigen::MatrixXd targetJacobian_;    //!< J_phi(x*), (M + d) x 3
+        mutable Eigen::VectorXd values_;    //!< scratch
+        mutable Eigen::MatrixXd jacobian_;  //!< scratch
+    };
+}  // namespace ompl_ip
+
+#endif

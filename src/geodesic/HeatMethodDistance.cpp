@@ -1,0 +1,631 @@
+#include "ompl_ip/geodesic/HeatMethodDistance.h"
+#include "ompl_ip/geometry/Scene.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace
+{
+    using SparseMatrix = Eigen::SparseMatrix<double>;
+    using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+    using Triplets = std::vector<Eigen::Triplet<double>>;
+
+    /** Conjugate gradients preconditioned by one V-cycle of aggregation multigrid, for the 3D Poisson problem.
+        Levels: the free nodes are grouped by 2 x 2 x 2 blocks of the grid, coarse operators are Galerkin products
+        P^T A P with piecewise-constant P (graph Laplacians again), down to a few thousand unknowns solved by sparse
+        Cholesky. Smoothing: one forward Gauss-Seidel sweep before and one backward sweep after the coarse
+        correction, which is scaled by 1.8 (piecewise-constant interpolation underestimates it), so the cycle is a
+        symmetric positive definite preconditioner. Without multigrid (\e multigrid false in compute()), it is
+        conjugate gradients with a diagonal preconditioner (the 3D heat step). */
+    class MultigridCg
+    {
+    public:
+        /** Levels for \e A whose unknowns sit at grid coordinates \e coordinates (3 per unknown). */
+        void compute(const RowMatrix &A, std::vector<std::array<int, 3>> coordinates, double tolerance,
+                     int maxIterations, bool multigrid)
+        {
+            tolerance_ = tolerance;
+            maxIterations_ = maxIterations;
+            levels_.clear();
+            levels_.emplace_back();
+            levels_.back().A = A;
+            while (multigrid && levels_.back().A.rows() > 4000 && levels_.size() < 12)
+            {
+                Level &fine = levels_.back();
+                const int n = static_cast<int>(fine.A.rows());
+                // Aggregates: 2 x 2 x 2 blocks of coordinates.
+                std::vector<std::array<int, 3>> coarseCoordinates;
+                fine.aggregate.assign(n, -1);
+                std::vector<std::pair<std::array<int, 3>, int>> keys(n);
+                for (int i = 0; i < n; ++i)
+                    keys[i] = {{{coordinates[i][0] / 2, coordinates[i][1] / 2, coordinates[i][2] / 2}}, i};
+                std::sort(keys.begin(), keys.end());
+                for (int q = 0; q < n; ++q)
+                {
+                    if (q == 0 || keys[q].first != keys[q - 1].first)
+                        coarseCoordinates.push_back(keys[q].first);
+                    fine.aggregate[keys[q].second] = static_cast<int>(coarseCoordinates.size()) - 1;
+                }
+                const int nc = static_cast<int>(coarseCoordinates.size());
+                if (nc == n)
+                    break;
+                Triplets triplets;
+                triplets.reserve(fine.A.nonZeros());
+                for (int r = 0; r < n; ++r)
+                    for (RowMatrix::InnerIterator it(fine.A, r); it; ++it)
+                        triplets.emplace_back(fine.aggregate[r], fine.aggregate[it.col()], it.value());
+                Level coarse;
+                coarse.A.resize(nc, nc);
+                coarse.A.setFromTriplets(triplets.begin(), triplets.end());
+                coarse.A.makeCompressed();
+                coordinates = std::move(coarseCoordinates);
+                levels_.push_back(std::move(coarse));
+            }
+            for (Level &level : levels_)
+            {
+                level.diagonal = level.A.diagonal();
+                level.x.resize(level.A.rows());
+                level.b.resize(level.A.rows());
+                level.r.resize(level.A.rows());
+            }
+            multigrid_ = levels_.size() > 1;
+            if (multigrid_)
+            {
+                coarsest_.compute(SparseMatrix(levels_.back().A));
+                OMPL_IP_REQUIRE(coarsest_.info() == Eigen::Success, "HeatMethodDistance: coarse factorization failed");
+            }
+        }
+
+        /** Solves A x = b from \e guess. Without \e positive, until the residual is below the tolerance relative
+            to b. With \e positive (for the heat step, whose solution is positive and falls by many orders of
+            magnitude), until every unknown where \e positive is nonzero is positive and has a residual below the
+            tolerance relative to \f$ (|A| x)_i \f$: the componentwise backward error, which is what the far field
+            needs. */
+        Eigen::VectorXd solve(const Eigen::VectorXd &b, const Eigen::VectorXd &guess,
+                              const std::vector<std::uint8_t> *positive = nullptr) const
+        {
+            const RowMatrix &A = levels_.front().A;
+            Eigen::VectorXd x = guess, r = b - A * x, z(b.size()), p(b.size()), q(b.size());
+            const double threshold = tolerance_ * tolerance_ * std::max(b.squaredNorm(), 1e-300);
+            const auto converged = [&]()
+            {
+                if (!positive)
+                    return r.squaredNorm() <= threshold;
+                for (Eigen::Index i = 0; i < x.size(); ++i)
+                {
+                    if (!(*positive)[i])
+                        continue;
+                    if (!(x[i] > 0.0))
+                        return false;
+                    double scale = 0.0, residual = b[i];
+                    for (RowMatrix::InnerIterator it(A, i); it; ++it)
+                    {
+                        scale += std::abs(it.value()) * std::abs(x[it.col()]);
+                        residual -= it.value() * x[it.col()];
+                    }
+                    if (std::abs(residual) > tolerance_ * scale)
+                        return false;
+                }
+                return true;
+            };
+            iterations_ = 0;
+            const int checkEvery = positive ? 10 : 1;
+            if (converged())
+                return x;
+            precondition(r, z);
+            p = z;
+            double rz = r.dot(z);
+            for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
+            {
+                q.noalias() = A * p;
+                const double pq = p.dot(q);
+                if (!(pq > 0.0) || !std::isfinite(rz))
+                    break;  // converged to rounding, or broken down
+                const double alpha = rz / pq;
+                x += alpha * p;
+                r -= alpha * q;
+                if ((iterations_ % checkEvery == 0 || !positive) && converged())
+                    break;
+                precondition(r, z);
+                const double rzNew = r.dot(z);
+                p = z + (rzNew / rz) * p;
+                rz = rzNew;
+            }
+            return x;
+        }
+
+        /** Iterations of the last solve. */
+        int iterations() const { return iterations_; }
+
+    private:
+        struct Level
+        {
+            RowMatrix A;
+            Eigen::VectorXd diagonal;
+            std::vector<int> aggregate;       // fine unknown to coarse unknown (all but the coarsest)
+            mutable Eigen::VectorXd x, b, r;  // scratch
+        };
+
+        static void gaussSeidel(const Level &level, bool forward)
+        {
+            const int n = static_cast<int>(level.A.rows());
+            for (int s = 0; s < n; ++s)
+            {
+                const int i = forward ? s : n - 1 - s;
+                double sum = level.b[i];
+                for (RowMatrix::InnerIterator it(level.A, i); it; ++it)
+                    if (it.col() != i)
+                        sum -= it.value() * level.x[it.col()];
+                level.x[i] = sum / level.diagonal[i];
+            }
+        }
+
+        void vCycle(std::size_t l) const
+        {
+            const Level &level = levels_[l];
+            if (l + 1 == levels_.size())
+            {
+                level.x = coarsest_.solve(level.b);
+                return;
+            }
+            level.x.setZero();
+            gaussSeidel(level, true);
+            level.r.noalias() = level.b - level.A * level.x;
+            const Level &coarse = levels_[l + 1];
+            coarse.b.setZero();
+            for (Eigen::Index i = 0; i < level.r.size(); ++i)
+                coarse.b[level.aggregate[i]] += level.r[i];
+            vCycle(l + 1);
+            for (Eigen::Index i = 0; i < level.x.size(); ++i)
+                level.x[i] += 1.8 * coarse.x[level.aggregate[i]];
+            gaussSeidel(level, false);
+        }
+
+        void precondition(const Eigen::VectorXd &r, Eigen::VectorXd &z) const
+        {
+            if (!multigrid_)
+            {
+                z = r.cwiseQuotient(levels_.front().diagonal);
+                return;
+            }
+            levels_.front().b = r;
+            vCycle(0);
+            z = levels_.front().x;
+        }
+
+        std::vector<Level> levels_;
+        bool multigrid_{false};
+        Eigen::SimplicialLDLT<SparseMatrix> coarsest_;
+        double tolerance_{1e-8};
+        int maxIterations_{100};
+        mutable int iterations_{0};
+    };
+
+    /** A symmetric positive definite solve: sparse Cholesky (Eigen's SimplicialLDLT, AMD ordering) in 2D,
+        conjugate gradients (MultigridCg) in 3D. */
+    class SpdSolver
+    {
+    public:
+        /** Factorizes \e A (2D) or builds its multigrid levels (3D: \e coordinates of the unknowns, CG
+            \e tolerance on the relative residual, \e maxIterations). */
+        void compute(const RowMatrix &A, unsigned int dimension, const std::vector<std::array<int, 3>> &coordinates,
+                     double tolerance, int maxIterations, bool multigrid)
+        {
+            iterative_ = dimension == 3;
+            if (iterative_)
+                multigrid_.compute(A, coordinates, tolerance, maxIterations, multigrid);
+            else
+            {
+                ldlt_.compute(SparseMatrix(A));
+                OMPL_IP_REQUIRE(ldlt_.info() == Eigen::Success, "HeatMethodDistance: factorization failed");
+            }
+        }
+
+        /** Solves A x = b, starting from \e guess (zero when null) in 3D; see MultigridCg::solve() for
+            \e positive. */
+        Eigen::VectorXd solve(const Eigen::VectorXd &b, const Eigen::VectorXd *guess = nullptr,
+                              const std::vector<std::uint8_t> *positive = nullptr) const
+        {
+            if (!iterative_)
+                return ldlt_.solve(b);
+            return multigrid_.solve(b, guess ? *guess : Eigen::VectorXd::Zero(b.size()).eval(), positive);
+        }
+
+        /** CG iterations of the last solve (0 in 2D). */
+        int iterations() const { return iterative_ ? multigrid_.iterations() : 0; }
+
+    private:
+        bool iterative_{false};
+        Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
+        MultigridCg multigrid_;
+    };
+
+    /** The componentwise tolerance of the 3D heat step. */
+    constexpr double heatTolerance = 1e-6;
+
+    /** The relative residual tolerance of the 3D Poisson solve. */
+    constexpr double poissonTolerance = 1e-8;
+}  // namespace
+
+struct ompl_ip::HeatMethodDistance::Operators
+{
+    /** \brief Whether the solvers are iterative (3D) rather than Cholesky (2D). */
+    bool iterative{false};
+
+    /** \brief Node index to compact free index, -1 for blocked nodes. */
+    std::vector<int> compact;
+
+    /** \brief Compact free index to node index. */
+    std::vector<std::size_t> node;
+
+    /** \brief Per compact index and axis: the compact index of the lower and the upper neighbour (-1: blocked or
+        outside the grid), at [(i dimension + axis) 2 + {0, 1}]. */
+    std::vector<int> neighbours;
+
+    /** \brief Per compact index: its connected component. */
+    std::vector<int> component;
+
+    /** \brief Per component: the compact index of its pinned node. */
+    std::vector<int> pinned;
+
+    /** \brief Their solvers. */
+    SpdSolver heatSolver, poissonSolver;
+
+    /** \brief Per compact index: its grid coordinates (i, j, k). */
+    std::vector<std::array<int, 3>> coordinates;
+
+    /** \brief \e identity I + \e c K, K = -h^2 L the graph Laplacian of the free nodes (zero flux across obstacle
+        faces and the grid's border), plus the pin terms when \e pin. */
+    RowMatrix assemble(unsigned int dimension, double c, double identity, bool pin) const
+    {
+        const int n = static_cast<int>(node.size());
+        std::vector<std::uint8_t> isPinned(n, 0);
+        if (pin)
+            for (int p : pinned)
+                isPinned[p] = 1;
+        RowMatrix A(n, n);
+        A.reserve(Eigen::VectorXi::Constant(n, static_cast<int>(2 * dimension + 1)));
+        std::array<std::pair<int, double>, 7> row;
+        for (int i = 0; i < n; ++i)
+        {
+            int count = 0;
+            for (unsigned int k = 0; k < 2 * dimension; ++k)
+            {
+                const int j = neighbours[static_cast<std::size_t>(i) * 2 * dimension + k];
+                if (j >= 0)
+                    row[count++] = {j, -c};
+            }
+            row[count] = {i, identity + c * count + (isPinned[i] ? 1.0 : 0.0)};
+            ++count;
+            for (int q = 1; q < count; ++q)  // insertion sort of at most 7 entries
+                for (int r = q; r > 0 && row[r - 1].first > row[r].first; --r)
+                    std::swap(row[r - 1], row[r]);
+            for (int q = 0; q < count; ++q)
+                A.insert(i, row[q].first) = row[q].second;
+        }
+        A.makeCompressed();
+        return A;
+    }
+};
+
+ompl_ip::HeatMethodDistance::HeatMethodDistance(const Scene &scene, const HeatMethodSettings &settings)
+    : timeFactor_(settings.timeFactor)
+{
+    OMPL_IP_REQUIRE(settings.resolution >= 2, "HeatMethodDistance: resolution must be at least 2");
+    OMPL_IP_REQUIRE(settings.margin >= 0.0, "HeatMethodDistance: margin must be >= 0");
+    const Eigen::Vector3d margin = Eigen::Vector3d::Constant(settings.margin);
+    grid_ = RegularGrid::covering(scene.dimension(), scene.lowerBound() - margin, scene.upperBound() + margin,
+                                  settings.resolution);
+    free_ = freeMask(grid_, scene, settings.inflation < 0.0 ? scene.robot().minRadius() : settings.inflation);
+    setup();
+}
+
+ompl_ip::HeatMethodDistance::HeatMethodDistance(const RegularGrid &grid, std::vector<std::uint8_t> free,
+                                                double timeFactor)
+    : grid_(grid), free_(std::move(free)), timeFactor_(timeFactor)
+{
+    setup();
+}
+
+ompl_ip::HeatMethodDistance::~HeatMethodDistance() = default;
+
+std::vector<std::uint8_t> ompl_ip::HeatMethodDistance::freeMask(const RegularGrid &grid, const Scene &scene,
+                                                                double inflation)
+{
+    std::vector<std::uint8_t> free(grid.size());
+    for (int k = 0; k < grid.counts[2]; ++k)
+        for (int j = 0; j < grid.counts[1]; ++j)
+            for (int i = 0; i < grid.counts[0]; ++i)
+                free[grid.index(i, j, k)] = scene.signedDistance(grid.position(i, j, k)) > inflation ? 1 : 0;
+    return free;
+}
+
+void ompl_ip::HeatMethodDistance::setup()
+{
+    OMPL_IP_REQUIRE(grid_.dimension == 2 || grid_.dimension == 3, "HeatMethodDistance: the grid must be 2D or 3D");
+    OMPL_IP_REQUIRE(grid_.spacing > 0.0, "HeatMethodDistance: the grid spacing must be positive");
+    OMPL_IP_REQUIRE(free_.size() == grid_.size(), "HeatMethodDistance: the free mask must have one entry per node");
+    OMPL_IP_REQUIRE(timeFactor_ > 0.0 && std::isfinite(timeFactor_),
+                    "HeatMethodDistance: the time factor must be positive");
+    ops_ = std::make_unique<Operators>();
+    Operators &ops = *ops_;
+    ops.iterative = grid_.dimension == 3;
+    const unsigned int dim = grid_.dimension;
+
+    // Compact numbering of the free nodes.
+    ops.compact.assign(grid_.size(), -1);
+    for (std::size_t v = 0; v < grid_.size(); ++v)
+        if (free_[v])
+        {
+            ops.compact[v] = static_cast<int>(ops.node.size());
+            ops.node.push_back(v);
+        }
+    const int n = static_cast<int>(ops.node.size());
+    OMPL_IP_REQUIRE(n > 0, "HeatMethodDistance: every node is blocked");
+
+    // Neighbours along each axis.
+    ops.neighbours.assign(static_cast<std::size_t>(n) * 2 * dim, -1);
+    ops.coordinates.resize(n);
+    const std::array<std::size_t, 3> stride{
+        {1, static_cast<std::size_t>(grid_.counts[0]), static_cast<std::size_t>(grid_.counts[0]) * grid_.counts[1]}};
+    for (int k = 0; k < grid_.counts[2]; ++k)
+        for (int j = 0; j < grid_.counts[1]; ++j)
+            for (int i = 0; i < grid_.counts[0]; ++i)
+            {
+                const std::size_t v = grid_.index(i, j, k);
+                const int c = ops.compact[v];
+                if (c < 0)
+                    continue;
+                const std::array<int, 3> ijk{{i, j, k}};
+                ops.coordinates[c] = ijk;
+                for (unsigned int a = 0; a < dim; ++a)
+                {
+                    int *slot = &ops.neighbours[(static_cast<std::size_t>(c) * dim + a) * 2];
+                    if (ijk[a] > 0)
+                        slot[0] = ops.compact[v - stride[a]];
+                    if (ijk[a] + 1 < grid_.counts[a])
+                        slot[1] = ops.compact[v + stride[a]];
+                }
+            }
+
+    // Connected components (breadth first), each pinned at its first node.
+    ops.component.assign(n, -1);
+    std::vector<int> queue;
+    queue.reserve(n);
+    for (int seed = 0; seed < n; ++seed)
+    {
+        if (ops.component[seed] >= 0)
+            continue;
+        const int id = static_cast<int>(ops.pinned.size());
+        ops.pinned.push_back(seed);
+        queue.clear();
+        queue.push_back(seed);
+        ops.component[seed] = id;
+        for (std::size_t q = 0; q < queue.size(); ++q)
+            for (unsigned int s = 0; s < 2 * dim; ++s)
+            {
+                const int w = ops.neighbours[static_cast<std::size_t>(queue[q]) * 2 * dim + s];
+                if (w >= 0 && ops.component[w] < 0)
+                {
+                    ops.component[w] = id;
+                    queue.push_back(w);
+                }
+            }
+    }
+
+    // Operators and factorizations. In 3D the heat step runs a fixed number of CG iterations (its tolerance, 0, is
+    // never met): the heat falls by tens of orders of magnitude across the grid and the distance needs its
+    // direction everywhere, but a relative-residual test would stop as soon as the peak converged.
+    ops.heatSolver.compute(ops.assemble(dim, timeFactor_, 1.0, false), dim, ops.coordinates, heatTolerance, 4000,
+                           false);
+    ops.poissonSolver.compute(ops.assemble(dim, 1.0, 0.0, true), dim, ops.coordinates, poissonTolerance, 500, true);
+}
+
+std::size_t ompl_ip::HeatMethodDistance::sourceNode(const Eigen::Vector3d &source) const
+{
+    const unsigned int dim = grid_.dimension;
+    const Eigen::Vector3d q = (source - grid_.origin) / grid_.spacing;
+    constexpr int radius = 2;
+    std::array<int, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}};
+    for (unsigned int a = 0; a < dim; ++a)
+    {
+        OMPL_IP_REQUIRE(std::isfinite(q[a]), "HeatMethodDistance: the source is not finite");
+        const double r = std::round(q[a]);
+        lo[a] = static_cast<int>(std::clamp(r - radius, 0.0, grid_.counts[a] - 1.0));
+        hi[a] = static_cast<int>(std::clamp(r + radius, 0.0, grid_.counts[a] - 1.0));
+    }
+    double best = radius * radius + 1e-9;
+    std::size_t bestNode = grid_.size();
+    for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+            for (int i = lo[0]; i <= hi[0]; ++i)
+            {
+                const std::size_t v = grid_.index(i, j, k);
+                if (!free_[v])
+                    continue;
+                double d2 = 0.0;
+                const std::array<int, 3> ijk{{i, j, k}};
+                for (unsigned int a = 0; a < dim; ++a)
+                    d2 += (ijk[a] - q[a]) * (ijk[a] - q[a]);
+                if (d2 < best)
+                {
+                    best = d2;
+                    bestNode = v;
+                }
+            }
+    OMPL_IP_REQUIRE(bestNode < grid_.size(),
+                    "HeatMethodDistance: no free grid node within 2 cells of the source (inside an obstacle or "
+                    "outside the grid)");
+    return bestNode;
+}
+
+Eigen::VectorXd ompl_ip::HeatMethodDistance::solveHeat(int s, double t, bool fresh) const
+{
+    const Operators &ops = *ops_;
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ops.node.size()));
+    delta[s] = 1.0;
+    std::vector<std::uint8_t> reachable(ops.node.size());
+    for (std::size_t i = 0; i < ops.node.size(); ++i)
+        reachable[i] = ops.component[i] == ops.component[s] ? 1 : 0;
+    if (!fresh)
+        return ops.heatSolver.solve(delta, nullptr, &reachable);
+    const RowMatrix A = ops.assemble(grid_.dimension, t / (grid_.spacing * grid_.spacing), 1.0, false);
+    SpdSolver solver;
+    solver.compute(A, grid_.dimension, ops.coordinates, heatTolerance, 4000, false);
+    return solver.solve(delta, nullptr, &reachable);
+}
+
+Eigen::VectorXd ompl_ip::HeatMethodDistance::distance(const Eigen::Vector3d &source) const
+{
+    const Operators &ops = *ops_;
+    const unsigned int dim = grid_.dimension;
+    const int s = ops.compact[sourceNode(source)];
+    const int n = static_cast<int>(ops.node.size());
+
+    // 1. Heat.
+    const Eigen::VectorXd u = solveHeat(s, time(), false);
+
+    // 2. The normalized flow X = -grad u / |grad u| and 3. the right-hand side (h G)^T X of K psi = (h G)^T X,
+    // with G the gradient (central differences, one-sided next to blocked nodes) and K = -h^2 L.
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < n; ++i)
+    {
+        const int *nb = &ops.neighbours[static_cast<std::size_t>(i) * 2 * dim];
+        double g[3] = {0.0, 0.0, 0.0};
+        double norm2 = 0.0;
+        for (unsigned int a = 0; a < dim; ++a)
+        {
+            const int m = nb[2 * a], p = nb[2 * a + 1];
+            g[a] = m >= 0 && p >= 0 ? 0.5 * (u[p] - u[m]) : p >= 0 ? u[p] - u[i] : m >= 0 ? u[i] - u[m] : 0.0;
+            norm2 += g[a] * g[a];
+        }
+        if (!(norm2 > 0.0) || !std::isfinite(norm2))
+            continue;
+        const double scale = -1.0 / std::sqrt(norm2);
+        for (unsigned int a = 0; a < dim; ++a)
+        {
+            const double x = scale * g[a];
+            const int m = nb[2 * a], p = nb[2 * a + 1];
+            if (m >= 0 && p >= 0)
+            {
+                rhs[p] += 0.5 * x;
+                rhs[m] -= 0.5 * x;
+            }
+            else if (p >= 0)
+            {
+                rhs[p] += x;
+                rhs[i] -= x;
+            }
+            else if (m >= 0)
+            {
+                rhs[i] += x;
+                rhs[m] -= x;
+            }
+        }
+    }
+
+    // 4. The Poisson problem, in cells (phi = h psi); the iterative solver starts from the straight distance.
+    const int sourceComponent = ops.component[s];
+    Eigen::VectorXd psi;
+    if (ops.iterative)
+    {
+        auto position = [&](int c)
+        { return Eigen::Vector3d(ops.coordinates[c][0], ops.coordinates[c][1], ops.coordinates[c][2]); };
+        const Eigen::Vector3d cs = position(s);
+        const double offset = (position(ops.pinned[sourceComponent]) - cs).norm();
+        Eigen::VectorXd guess = Eigen::VectorXd::Zero(n);
+        for (int i = 0; i < n; ++i)
+            if (ops.component[i] == sourceComponent)
+                guess[i] = (position(i) - cs).norm() - offset;
+        psi = ops.poissonSolver.solve(rhs, &guess);
+    }
+    else
+        psi = ops.poissonSolver.solve(rhs);
+
+    // 5. Shift, and the blocked value.
+    const double shift = calibrationShift(psi, s);
+    Eigen::VectorXd phi(static_cast<Eigen::Index>(grid_.size()));
+    double largest = 0.0;
+    for (int i = 0; i < n; ++i)
+        if (ops.component[i] == sourceComponent)
+        {
+            const double d = i == s ? 0.0 : std::max(0.0, grid_.spacing * (psi[i] - shift));
+            phi[static_cast<Eigen::Index>(ops.node[i])] = d;
+            largest = std::max(largest, d);
+        }
+    const double blocked = largest + blockedOffset();
+    for (std::size_t v = 0; v < grid_.size(); ++v)
+    {
+        const int c = ops.compact[v];
+        if (c < 0 || ops.component[c] != sourceComponent)
+            phi[static_cast<Eigen::Index>(v)] = blocked;
+    }
+    return phi;
+}
+
+double ompl_ip::HeatMethodDistance::calibrationShift(const Eigen::VectorXd &psi, int s) const
+{
+    const Operators &ops = *ops_;
+    const unsigned int dim = grid_.dimension;
+    const std::size_t nx = grid_.counts[0], ny = grid_.counts[1];
+    const std::size_t v = ops.node[s];
+    const std::array<int, 3> c{
+        {static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny))}};
+    constexpr double inner = 2.5, outer = 4.5;
+    constexpr int reach = 4;
+    std::vector<double> offsets;
+    offsets.reserve(dim == 3 ? 400 : 64);
+    std::array<int, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}};
+    for (unsigned int a = 0; a < dim; ++a)
+    {
+        lo[a] = std::max(0, c[a] - reach);
+        hi[a] = std::min(grid_.counts[a] - 1, c[a] + reach);
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+            for (int i = lo[0]; i <= hi[0]; ++i)
+            {
+                const int w = ops.compact[grid_.index(i, j, k)];
+                if (w < 0 || ops.component[w] != ops.component[s])
+                    continue;
+                const Eigen::Vector3d d(i - c[0], j - c[1], k - c[2]);
+                const double r = d.norm();
+                if (r <= inner || r > outer)
+                    continue;
+                // Only nodes that see the source along a straight line (their exact distance is r).
+                bool visible = true;
+                const int samples = static_cast<int>(std::ceil(4.0 * r));
+                for (int q = 1; q < samples && visible; ++q)
+                {
+                    const Eigen::Vector3d p =
+                        Eigen::Vector3d(c[0], c[1], c[2]) + (static_cast<double>(q) / samples) * d;
+                    visible =
+                        free_[grid_.index(static_cast<int>(std::lround(p[0])), static_cast<int>(std::lround(p[1])),
+                                          static_cast<int>(std::lround(p[2])))] != 0;
+                }
+                if (visible)
+                    offsets.push_back(psi[w] - r);
+            }
+    if (offsets.empty())
+        return psi[s];
+    std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
+    return offsets[offsets.size() / 2];
+}
+
+Eigen::VectorXd ompl_ip::HeatMethodDistance::heat(const Eigen::Vector3d &source, double t) const
+{
+    OMPL_IP_REQUIRE(t > 0.0 && std::isfinite(t), "HeatMethodDistance: the heat time must be positive");
+    const Operators &ops = *ops_;
+    const Eigen::VectorXd u = solveHeat(ops.compact[sourceNode(source)], t, true);
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid_.size()));
+    for (std::size_t c = 0; c < ops.node.size(); ++c)
+        full[static_cast<Eigen::Index>(ops.node[c])] = u[static_cast<Eigen::Index>(c)];
+    return full;
+}
