@@ -2,7 +2,7 @@
 #define OMPL_IP_OPTIMIZATION_CONSTRAINTS_GEODESIC_GOAL_CONSTRAINT_
 
 #include "ompl_ip/geodesic/GeodesicField.h"
-#include "ompl_ip/optimization/ConstraintTerm.h"
+#include "ompl_ip/optimization/constraints/EndEffectorGoalConstraint.h"
 
 namespace ompl_ip
 {
@@ -16,24 +16,18 @@ namespace ompl_ip
         the identity at the goal (full rank d), so Ipopt converges to the goal exactly.
 
         Rows: d. Jacobian: d x n on step T. */
-    class GeodesicGoalConstraint : public ConstraintTerm
+    class GeodesicGoalConstraint : public EndEffectorGoalConstraint
     {
     public:
         /** \brief Keypoint \e keypoint to the goal of \e field, blended between radii \e r0 < \e r1. */
         GeodesicGoalConstraint(const TrajectoryEvaluation &evaluation, GeodesicFieldPtr field, unsigned int keypoint,
                                double r0, double r1);
 
-        unsigned int rowCount() const override;
-        void bounds(double *lower, double *upper) const override;
-        void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
-
         /** \brief c(x) at a world point, with dc/dx (3 x 3) when not null. */
-        Eigen::Vector3d displacement(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const;
+        Eigen::Vector3d residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const override;
 
     private:
         GeodesicFieldPtr field_;
-        unsigned int keypoint_, dimension_, n_, steps_;
         double r0_, r1_;
     };
 }  // namespace ompl_ip

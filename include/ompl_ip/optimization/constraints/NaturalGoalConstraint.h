@@ -2,7 +2,7 @@
 #define OMPL_IP_OPTIMIZATION_CONSTRAINTS_NATURAL_GOAL_CONSTRAINT_
 
 #include "ompl_ip/geometry/WorkspaceGeometryMap.h"
-#include "ompl_ip/optimization/ConstraintTerm.h"
+#include "ompl_ip/optimization/constraints/EndEffectorGoalConstraint.h"
 
 namespace ompl_ip
 {
@@ -15,21 +15,17 @@ namespace ompl_ip
         geodesics elsewhere.
 
         Rows: d. Jacobian: d x n on step T. */
-    class NaturalGoalConstraint : public ConstraintTerm
+    class NaturalGoalConstraint : public EndEffectorGoalConstraint
     {
     public:
         /** \brief Keypoint \e keypoint to \e target through \e map. */
         NaturalGoalConstraint(const TrajectoryEvaluation &evaluation, std::shared_ptr<const WorkspaceGeometryMap> map,
                               unsigned int keypoint, const Eigen::Vector3d &target);
 
-        unsigned int rowCount() const override;
-        void bounds(double *lower, double *upper) const override;
-        void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        Eigen::Vector3d residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const override;
 
     private:
         std::shared_ptr<const WorkspaceGeometryMap> map_;
-        unsigned int keypoint_, dimension_, n_, steps_;
         Eigen::VectorXd targetValues_;      //!< phi_WS(x*)
         Eigen::MatrixXd targetJacobian_;    //!< J_phi(x*), (M + d) x 3
         mutable Eigen::VectorXd values_;    //!< scratch
