@@ -463,6 +463,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
 
     // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
     MotionProblemSettings settings = settings_;
+    settings.posturalPose = goalPose;  // the goal state, or for a keypoint goal the start's orientation there
     const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const Eigen::Vector3d target =
         goal.type == MotionGoal::Type::POSE ? Eigen::Vector3d(goalPose * effector) : goal.point;

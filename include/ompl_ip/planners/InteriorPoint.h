@@ -72,7 +72,8 @@ namespace ompl_ip
         void setVelocityWeight(double w);
         /** \brief Weight of the C-space velocity term. */
         double getVelocityWeight() const { return settings_.velocityWeight; }
-        /** \brief Weight of the joint postural term (final configuration towards the start's orientation). */
+        /** \brief Weight of the joint postural term: the final configuration towards the goal state (for a
+            KeypointGoal: the start's orientation with the end effector on the target). */
         void setPosturalWeight(double w);
         /** \brief Weight of the joint postural term. */
         double getPosturalWeight() const { return settings_.posturalWeight; }
