@@ -5,10 +5,7 @@
 
 ompl_ip::GeodesicGoalConstraint::GeodesicGoalConstraint(const TrajectoryEvaluation &evaluation, GeodesicFieldPtr field,
                                                         unsigned int keypoint, double r0, double r1)
-    : EndEffectorGoalConstraint("geodesic goal", evaluation, keypoint),
-      field_(std::move(field)),
-      r0_(r0),
-      r1_(r1)
+    : EndEffectorGoalConstraint("geodesic goal", evaluation, keypoint), field_(std::move(field)), r0_(r0), r1_(r1)
 {
     OMPL_IP_REQUIRE(field_ != nullptr, "The geodesic goal needs a geodesic field");
     OMPL_IP_REQUIRE(0.0 <= r0 && r0 < r1, "The blend radii need 0 <= r0 < r1");
