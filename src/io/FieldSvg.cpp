@@ -1,3 +1,4 @@
+#include "SvgText.h"
 #include "ompl_ip/io/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -40,12 +41,7 @@ namespace
         negative zero. */
     std::string num(double value, int decimals = 1)
     {
-        if (std::abs(value) < 0.5 * std::pow(10.0, -decimals))
-            value = 0.0;
-        std::ostringstream os;
-        os.imbue(std::locale::classic());
-        os << std::fixed << std::setprecision(decimals) << value;
-        return os.str();
+        return ompl_ip::svg::fixed(value, decimals);
     }
 
     /** \brief \e value in scientific notation with 2 decimals, independent of the global locale. */
@@ -63,46 +59,8 @@ namespace
         return std::round(10.0 * x) / 10.0;
     }
 
-    /** \brief \e text with the five XML special characters replaced by entities. */
-    std::string escapeXml(const std::string &text)
-    {
-        std::string escaped;
-        escaped.reserve(text.size());
-        for (char c : text)
-        {
-            switch (c)
-            {
-                case '&':
-                    escaped += "&amp;";
-                    break;
-                case '<':
-                    escaped += "&lt;";
-                    break;
-                case '>':
-                    escaped += "&gt;";
-                    break;
-                case '"':
-                    escaped += "&quot;";
-                    break;
-                case '\'':
-                    escaped += "&apos;";
-                    break;
-                default:
-                    escaped += c;
-            }
-        }
-        return escaped;
-    }
-
-    /** \brief The smallest of 1, 2, 5 times a power of ten that is at least \e x (> 0). */
-    double niceStep(double x)
-    {
-        const double power = std::pow(10.0, std::floor(std::log10(x)));
-        for (double m : {1.0, 2.0, 5.0, 10.0})
-            if (m * power >= x * (1.0 - 1e-9))
-                return m * power;
-        return 10.0 * power;
-    }
+    using ompl_ip::svg::escapeXml;
+    using ompl_ip::svg::niceStep;
 
     /** \brief The number of decimals that print multiples of \e step exactly. */
     int decimalsOf(double step)
@@ -380,14 +338,7 @@ namespace
     /** \brief "x,y x,y ..." of \e points. */
     std::string pointList(const std::vector<Eigen::Vector2d> &points)
     {
-        std::string list;
-        for (const Eigen::Vector2d &p : points)
-        {
-            if (!list.empty())
-                list += ' ';
-            list += num(p.x()) + ',' + num(p.y());
-        }
-        return list;
+        return ompl_ip::svg::pointList(points, 1);
     }
 
     /** \brief A plot area: a view of a slice with a label. */

@@ -1,3 +1,4 @@
+#include "SvgText.h"
 #include "ompl_ip/io/SvgWriter.h"
 #include "ompl_ip/io/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
@@ -83,57 +84,14 @@ namespace
         return os.str();
     }
 
-    /** \brief \e text with the five XML special characters replaced by entities. */
-    std::string escapeXml(const std::string &text)
-    {
-        std::string escaped;
-        escaped.reserve(text.size());
-        for (char c : text)
-        {
-            switch (c)
-            {
-                case '&':
-                    escaped += "&amp;";
-                    break;
-                case '<':
-                    escaped += "&lt;";
-                    break;
-                case '>':
-                    escaped += "&gt;";
-                    break;
-                case '"':
-                    escaped += "&quot;";
-                    break;
-                case '\'':
-                    escaped += "&apos;";
-                    break;
-                default:
-                    escaped += c;
-            }
-        }
-        return escaped;
-    }
+    using ompl_ip::svg::escapeXml;
+    using ompl_ip::svg::niceStep;
 
     /** \brief \e value in fixed notation with \e decimals digits, independent of the global locale, with no
         negative zero. */
     std::string num(double value, int decimals = 2)
     {
-        if (std::abs(value) < 0.5 * std::pow(10.0, -decimals))
-            value = 0.0;
-        std::ostringstream os;
-        os.imbue(std::locale::classic());
-        os << std::fixed << std::setprecision(decimals) << value;
-        return os.str();
-    }
-
-    /** \brief The smallest of 1, 2, 5 times a power of ten that is at least \e x (> 0). */
-    double niceStep(double x)
-    {
-        const double power = std::pow(10.0, std::floor(std::log10(x)));
-        for (double m : {1.0, 2.0, 5.0, 10.0})
-            if (m * power >= x * (1.0 - 1e-9))
-                return m * power;
-        return 10.0 * power;
+        return ompl_ip::svg::fixed(value, decimals);
     }
 
     /** \brief One view of the world: world axis \e u to the right, world axis \e v up, at a common scale. */
@@ -182,14 +140,7 @@ namespace
     /** \brief "x,y x,y ..." of \e points. */
     std::string pointList(const std::vector<Eigen::Vector2d> &points)
     {
-        std::string list;
-        for (const Eigen::Vector2d &p : points)
-        {
-            if (!list.empty())
-                list += ' ';
-            list += num(p.x()) + ',' + num(p.y());
-        }
-        return list;
+        return ompl_ip::svg::pointList(points, 2);
     }
 
     /** \brief The convex hull of \e points, counter-clockwise, without repeated or collinear points (Andrew's
