@@ -1,3 +1,4 @@
+#include "CommandLine.h"
 #include "Commands.h"
 
 #include "ompl_ip/geodesic/GeodesicField.h"
@@ -49,11 +50,7 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
         ("time-factor", po::value<double>()->default_value(HeatMethodSettings().timeFactor), "heat method time t = T h^2 (> 0)")
         ("inflation", po::value<double>()->default_value(0.5), "obstacles grown by this fraction of the robot's smallest keypoint radius (>= 0; 0.5 is what InteriorPoint's heat_inflation uses)");
     // clang-format on
-    po::positional_options_description positional;
-    positional.add("problem", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(arguments).options(options).positional(positional).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parseArguments(arguments, options);
     if (vm.count("help"))
     {
         std::cout << options << "\n"
@@ -90,17 +87,9 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
     const Scene &scene = *problem.scene;
     const unsigned int dimension = scene.dimension();
     settings.inflation = inflation * scene.robot().minRadius();
-    Eigen::Isometry3d goalPose = problem.goal;
-    std::string goalName = "goal";
-    if (vm.count("goal-index"))
-    {
-        const int index = vm["goal-index"].as<int>();
-        if (index < 0 || index >= static_cast<int>(problem.goalSet.size()))
-            throw InputError("--goal-index " + std::to_string(index) + ": " + problem.file + " has " +
-                             std::to_string(problem.goalSet.size()) + " goals in its [goal_set]");
-        goalPose = problem.goalSet[index];
-        goalName = "goal_set[" + std::to_string(index) + "]";
-    }
+    const Eigen::Isometry3d goalPose = selectedGoal(problem, vm);
+    const std::string goalName =
+        vm.count("goal-index") ? "goal_set[" + std::to_string(vm["goal-index"].as<int>()) + "]" : "goal";
     const Eigen::Vector3d &endEffector = scene.robot().keypoints()[scene.robot().endEffector()].position;
     Eigen::Vector3d goal = goalPose * endEffector, start = problem.start * endEffector;
     if (dimension == 2)

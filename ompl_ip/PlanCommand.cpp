@@ -1,3 +1,4 @@
+#include "CommandLine.h"
 #include "Commands.h"
 
 #include "ompl_ip/geometry/PathVerifier.h"
@@ -70,11 +71,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         ("json", "print a JSON summary on stdout")
         ("verbose,v", "print OMPL's informational messages on stderr");
     // clang-format on
-    po::positional_options_description positional;
-    positional.add("problem", 1);
-    po::variables_map vm;
-    po::store(po::command_line_parser(arguments).options(options).positional(positional).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parseArguments(arguments, options);
     if (vm.count("help"))
     {
         std::cout << options << "\n";
@@ -94,15 +91,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     // Everything that can be wrong with the input is checked before planning starts.
     const Problem problem = loadProblem(vm["problem"].as<std::string>());
     validateProblem(problem);
-    Eigen::Isometry3d goalPose = problem.goal;
-    if (vm.count("goal-index"))
-    {
-        const int index = vm["goal-index"].as<int>();
-        if (index < 0 || index >= static_cast<int>(problem.goalSet.size()))
-            throw InputError("--goal-index " + std::to_string(index) + ": " + problem.file + " has " +
-                             std::to_string(problem.goalSet.size()) + " goals in its [goal_set]");
-        goalPose = problem.goalSet[index];
-    }
+    const Eigen::Isometry3d goalPose = selectedGoal(problem, vm);
     const PlannerSpec spec = PlannerSpec::parse(vm["planner"].as<std::string>());
     const unsigned int dim = problem.scene->dimension();
     auto si = createSpaceInformation(problem.scene);

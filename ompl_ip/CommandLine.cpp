@@ -1,0 +1,27 @@
+#include "CommandLine.h"
+
+#include "ompl_ip/util/Exception.h"
+
+namespace po = boost::program_options;
+
+po::variables_map ompl_ip::cli::parseArguments(const std::vector<std::string> &arguments,
+                                               const po::options_description &options)
+{
+    po::positional_options_description positional;
+    positional.add("problem", 1);
+    po::variables_map vm;
+    po::store(po::command_line_parser(arguments).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+    return vm;
+}
+
+Eigen::Isometry3d ompl_ip::cli::selectedGoal(const Problem &problem, const po::variables_map &vm)
+{
+    if (!vm.count("goal-index"))
+        return problem.goal;
+    const int index = vm["goal-index"].as<int>();
+    if (index < 0 || index >= static_cast<int>(problem.goalSet.size()))
+        throw InputError("--goal-index " + std::to_string(index) + ": " + problem.file + " has " +
+                         std::to_string(problem.goalSet.size()) + " goals in its [goal_set]");
+    return problem.goalSet[index];
+}

@@ -1,0 +1,25 @@
+#ifndef OMPL_IP_CLI_COMMAND_LINE_
+#define OMPL_IP_CLI_COMMAND_LINE_
+
+#include "ompl_ip/io/ProblemFile.h"
+
+#include <boost/program_options.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ompl_ip
+{
+    namespace cli
+    {
+        /** \brief Parse \e arguments with \e options, the first positional argument being `problem`. */
+        boost::program_options::variables_map parseArguments(
+            const std::vector<std::string> &arguments, const boost::program_options::options_description &options);
+
+        /** \brief The problem's goal pose, or goal K of its [goal_set] when `--goal-index K` was given (InputError
+            when there is no such goal). */
+        Eigen::Isometry3d selectedGoal(const Problem &problem, const boost::program_options::variables_map &vm);
+    }  // namespace cli
+}  // namespace ompl_ip
+
+#endif
