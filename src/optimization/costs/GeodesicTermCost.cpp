@@ -10,10 +10,9 @@ ompl_ip::GeodesicTermCost::GeodesicTermCost(double weight, std::shared_ptr<const
       keypoints_(evaluation.keypointCount()),
       n_(evaluation.configurationSize()),
       outputs_(map_->outputDimension()),
-      previous_(outputs_),
-      current_(outputs_),
-      previousJacobian_(outputs_, 3),
-      currentJacobian_(outputs_, 3)
+      values_(outputs_, (steps_ + 1) * keypoints_),
+      mapJacobian_(outputs_, 3),
+      blocks_(outputs_, (steps_ + 1) * keypoints_ * n_)
 {
 }
 
@@ -42,25 +41,34 @@ void ompl_ip::GeodesicTermCost::evaluate(const TrajectoryEvaluation &evaluation,
                                          double *jacobian) const
 {
     const double scale = std::sqrt(static_cast<double>(steps_));  // 1 / sqrt(dt)
-    Eigen::Ref<Eigen::MatrixXd> previousJ(previousJacobian_), currentJ(currentJacobian_);
+    // phi_WS and its derivative at every keypoint of every step, once: each serves two residuals.
+    Eigen::Ref<Eigen::MatrixXd> mapJ(mapJacobian_);
+    for (unsigned int t = 0; t <= steps_; ++t)
+        for (unsigned int k = 0; k < keypoints_; ++k)
+        {
+            const unsigned int column = t * keypoints_ + k;
+            auto value = values_.col(column);
+            Eigen::Ref<Eigen::VectorXd> valueRef(value);
+            map_->compute(evaluation.keypoint(t, k), valueRef, jacobian && t > 0 ? &mapJ : nullptr);
+            if (jacobian && t > 0)
+                blocks_.middleCols(column * n_, n_).noalias() = mapJacobian_ * evaluation.keypointJacobian(t, k);
+        }
     std::size_t entry = 0;
     for (unsigned int t = 1; t <= steps_; ++t)
         for (unsigned int k = 0; k < keypoints_; ++k)
         {
-            map_->compute(evaluation.keypoint(t - 1, k), previous_, jacobian ? &previousJ : nullptr);
-            map_->compute(evaluation.keypoint(t, k), current_, jacobian ? &currentJ : nullptr);
+            const unsigned int current = t * keypoints_ + k, previous = (t - 1) * keypoints_ + k;
             Eigen::Map<Eigen::VectorXd>(residuals + ((t - 1) * keypoints_ + k) * outputs_, outputs_) =
-                scale * (current_ - previous_);
+                scale * (values_.col(current) - values_.col(previous));
             if (!jacobian)
                 continue;
             for (unsigned int o = 0; o < outputs_; ++o)
                 for (unsigned int s = (t == 1 ? 1 : t - 1); s <= t; ++s)
                 {
-                    const auto &J = evaluation.keypointJacobian(s, k);
                     const double sign = s == t ? scale : -scale;
-                    const Eigen::MatrixXd &mapJ = s == t ? currentJacobian_ : previousJacobian_;
+                    const unsigned int column = (s == t ? current : previous) * n_;
                     for (unsigned int j = 0; j < n_; ++j)
-                        jacobian[entry++] = sign * mapJ.row(o).dot(J.col(j));
+                        jacobian[entry++] = sign * blocks_(o, column + j);
                 }
         }
 }

@@ -31,9 +31,10 @@ namespace ompl_ip
         /** \brief T, K, n, M + d. */
         unsigned int steps_, keypoints_, n_, outputs_;
 
-        /** \brief Scratch: map values and Jacobians at steps t - 1 and t. */
-        mutable Eigen::VectorXd previous_, current_;
-        mutable Eigen::MatrixXd previousJacobian_, currentJacobian_;
+        /** \brief Scratch, filled once per evaluation: phi_WS of every keypoint at every step (one column each,
+            step-major), the map's Jacobian at one point, and d phi_WS(x_k(q_t)) / d q_t of every keypoint at every
+            step (an outputs x n block each, side by side). */
+        mutable Eigen::MatrixXd values_, mapJacobian_, blocks_;
     };
 }  // namespace ompl_ip
 
