@@ -1,6 +1,7 @@
 // The heat-method geodesic distance (Crane et al. 2013) against exact shortest-path distances: free space and a
 // wall in 2D and 3D (analytic), a maze in 2D (Dijkstra on a 4x finer grid), plus the field's invariants.
 
+#include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/geodesic/GridShortestPaths.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/geometry/BoxSignedDistance.h"
@@ -311,6 +312,20 @@ TEST(HeatMethodDistance, FreeSpace3D)
     EXPECT_EQ(localMinima(heat, phi, grid.index(20, 30, 25)), 0u);
 }
 
+TEST(HeatMethodDistance, IterativeSolvesStopWhenInterrupted)
+{
+    const RegularGrid grid = unitGrid(3, 24);
+    const std::vector<std::uint8_t> free(grid.size(), 1);
+    const HeatMethodDistance heat(grid, free);
+    const Eigen::Vector3d source = grid.position(5, 7, 9);
+    unsigned int polls = 0;
+    EXPECT_THROW(heat.distance(source, [&] { return ++polls >= 3; }), Interrupted);
+    EXPECT_EQ(polls, 3u);
+    // Never interrupted: the same field as without the callback.
+    const Eigen::VectorXd polled = heat.distance(source, [] { return false; });
+    EXPECT_LT((polled - heat.distance(source)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(HeatMethodDistance, Wall3D)
 {
     // A plate spanning the whole y range, open below: the free space is a product of the (x, z) section and the y
@@ -470,4 +485,36 @@ TEST(HeatMethodDistance, PlanarNarrowScene)
     const ErrorStats e = relativeError(grid, heat.freeNodes(), phi, exact, s);
     report("planar_narrow_2d", e);
     EXPECT_LE(e.mean, 0.03);
+}
+
+TEST(GeodesicField, StreamlineThroughTheCartesianHoleReachesAnOffCentreGoal)
+{
+    // The interpolated field's sink misses the goal by a cell or two; the streamline must not circle it.
+    const Problem problem = loadProblem(std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/cartesian_narrow.cfg");
+    HeatMethodSettings settings;
+    settings.inflation = 0.5 * problem.scene->robot().minRadius();
+    settings.resolution = 64;
+    const auto heat = std::make_shared<const HeatMethodDistance>(*problem.scene, settings);
+    const Eigen::Vector3d &effector = problem.scene->robot().keypoints()[problem.scene->robot().endEffector()].position;
+    for (const std::size_t g : {0u, 11u, 31u})
+    {
+        const GeodesicField field(heat, problem.goalSet[g] * effector);
+        const std::vector<Eigen::Vector3d> points = field.streamline(problem.start * effector, 0.5 * field.spacing());
+        ASSERT_GE(points.size(), 10u) << "goal " << g;
+        EXPECT_LT(points.size(), 200u) << "goal " << g;
+        EXPECT_NEAR((points.back() - field.goal()).norm(), 0.0, 1e-12) << "goal " << g;
+        bool crossed = false;
+        for (std::size_t i = 1; i + 1 < points.size(); ++i)
+        {
+            EXPECT_LT(field.distance(points[i]), field.distance(points[i - 1])) << "goal " << g << " point " << i;
+            EXPECT_GT(problem.scene->signedDistance(points[i]), 0.0) << "goal " << g << " point " << i;
+            if (points[i - 1].x() < 0.0 && points[i].x() >= 0.0)
+            {
+                crossed = true;
+                EXPECT_LT(std::abs(points[i].y()), 0.175) << "goal " << g;
+                EXPECT_LT(std::abs(points[i].z()), 0.175) << "goal " << g;
+            }
+        }
+        EXPECT_TRUE(crossed) << "goal " << g;
+    }
 }

@@ -91,8 +91,22 @@ TEST(InteriorPoint, FreeSpaceOptimumIsTheStraightLineInFewIterations)
             d == 2 ? rigid_body::planarPose(-1, -1, 0.3) : rigid_body::axisAnglePose({-1, -1, 0}, {1, 2, 3}, 0.4);
         const Eigen::Isometry3d goal =
             d == 2 ? rigid_body::planarPose(1.5, 0.5, 1.2) : rigid_body::axisAnglePose({1, 1, 1}, {0, 1, 0}, 1.0);
+        // The default geodesic attractor solves free space as fast.
+        {
+            auto pdef = definition(si, start, goal, d);
+            InteriorPoint planner(si);
+            EXPECT_EQ(planner.getAttractor(), "geodesic");
+            planner.setProblemDefinition(pdef);
+            ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_EQ(planner.solveCount(), 1u);
+            EXPECT_LE(planner.lastResult().iterations, 20u);
+        }
+        // With the Euclidean attractor and no geodesic term (whose keypoint velocities weigh rotation against
+        // translation differently) the optimum is the acceleration cost's alone.
         auto pdef = definition(si, start, goal, d);
         InteriorPoint planner(si);
+        planner.setAttractor("euclidean");
+        planner.setGeodesicWeight(0.0);
         planner.setProblemDefinition(pdef);
         ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_EQ(planner.solveCount(), 1u);
@@ -285,7 +299,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"attractor", "geodesic"},
                                                        {"geodesic_weight", "10"},
                                                        {"flow_weight", "1"},
-                                                       {"flow_initialization", "1"},
+                                                       {"initialization", "flow"},
                                                        {"heat_resolution", "80"},
                                                        {"heat_inflation", "0.5"},
                                                        {"geometry_length_scale", "0.5"}};

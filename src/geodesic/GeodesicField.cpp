@@ -69,10 +69,12 @@ namespace
     }
 }  // namespace
 
-ompl_ip::GeodesicField::GeodesicField(std::shared_ptr<const HeatMethodDistance> heat, const Eigen::Vector3d &goal)
+ompl_ip::GeodesicField::GeodesicField(std::shared_ptr<const HeatMethodDistance> heat, const Eigen::Vector3d &goal,
+                                      const std::function<bool()> &interrupted)
     : goal_(goal),
       heat_(std::move(heat)),
-      spline_(std::make_shared<GridInterpolation>(heat_->grid(), continued(*heat_, heat_->distance(goal), reached_)))
+      spline_(std::make_shared<GridInterpolation>(heat_->grid(),
+                                                  continued(*heat_, heat_->distance(goal, interrupted), reached_)))
 {
     if (heat_->grid().dimension == 2)
         goal_.z() = 0.0;
@@ -91,9 +93,13 @@ std::vector<Eigen::Vector3d> ompl_ip::GeodesicField::streamline(const Eigen::Vec
 {
     std::vector<Eigen::Vector3d> points{start};
     Eigen::Vector3d p = start;
+    // Near the goal the interpolated field's sink is off by up to a cell or two, and the flow circles it: finish
+    // straight from where the geodesic goal constraint blends into the Euclidean one.
+    const double finish = std::max(step, kStreamlineFinish * spacing());
+    double value = distance(p);
     while (points.size() < maxPoints)
     {
-        if ((p - goal_).norm() <= step)
+        if ((p - goal_).norm() <= finish)
         {
             points.push_back(goal_);
             break;
@@ -103,7 +109,12 @@ std::vector<Eigen::Vector3d> ompl_ip::GeodesicField::streamline(const Eigen::Vec
         const Eigen::Vector3d direction = flow(half);
         if (direction.squaredNorm() == 0.0)
             break;
-        p += step * direction;
+        const Eigen::Vector3d next = p + step * direction;
+        const double nextValue = distance(next);
+        if (!(nextValue < value))  // a spurious sink or a saddle: the goal is not reached
+            break;
+        p = next;
+        value = nextValue;
         points.push_back(p);
     }
     return points;

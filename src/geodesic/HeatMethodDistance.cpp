@@ -89,7 +89,8 @@ namespace
             tolerance relative to \f$ (|A| x)_i \f$: the componentwise backward error, which is what the far field
             needs. */
         Eigen::VectorXd solve(const Eigen::VectorXd &b, const Eigen::VectorXd &guess,
-                              const std::vector<std::uint8_t> *positive = nullptr) const
+                              const std::vector<std::uint8_t> *positive = nullptr,
+                              const std::function<bool()> &interrupted = {}) const
         {
             const RowMatrix &A = levels_.front().A;
             Eigen::VectorXd x = guess, r = b - A * x, z(b.size()), p(b.size()), q(b.size());
@@ -124,6 +125,8 @@ namespace
             double rz = r.dot(z);
             for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
             {
+                if (interrupted && iterations_ % 8 == 0 && interrupted())
+                    throw ompl_ip::Interrupted("HeatMethodDistance: interrupted");
                 q.noalias() = A * p;
                 const double pq = p.dot(q);
                 if (!(pq > 0.0) || !std::isfinite(rz))
@@ -231,11 +234,12 @@ namespace
         /** Solves A x = b, starting from \e guess (zero when null) in 3D; see MultigridCg::solve() for
             \e positive. */
         Eigen::VectorXd solve(const Eigen::VectorXd &b, const Eigen::VectorXd *guess = nullptr,
-                              const std::vector<std::uint8_t> *positive = nullptr) const
+                              const std::vector<std::uint8_t> *positive = nullptr,
+                              const std::function<bool()> &interrupted = {}) const
         {
             if (!iterative_)
                 return ldlt_.solve(b);
-            return multigrid_.solve(b, guess ? *guess : Eigen::VectorXd::Zero(b.size()).eval(), positive);
+            return multigrid_.solve(b, guess ? *guess : Eigen::VectorXd::Zero(b.size()).eval(), positive, interrupted);
         }
 
         /** CG iterations of the last solve (0 in 2D). */
@@ -466,7 +470,8 @@ std::size_t ompl_ip::HeatMethodDistance::sourceNode(const Eigen::Vector3d &sourc
     return bestNode;
 }
 
-Eigen::VectorXd ompl_ip::HeatMethodDistance::solveHeat(int s, double t, bool fresh) const
+Eigen::VectorXd ompl_ip::HeatMethodDistance::solveHeat(int s, double t, bool fresh,
+                                                       const std::function<bool()> &interrupted) const
 {
     const Operators &ops = *ops_;
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ops.node.size()));
@@ -475,7 +480,7 @@ Eigen::VectorXd ompl_ip::HeatMethodDistance::solveHeat(int s, double t, bool fre
     for (std::size_t i = 0; i < ops.node.size(); ++i)
         reachable[i] = ops.component[i] == ops.component[s] ? 1 : 0;
     if (!fresh)
-        return ops.heatSolver.solve(delta, nullptr, &reachable);
+        return ops.heatSolver.solve(delta, nullptr, &reachable, interrupted);
     const RowMatrix A = ops.assemble(grid_.dimension, t / (grid_.spacing * grid_.spacing), 1.0, false);
     SpdSolver solver;
     solver.compute(A, grid_.dimension, ops.coordinates, heatTolerance, 4000, false);
@@ -484,13 +489,19 @@ Eigen::VectorXd ompl_ip::HeatMethodDistance::solveHeat(int s, double t, bool fre
 
 Eigen::VectorXd ompl_ip::HeatMethodDistance::distance(const Eigen::Vector3d &source) const
 {
+    return distance(source, {});
+}
+
+Eigen::VectorXd ompl_ip::HeatMethodDistance::distance(const Eigen::Vector3d &source,
+                                                      const std::function<bool()> &interrupted) const
+{
     const Operators &ops = *ops_;
     const unsigned int dim = grid_.dimension;
     const int s = ops.compact[sourceNode(source)];
     const int n = static_cast<int>(ops.node.size());
 
     // 1. Heat.
-    const Eigen::VectorXd u = solveHeat(s, time(), false);
+    const Eigen::VectorXd u = solveHeat(s, time(), false, interrupted);
 
     // 2. The normalized flow X = -grad u / |grad u| and 3. the right-hand side (h G)^T X of K psi = (h G)^T X,
     // with G the gradient (central differences, one-sided next to blocked nodes) and K = -h^2 L.
@@ -544,7 +555,7 @@ Eigen::VectorXd ompl_ip::HeatMethodDistance::distance(const Eigen::Vector3d &sou
         for (int i = 0; i < n; ++i)
             if (ops.component[i] == sourceComponent)
                 guess[i] = (position(i) - cs).norm() - offset;
-        psi = ops.poissonSolver.solve(rhs, &guess);
+        psi = ops.poissonSolver.solve(rhs, &guess, nullptr, interrupted);
     }
     else
         psi = ops.poissonSolver.solve(rhs);

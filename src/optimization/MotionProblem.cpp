@@ -76,8 +76,9 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
             OMPL_IP_REQUIRE((settings.field->goal() - target).norm() < 1e-9,
                             "The geodesic field must be computed for the end effector's goal");
             const double h = settings.field->spacing();
-            nlp->addConstraint(
-                std::make_shared<GeodesicGoalConstraint>(evaluation, settings.field, endEffector, 3.0 * h, 6.0 * h));
+            nlp->addConstraint(std::make_shared<GeodesicGoalConstraint>(evaluation, settings.field, endEffector,
+                                                                        GeodesicField::kStreamlineFinish * h,
+                                                                        2.0 * GeodesicField::kStreamlineFinish * h));
             break;
         }
     }

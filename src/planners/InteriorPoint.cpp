@@ -37,6 +37,10 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = false;
     specs_.directed = true;
+    // The best condition of the paper's ablation (benchmarks/README.md, Table III): the geodesic attractor with
+    // a strong geodesic term.
+    settings_.attractor = Attractor::GEODESIC;
+    settings_.geodesicWeight = 50.0;
 
     using P = InteriorPoint;
     declareParam<unsigned int>("time_steps", this, &P::setTimeSteps, &P::getTimeSteps, "4:1:400");
@@ -64,7 +68,8 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<std::string>("attractor", this, &P::setAttractor, &P::getAttractor, "euclidean,natural,geodesic");
     declareParam<double>("geodesic_weight", this, &P::setGeodesicWeight, &P::getGeodesicWeight, "0.:10.:100.");
     declareParam<double>("flow_weight", this, &P::setFlowWeight, &P::getFlowWeight, "0.:1.:100.");
-    declareParam<bool>("flow_initialization", this, &P::setFlowInitialization, &P::getFlowInitialization, "0,1");
+    declareParam<std::string>("initialization", this, &P::setInitialization, &P::getInitialization,
+                              "straight,stationary,flow");
     declareParam<unsigned int>("heat_resolution", this, &P::setHeatResolution, &P::getHeatResolution, "0:10:200");
     declareParam<double>("heat_inflation", this, &P::setHeatInflation, &P::getHeatInflation, "0.:0.1:1.");
     declareParam<double>("geometry_length_scale", this, &P::setGeometryLengthScale, &P::getGeometryLengthScale,
@@ -159,6 +164,33 @@ void ompl_ip::InteriorPoint::setAttractor(const std::string &attractor)
     settings_.attractor = attractorFromString(attractor);
 }
 
+void ompl_ip::InteriorPoint::setInitialization(const std::string &initialization)
+{
+    if (initialization == "straight")
+        initialization_ = Initialization::STRAIGHT;
+    else if (initialization == "stationary")
+        initialization_ = Initialization::STATIONARY;
+    else if (initialization == "flow")
+        initialization_ = Initialization::FLOW;
+    else
+        throw InputError("InteriorPoint: unknown initialization '" + initialization +
+                         "' (straight, stationary or flow)");
+}
+
+std::string ompl_ip::InteriorPoint::getInitialization() const
+{
+    switch (initialization_)
+    {
+        case Initialization::STATIONARY:
+            return "stationary";
+        case Initialization::FLOW:
+            return "flow";
+        case Initialization::STRAIGHT:
+            break;
+    }
+    return "straight";
+}
+
 void ompl_ip::InteriorPoint::setGeodesicWeight(double w)
 {
     settings_.geodesicWeight = nonNegative("geodesic_weight", w);
@@ -190,10 +222,14 @@ void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
     settings_.geometryLengthScale = rho;
 }
 
-ompl_ip::GeodesicFieldPtr ompl_ip::InteriorPoint::geodesicField(const Eigen::Vector3d &target)
+bool ompl_ip::InteriorPoint::needsGeodesicField() const
 {
-    if (field_ && (field_->goal() - target).norm() < 1e-12)
-        return field_;
+    return settings_.attractor == Attractor::GEODESIC || settings_.flowWeight > 0.0 ||
+           initialization_ == Initialization::FLOW;
+}
+
+void ompl_ip::InteriorPoint::buildHeatMethod()
+{
     if (!heat_)
     {
         HeatMethodSettings settings = heatSettings_;
@@ -203,7 +239,15 @@ ompl_ip::GeodesicFieldPtr ompl_ip::InteriorPoint::geodesicField(const Eigen::Vec
                                                          : 64;
         heat_ = std::make_shared<HeatMethodDistance>(*scene_, settings);
     }
-    field_ = std::make_shared<GeodesicField>(heat_, target);
+}
+
+ompl_ip::GeodesicFieldPtr ompl_ip::InteriorPoint::geodesicField(const Eigen::Vector3d &target,
+                                                                const std::function<bool()> &interrupted)
+{
+    if (field_ && (field_->goal() - target).norm() < 1e-12)
+        return field_;
+    buildHeatMethod();
+    field_ = std::make_shared<GeodesicField>(heat_, target, interrupted);
     return field_;
 }
 
@@ -278,6 +322,20 @@ std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectory(const 
     return trajectory;
 }
 
+ompl_ip::Trajectory ompl_ip::InteriorPoint::stationaryTrajectory(const Eigen::Isometry3d &start,
+                                                                 const Eigen::Isometry3d &goalPose) const
+{
+    const unsigned int d = scene_->dimension(), T = timeSteps_;
+    Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
+    const double startAngle = d == 2 ? trajectory.configurations()(2, 0) : 0.0;
+    for (unsigned int t = 1; t < T; ++t)
+        trajectory.setPose(t, start, startAngle);
+    Eigen::Isometry3d last = goalPose;
+    last.translation() = start.translation();
+    trajectory.setPose(T, last, d == 2 ? trajectory.configurations()(2, T) : 0.0);
+    return trajectory;
+}
+
 void ompl_ip::InteriorPoint::setInitialPath(const og::PathGeometric &path)
 {
     OMPL_IP_REQUIRE(path.getStateCount() >= 2, "An initial path needs at least two states");
@@ -295,6 +353,19 @@ void ompl_ip::InteriorPoint::setup()
                             ": the SpaceInformation must come from ompl_ip::createSpaceInformation(), or "
                             "the scene be given to the constructor");
         scene_ = checker->scene();
+    }
+    // The goal-independent part of the geodesic field (grid, operators, factorizations) belongs to setup, as
+    // OMPL's planners do their precomputation there; solve() only solves for the goal, within its time.
+    if (needsGeodesicField())
+    {
+        try
+        {
+            buildHeatMethod();
+        }
+        catch (const ompl::Exception &e)  // solve() tries again and reports it as an invalid goal
+        {
+            OMPL_ERROR("%s: no heat method for the geodesic field: %s", getName().c_str(), e.what());
+        }
     }
 }
 
@@ -372,6 +443,16 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::initialTrajectory(const Eigen::Isome
 {
     const unsigned int d = scene_->dimension(), T = timeSteps_;
     Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
+    if (initialization_ == Initialization::STATIONARY)
+        trajectory = stationaryTrajectory(start, goalPose);
+    else if (initialization_ == Initialization::FLOW)
+    {
+        if (auto flow = flowTrajectory(start, goalPose, goal))
+            trajectory = *flow;
+        else if (!perturb)
+            OMPL_WARN("%s: the geodesic flow does not reach the goal; starting from the straight line",
+                      getName().c_str());
+    }
     if (!perturb || perturbation_ <= 0.0)
         return trajectory;
     // A smooth random bump, zero at both ends: positions by a fraction of the workspace, rotations of pi.
@@ -467,11 +548,15 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const Eigen::Vector3d target =
         goal.type == MotionGoal::Type::POSE ? Eigen::Vector3d(goalPose * effector) : goal.point;
-    if (settings.attractor == Attractor::GEODESIC || settings.flowWeight > 0.0 || flowInitialization_)
+    if (needsGeodesicField())
     {
         try
         {
-            settings.field = geodesicField(target);
+            settings.field = geodesicField(target, [&ptc] { return ptc(); });
+        }
+        catch (const Interrupted &)
+        {
+            return ob::PlannerStatus::TIMEOUT;
         }
         catch (const ompl::Exception &e)
         {
@@ -482,14 +567,6 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
 
     Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, timeSteps_)
                                          : initialTrajectory(startPose, goalPose, goal, false);
-    if (flowInitialization_ && !initialPath_)
-    {
-        if (auto flow = flowTrajectory(startPose, goalPose, goal))
-            trajectory = *flow;
-        else
-            OMPL_WARN("%s: the geodesic flow does not reach the goal; starting from the straight line",
-                      getName().c_str());
-    }
     anchor(trajectory);
 
     unsigned int restarts = 0;

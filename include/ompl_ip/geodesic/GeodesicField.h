@@ -4,6 +4,7 @@
 #include "ompl_ip/geodesic/GridInterpolation.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -16,12 +17,19 @@ namespace ompl_ip
     class GeodesicField
     {
     public:
+        /** \brief Grid spacings around the goal within which the interpolated field is not trusted (its sink is
+            off by a cell or two): streamlines finish straight from there, and the geodesic goal constraint
+            blends into the Euclidean one between this radius and twice it. */
+        static constexpr double kStreamlineFinish = 3.0;
+
         /** \brief The field of \e scene towards \e goal, obstacles grown as \e settings say. */
         GeodesicField(const Scene &scene, const Eigen::Vector3d &goal,
                       const HeatMethodSettings &settings = HeatMethodSettings());
 
-        /** \brief The field towards \e goal of an existing heat method (its factorizations are reused). */
-        GeodesicField(std::shared_ptr<const HeatMethodDistance> heat, const Eigen::Vector3d &goal);
+        /** \brief The field towards \e goal of an existing heat method (its factorizations are reused); throws
+            ompl_ip::Interrupted when \e interrupted (if given) returns true during the solves. */
+        GeodesicField(std::shared_ptr<const HeatMethodDistance> heat, const Eigen::Vector3d &goal,
+                      const std::function<bool()> &interrupted = {});
 
         /** \brief The distance at \e p, with gradient and Hessian when not null (allocation-free). */
         double distance(const Eigen::Vector3d &p, Eigen::Vector3d *gradient = nullptr,
@@ -34,8 +42,9 @@ namespace ompl_ip
             vanishes. */
         Eigen::Vector3d flow(const Eigen::Vector3d &p) const;
 
-        /** \brief Points from \e start following the flow with steps of \e step until within \e step of the
-            goal or \e maxPoints are reached; the last point is the goal when it was reached. */
+        /** \brief Points from \e start following the flow with steps of \e step while the distance decreases,
+            until within kStreamlineFinish grid spacings (or \e step) of the goal or \e maxPoints are reached; the
+            last point is the goal when it was reached. */
         std::vector<Eigen::Vector3d> streamline(const Eigen::Vector3d &start, double step,
                                                 std::size_t maxPoints = 10000) const;
 

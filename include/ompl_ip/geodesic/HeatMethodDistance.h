@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -107,6 +108,10 @@ namespace ompl_ip
             reachable value plus blockedOffset(). Throws ompl_ip::Exception as sourceNode() does. */
         Eigen::VectorXd distance(const Eigen::Vector3d &source) const;
 
+        /** \brief distance(), polling \e interrupted during the iterative (3D) solves; throws
+            ompl_ip::Interrupted as soon as it returns true. */
+        Eigen::VectorXd distance(const Eigen::Vector3d &source, const std::function<bool()> &interrupted) const;
+
         /** \brief The heat u after the unit source at \e source (snapped) diffused for time \e t (> 0): the solution
             of (I - t L) u = delta (one implicit step, with the boundary treatment of distance()), zero at blocked
             nodes. For pictures (Fig. 2 of the paper); it factorizes a fresh operator on every call. */
@@ -121,7 +126,7 @@ namespace ompl_ip
 
         /** \brief Solves the heat step for \e t on the free nodes (compact order) with unit source at compact
             index \e s, using the stored factorizations when \e fresh is false. */
-        Eigen::VectorXd solveHeat(int s, double t, bool fresh) const;
+        Eigen::VectorXd solveHeat(int s, double t, bool fresh, const std::function<bool()> &interrupted = {}) const;
 
         /** \brief The constant to subtract from the Poisson solution \e psi (in cells) so that it matches the straight
             distance on the nodes 2.5 to 4.5 cells from the source node \e s (compact index) that see it (the

@@ -12,6 +12,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -142,10 +143,13 @@ namespace ompl_ip
         void setFlowWeight(double w);
         /** \brief Weight of the geodesic flow agreement term. */
         double getFlowWeight() const { return settings_.flowWeight; }
-        /** \brief Start from the end effector's streamline of the geodesic flow instead of the straight line. */
-        void setFlowInitialization(bool flow) { flowInitialization_ = flow; }
-        /** \brief Whether the first trajectory follows the geodesic flow. */
-        bool getFlowInitialization() const { return flowInitialization_; }
+        /** \brief The first trajectory, and the one restarts perturb: `straight` (the straight line from start
+            to goal), `stationary` (every step at the start; the goal constraint pulls the motion out, the way
+            KOMO starts) or `flow` (the end effector on the geodesic flow's streamline, the principal axis
+            turned along it; the straight line when the streamline misses the goal). */
+        void setInitialization(const std::string &initialization);
+        /** \brief The first trajectory: `straight`, `stationary` or `flow`. */
+        std::string getInitialization() const;
         /** \brief Nodes of the heat-method grid along the longest side of the bounds (0: 100 in 2D, 64 in 3D). */
         void setHeatResolution(unsigned int resolution);
         /** \brief Nodes of the heat-method grid along the longest side. */
@@ -200,8 +204,18 @@ namespace ompl_ip
         Trajectory initialTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
                                      const MotionGoal &goal, bool perturb);
 
-        /** \brief The geodesic field to \e target (cached; the heat method's factorization is reused). */
-        GeodesicFieldPtr geodesicField(const Eigen::Vector3d &target);
+        /** \brief Every step at \e start, but the last at \e goalPose's orientation (its winding in SE(2)). */
+        Trajectory stationaryTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose) const;
+
+        /** \brief Whether the attractor, a term or the initialization needs the geodesic field. */
+        bool needsGeodesicField() const;
+
+        /** \brief The goal-independent heat method (grid, operators, factorizations), unless it exists. */
+        void buildHeatMethod();
+
+        /** \brief The geodesic field to \e target (cached; the heat method's factorization is reused); throws
+            ompl_ip::Interrupted when \e interrupted returns true before it is done. */
+        GeodesicFieldPtr geodesicField(const Eigen::Vector3d &target, const std::function<bool()> &interrupted = {});
 
         /** \brief A trajectory whose end effector follows the geodesic flow from the start to \e goalPose's;
             empty when the streamline does not reach it. */
@@ -220,7 +234,13 @@ namespace ompl_ip
         double perturbation_{0.3};
         unsigned long randomSeed_{0};
         bool anytime_{false};
-        bool flowInitialization_{false};
+        /** \brief How the first trajectory is made (setInitialization()). */
+        enum class Initialization
+        {
+            STRAIGHT,
+            STATIONARY,
+            FLOW
+        } initialization_{Initialization::STRAIGHT};
         double heatInflation_{0.5};
         unsigned int heatResolution_{0};
         HeatMethodSettings heatSettings_;

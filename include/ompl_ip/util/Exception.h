@@ -26,6 +26,14 @@ namespace ompl_ip
         /** \brief An input error with a complete message. */
         explicit InputError(const std::string &what) : Exception(what) {}
     };
+
+    /** \brief A long computation stopped because its caller asked it to (a planner's termination condition). */
+    class Interrupted : public Exception
+    {
+    public:
+        /** \brief An interruption with the message \e what. */
+        explicit Interrupted(const std::string &what) : Exception(what) {}
+    };
 }  // namespace ompl_ip
 
 /** \brief Throw ompl_ip::Exception with \e message, followed by the source file and line of the throw. */
