@@ -4,8 +4,10 @@
 // the end effector at the goal set's point (orientation free, KeypointGoal). A run succeeds when the goal is
 // reached and the whole path passes the independent check.
 //
-//   ablation_benchmark [TIME_LIMIT=5] [SHARD=0] [SHARDS=1] > rows.csv
+//   ablation_benchmark [TIME_LIMIT=5] [SHARD=0] [SHARDS=1] [--scene S]... [--attractor A]...
+//                      [--initialization straight|stationary|flow] > rows.csv
 //
+// (default: the three scenes, the three attractors, the straight-line initialization, as in Table III)
 // Prints one CSV line per run: scene,attractor,geodesic_weight,flow_weight,goal,success,collision_free,
 // goal_reached,time. benchmarks/run_ablation.sh runs two shards on two cores and makes the table.
 
@@ -22,6 +24,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 int main(int argc, char **argv)
 {
@@ -29,8 +32,29 @@ int main(int argc, char **argv)
     const double limit = argc > 1 ? std::stod(argv[1]) : 5.0;
     const int shard = argc > 2 ? std::stoi(argv[2]) : 0;
     const int shards = argc > 3 ? std::stoi(argv[3]) : 1;
+    std::vector<std::string> scenes, attractors;
+    std::string initialization = "straight";
+    for (int i = 4; i + 1 < argc; i += 2)
+    {
+        const std::string flag = argv[i];
+        if (flag == "--scene")
+            scenes.push_back(argv[i + 1]);
+        else if (flag == "--attractor")
+            attractors.push_back(argv[i + 1]);
+        else if (flag == "--initialization")
+            initialization = argv[i + 1];
+        else
+        {
+            std::fprintf(stderr, "ablation_benchmark: unknown option %s\n", flag.c_str());
+            return 2;
+        }
+    }
+    if (scenes.empty())
+        scenes = {"planar_narrow", "cartesian_narrow", "cartesian_maze"};
+    if (attractors.empty())
+        attractors = {"euclidean", "natural", "geodesic"};
     int run = 0;
-    for (const std::string scene : {"planar_narrow", "cartesian_narrow", "cartesian_maze"})
+    for (const std::string &scene : scenes)
     {
         const ompl_ip::Problem problem =
             ompl_ip::loadProblem(std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/" + scene + ".cfg");
@@ -42,7 +66,7 @@ int main(int argc, char **argv)
         if (scene == "planar_narrow")
             flows.push_back(10.0);
         for (double flow : flows)
-            for (const char *attractor : {"euclidean", "natural", "geodesic"})
+            for (const std::string &attractor : attractors)
                 for (double weight : {0.0, 10.0, 50.0})
                 {
                     // One planner per condition: the heat method's factorization is reused across goals.
@@ -51,6 +75,7 @@ int main(int argc, char **argv)
                     planner.setGeodesicWeight(weight);
                     planner.setFlowWeight(flow);
                     planner.setRestarts(0);
+                    planner.setInitialization(initialization);
                     for (std::size_t g = 0; g < problem.goalSet.size(); ++g)
                     {
                         if (run++ % shards != shard)
@@ -67,8 +92,8 @@ int main(int argc, char **argv)
                         const ompl::base::PlannerStatus status = planner.solve(limit);
                         const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
                         const bool success = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-                        std::printf("%s,%s,%g,%g,%zu,%d,%d,%d,%.4f\n", scene.c_str(), attractor, weight, flow, g,
-                                    success, planner.lastPathValid(), planner.lastPathReachedGoal(), elapsed);
+                        std::printf("%s,%s,%g,%g,%zu,%d,%d,%d,%.4f\n", scene.c_str(), attractor.c_str(), weight, flow,
+                                    g, success, planner.lastPathValid(), planner.lastPathReachedGoal(), elapsed);
                         std::fflush(stdout);
                     }
                 }

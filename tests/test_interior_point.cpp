@@ -287,6 +287,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"collision_midpoints", "0"},
                                                        {"constraint_curvature", "1"},
                                                        {"max_step", "0.3"},
+                                                       {"collision_per_obstacle", "1"},
+                                                       {"trust_region", "0.2"},
                                                        {"mu_strategy", "monotone"},
                                                        {"tolerance", "0.001"},
                                                        {"max_iterations", "50"},

@@ -6,11 +6,13 @@
 
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/MotionProblem.h"
+#include "ompl_ip/optimization/constraints/CollisionConstraint.h"
 #include "ompl_ip/optimization/costs/CliqueCost.h"
 #include "ompl_ip/robot/Rotation.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 using namespace ompl_ip;
@@ -24,7 +26,8 @@ namespace
         std::string file;
         MotionGoal::Type goal;
         Attractor attractor{Attractor::EUCLIDEAN};
-        bool riemannian{false};  //!< with the geodesic and flow terms
+        bool riemannian{false};   //!< with the geodesic and flow terms
+        bool perObstacle{false};  //!< collision rows per step and obstacle
     };
 
     /** A random trajectory near the straight line of \e problem, T = 8, with random chart centres. */
@@ -52,6 +55,7 @@ namespace
         settings.posturalPose = problem.goal;
         settings.softminTemperature = 20.0;  // smooth enough for central differences
         settings.attractor = c.attractor;
+        settings.collisionPerObstacle = c.perObstacle;
         if (c.riemannian)
         {
             settings.geodesicWeight = 3.0;
@@ -153,13 +157,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"planar_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::NATURAL, true},
                       Case{"planar_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true},
                       Case{"cartesian_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::GEODESIC, true},
-                      Case{"cartesian_maze.cfg", MotionGoal::Type::POSE, Attractor::NATURAL, true}),
+                      Case{"cartesian_maze.cfg", MotionGoal::Type::POSE, Attractor::NATURAL, true},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::EUCLIDEAN, false, true},
+                      Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true}),
     [](const ::testing::TestParamInfo<Case> &info)
     {
         std::string name = info.param.file.substr(0, info.param.file.find('.'));
         name += info.param.goal == MotionGoal::Type::POSE ? "_pose" : "_keypoint";
         name += "_" + toString(info.param.attractor);
-        return name + (info.param.riemannian ? "_riemannian" : "");
+        return name + (info.param.riemannian ? "_riemannian" : "") + (info.param.perObstacle ? "_per_obstacle" : "");
     });
 
 TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurvature)
@@ -172,4 +178,77 @@ TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurva
     cost->evaluate(evaluation, r.data(), nullptr);
     EXPECT_LT(r.norm(), 1e-12);
     EXPECT_EQ(cost->residualCount(), 11u * 3u);  // T + 1 cliques, rest at both ends
+}
+
+TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)
+{
+    // The bar lies along the hole's axis, centred: every wall of the hole is equally close.
+    const Problem problem = loadProblem(problems + "cartesian_narrow.cfg");
+    const Trajectory centred =
+        Trajectory::straightLine(Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), 3, 4);
+    TrajectoryEvaluation evaluation(problem.scene->robot(), centred);
+    const unsigned int n = centred.configurationSize(), T = centred.steps();
+    const std::size_t M = problem.scene->obstacles().size();
+    ASSERT_EQ(M, 4u);
+
+    // One row per step: the four walls' pulls cancel, the linearization sees no wall at all.
+    const CollisionConstraint single(problem.scene, evaluation, 0.0, 1000.0, false, false, false);
+    ASSERT_EQ(single.rowCount(), T);
+    Eigen::VectorXd values(single.rowCount()), jacobian(single.rowCount() * n);
+    single.evaluate(evaluation, values.data(), jacobian.data());
+    // The softmin lies below the minimum by at most log(pairs) / beta: 16 equally close pairs here.
+    EXPECT_LE(values[0], 0.175 - 0.05);
+    EXPECT_GE(values[0], 0.175 - 0.05 - std::log(16.0) / 1000.0 - 1e-9);
+    EXPECT_LT(jacobian.head(3).norm(), 0.05);
+
+    // One row per step and obstacle: each wall keeps its own half-space.
+    const CollisionConstraint perObstacle(problem.scene, evaluation, 0.0, 1000.0, false, false, true);
+    ASSERT_EQ(perObstacle.rowCount(), T * M);
+    values.resize(perObstacle.rowCount());
+    jacobian.resize(perObstacle.rowCount() * n);
+    perObstacle.evaluate(evaluation, values.data(), jacobian.data());
+    const Eigen::Vector3d away[4] = {{0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};  // box.1 .. box.4 of the cfg
+    for (unsigned int t = 0; t < T; ++t)
+        for (std::size_t j = 0; j < M; ++j)
+        {
+            const std::size_t row = t * M + j;
+            EXPECT_LE(values[static_cast<Eigen::Index>(row)], 0.175 - 0.05) << "row " << row;
+            EXPECT_GE(values[static_cast<Eigen::Index>(row)], 0.175 - 0.05 - std::log(4.0) / 1000.0 - 1e-9);
+            const Eigen::Vector3d gradient = jacobian.segment<3>(static_cast<Eigen::Index>(row * n));
+            EXPECT_LT((gradient - away[j]).norm(), 1e-6) << "row " << row;
+        }
+}
+
+TEST(MotionProblem, TrustRegionBoundsEveryVariableAroundTheInitialTrajectory)
+{
+    const Problem problem = loadProblem(problems + "cartesian_narrow.cfg");
+    const Trajectory initial = Trajectory::straightLine(problem.start, problem.goal, 3, 6);
+    MotionProblemSettings settings;
+    settings.trustRadius = 0.1;
+    settings.rotationScale = 0.5;
+    MotionGoal goal;
+    goal.type = MotionGoal::Type::POSE;
+    goal.pose = problem.goal;
+    const auto nlp = buildMotionProblem(problem.scene, initial, settings, goal);
+    const unsigned int n = initial.configurationSize(), N = nlp->variableCount();
+    Eigen::VectorXd lower(N), upper(N), x(N);
+    nlp->variableBounds(lower.data(), upper.data());
+    nlp->initialPoint(x.data());
+    for (unsigned int i = 0; i < N; ++i)
+    {
+        const double radius = i % n < 3 ? 0.1 : 0.1 / 0.5;
+        const double centre = initial.configurations()(i % n, 1 + i / n);
+        const double boundLow =
+            i % n < 3 ? std::max(centre - radius, problem.scene->lowerBound()[i % n]) : centre - radius;
+        const double boundHigh =
+            i % n < 3 ? std::min(centre + radius, problem.scene->upperBound()[i % n]) : centre + radius;
+        EXPECT_NEAR(lower[i], boundLow, 1e-12) << i;
+        EXPECT_NEAR(upper[i], boundHigh, 1e-12) << i;
+        EXPECT_NEAR(x[i], centre, 1e-12) << i;
+    }
+    // Narrowing to an empty box is refused.
+    TrajectoryNlp bare(problem.scene->robot(), initial, Eigen::VectorXd::Constant(n, -1.0),
+                       Eigen::VectorXd::Constant(n, 1.0));
+    EXPECT_THROW(bare.limitVariables(Eigen::VectorXd::Constant(N, 2.0), Eigen::VectorXd::Constant(N, 3.0)),
+                 ompl::Exception);
 }

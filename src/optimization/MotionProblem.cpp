@@ -26,6 +26,17 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
 
     const double scale =
         settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene->robot().leverArm(), 1e-3);
+    if (settings.trustRadius > 0.0)
+    {
+        // A trust region around the initial trajectory: positions within r, rotations within r / L.
+        const unsigned int T = initial.steps();
+        Eigen::VectorXd radius(n);
+        radius.head(d).setConstant(settings.trustRadius);
+        radius.tail(n - d).setConstant(settings.trustRadius / scale);
+        const Eigen::VectorXd centre = Eigen::Map<const Eigen::VectorXd>(initial.configurations().data() + n, T * n);
+        const Eigen::VectorXd r = radius.replicate(T, 1);
+        nlp->limitVariables(centre - r, centre + r);
+    }
     if (settings.accelerationWeight > 0.0)
         nlp->addCost(CliqueCost::acceleration(settings.accelerationWeight, evaluation, scale));
     if (settings.velocityWeight > 0.0)
@@ -34,9 +45,9 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         nlp->addCost(CliqueCost::postural(settings.posturalWeight, evaluation, scale, settings.posturalPose));
 
     if (!scene->obstacles().empty())
-        nlp->addConstraint(
-            std::make_shared<CollisionConstraint>(scene, evaluation, settings.margin, settings.softminTemperature,
-                                                  settings.collisionMidpoints, settings.constraintCurvature));
+        nlp->addConstraint(std::make_shared<CollisionConstraint>(
+            scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionMidpoints,
+            settings.constraintCurvature, settings.collisionPerObstacle));
     if (settings.maxStep >= 0.0 && !scene->obstacles().empty())
     {
         const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();

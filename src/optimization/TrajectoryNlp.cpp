@@ -19,6 +19,19 @@ ompl_ip::TrajectoryNlp::TrajectoryNlp(const KeypointRobot &robot, const Trajecto
     evaluation_.update(initial_.data());
 }
 
+void ompl_ip::TrajectoryNlp::limitVariables(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper)
+{
+    OMPL_IP_REQUIRE(!setup_, "Variable bounds are narrowed before setup()");
+    OMPL_IP_REQUIRE(lower.size() == initial_.size() && upper.size() == initial_.size(),
+                    "Narrowed bounds have one value per variable");
+    OMPL_IP_REQUIRE((lower.array() <= upper.array()).all(), "Narrowed bounds need lower <= upper");
+    lower_ = lower_.cwiseMax(lower);
+    upper_ = upper_.cwiseMin(upper);
+    OMPL_IP_REQUIRE((lower_.array() <= upper_.array()).all(), "The narrowed bounds leave no room");
+    initial_ = initial_.cwiseMax(lower_).cwiseMin(upper_);
+    evaluation_.update(initial_.data());
+}
+
 void ompl_ip::TrajectoryNlp::addCost(CostTermPtr term)
 {
     OMPL_IP_REQUIRE(!setup_, "Terms are added before setup()");

@@ -55,6 +55,8 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<bool>("collision_midpoints", this, &P::setCollisionMidpoints, &P::getCollisionMidpoints, "0,1");
     declareParam<bool>("constraint_curvature", this, &P::setConstraintCurvature, &P::getConstraintCurvature, "0,1");
     declareParam<double>("max_step", this, &P::setMaxStep, &P::getMaxStep, "-1.:0.05:1.");
+    declareParam<bool>("collision_per_obstacle", this, &P::setCollisionPerObstacle, &P::getCollisionPerObstacle, "0,1");
+    declareParam<double>("trust_region", this, &P::setTrustRegion, &P::getTrustRegion, "0.:0.05:1.");
     declareParam<std::string>("mu_strategy", this, &P::setMuStrategy, &P::getMuStrategy, "adaptive,monotone");
     declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
     declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
@@ -189,6 +191,11 @@ std::string ompl_ip::InteriorPoint::getInitialization() const
             break;
     }
     return "straight";
+}
+
+void ompl_ip::InteriorPoint::setTrustRegion(double radius)
+{
+    settings_.trustRadius = nonNegative("trust_region", radius);
 }
 
 void ompl_ip::InteriorPoint::setGeodesicWeight(double w)
@@ -487,6 +494,62 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::initialTrajectory(const Eigen::Isome
     return trajectory;
 }
 
+ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajectory &trajectory,
+                                                                       const MotionProblemSettings &settings,
+                                                                       const MotionGoal &goal,
+                                                                       const ob::PlannerTerminationCondition &ptc,
+                                                                       const std::function<void(Trajectory &)> &anchor)
+{
+    const auto progress = [this](unsigned int, double, double violation)
+    {
+        ++iterations_;
+        constraintViolation_ = violation;
+    };
+    OptimizationResult total;
+    const unsigned int d = scene_->dimension();
+    const double scale =
+        settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);
+    do
+    {
+        anchor(trajectory);
+        auto nlp = buildMotionProblem(scene_, trajectory, settings, goal);
+        const OptimizationResult round = TrajectoryOptimizer::optimize(*nlp, ptc, ipopt_, progress);
+        const unsigned int iterations = total.iterations + round.iterations;
+        const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime;
+        total = round;
+        total.iterations = iterations;
+        total.time = time;
+        total.evaluationTime = evaluation;
+        Trajectory result = nlp->trajectory();
+        // How far the result moved from the centre of its region (positions; rotations times the lever arm).
+        const Eigen::MatrixXd change = result.configurations() - trajectory.configurations();
+        const double moved = std::max(change.topRows(d).cwiseAbs().maxCoeff(),
+                                      scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
+        result.rebase();
+        trajectory = result;
+        if (settings.trustRadius <= 0.0 || round.status == OptimizationStatus::STOPPED ||
+            round.status == OptimizationStatus::FAILED)
+            break;
+        const bool converged =
+            round.status == OptimizationStatus::SOLVED || round.status == OptimizationStatus::ACCEPTABLE;
+        // Done when a round converged inside its region; a round that could not reach the goal (infeasible or
+        // out of iterations) within its region continues from where it got, while it still gets somewhere.
+        if ((converged && moved < 0.9 * settings.trustRadius) || moved < 0.1 * settings.trustRadius)
+            break;
+    } while (!ptc());
+    return total;
+}
+
+unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path) const
+{
+    const KeypointRobot &robot = scene_->robot();
+    const double travel = path.length() * rigid_body::displacementPerUnitDistance(
+                                              *si_->getStateSpace(), scene_->dimension(), robot.leverArm());
+    const double steps = std::ceil(travel / (2.0 * robot.minRadius()));
+    return static_cast<unsigned int>(
+        std::clamp(steps, static_cast<double>(timeSteps_), static_cast<double>(std::max(timeSteps_, maxTimeSteps_))));
+}
+
 bool ompl_ip::InteriorPoint::pathIsValid(const og::PathGeometric &path, std::string &reason) const
 {
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
@@ -538,8 +601,12 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             trajectory.references()[T] = goalPose.linear();
             trajectory.configurations().col(T).tail<3>().setZero();
         }
-        else
-            goal.angle = trajectory.configurations()(2, T);
+        else  // the goal yaw at the trajectory's winding, exactly
+        {
+            const double yaw = rigid_body::yaw(goalPose), last = trajectory.configurations()(2, T);
+            goal.angle = yaw + 2.0 * M_PI * std::round((last - yaw) / (2.0 * M_PI));
+            trajectory.configurations()(2, T) = goal.angle;
+        }
     };
 
     // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
@@ -565,26 +632,19 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         }
     }
 
-    Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, timeSteps_)
+    Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_))
                                          : initialTrajectory(startPose, goalPose, goal, false);
     anchor(trajectory);
 
     unsigned int restarts = 0;
     while (!ptc())
     {
-        auto nlp = buildMotionProblem(scene_, trajectory, settings, goal);
-        lastResult_ = TrajectoryOptimizer::optimize(*nlp, ptc, ipopt_,
-                                                    [this](unsigned int, double, double violation)
-                                                    {
-                                                        ++iterations_;
-                                                        constraintViolation_ = violation;
-                                                    });
+        Trajectory result = trajectory;
+        lastResult_ = optimizeTrajectory(result, settings, goal, ptc, anchor);
         ++solves_;
         optimizationTime_ += lastResult_.time;
         evaluationTime_ += lastResult_.evaluationTime;
         constraintViolation_ = lastResult_.constraintViolation;
-        Trajectory result = nlp->trajectory();
-        result.rebase();
         og::PathGeometric path = result.toPath(si_);
         if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
             rigid_body::poseToState(goalPose, path.getState(path.getStateCount() - 1), d);

@@ -37,6 +37,10 @@ namespace ompl_ip
         /** \brief The evaluation the terms read; terms are built against it. */
         const TrajectoryEvaluation &evaluation() const { return evaluation_; }
 
+        /** \brief Narrows the variable bounds to [\e lower, \e upper] (size variableCount(), q_1..q_T in order)
+            where they are tighter; the initial point is clamped into them (before setup()). */
+        void limitVariables(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
+
         /** \brief Add an objective term (before setup()). */
         void addCost(CostTermPtr term);
 

@@ -54,8 +54,17 @@ namespace ompl_ip
         void setup() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /** \brief Start the first solve from \e path (resampled to the time steps) instead of the straight line. */
+        /** \brief Start the first solve from \e path instead of the straight line, resampled by arc length to the
+            time steps, or to more (up to the maximum) when a keypoint would move more than its diameter between
+            steps along it: a long path keeps the collision checks of its passages. */
         void setInitialPath(const ompl::geometric::PathGeometric &path);
+
+        /** \brief Forget the initial path: solves start from the straight line again. */
+        void clearInitialPath() { initialPath_.reset(); }
+
+        /** \brief Whether \e path is valid: the independent check (PathVerifier) plus OMPL's motion validator on
+            every segment; \e reason says why not. Needs setup(). */
+        bool pathIsValid(const ompl::geometric::PathGeometric &path, std::string &reason) const;
 
         /** \brief Number of time steps T (>= 2). */
         void setTimeSteps(unsigned int steps);
@@ -98,6 +107,18 @@ namespace ompl_ip
         void setMaxStep(double step) { settings_.maxStep = step; }
         /** \brief Largest position change per time step. */
         double getMaxStep() const { return settings_.maxStep; }
+        /** \brief One collision row per step and obstacle (softmin over the keypoints) instead of one per step
+            (softmin over every pair, the paper's): holds bodies between opposite walls. */
+        void setCollisionPerObstacle(bool perObstacle) { settings_.collisionPerObstacle = perObstacle; }
+        /** \brief Whether collision rows are per obstacle. */
+        bool getCollisionPerObstacle() const { return settings_.collisionPerObstacle; }
+        /** \brief Trust-region radius (> 0; 0 = off): every solve is a sequence of solves, each with its
+            positions within this of the trajectory it starts from (rotations within it over the lever arm),
+            re-centred on each result until one ends inside its region. It keeps Ipopt's Newton steps where the
+            linearized collision constraints hold, at the price of more solves; good for refining paths. */
+        void setTrustRegion(double radius);
+        /** \brief Trust-region radius (0 = off). */
+        double getTrustRegion() const { return settings_.trustRadius; }
         /** \brief Ipopt's barrier parameter strategy: `adaptive` (with the loqo oracle) or `monotone`. */
         void setMuStrategy(const std::string &strategy);
         /** \brief Ipopt's barrier parameter strategy. */
@@ -222,8 +243,16 @@ namespace ompl_ip
         std::optional<Trajectory> flowTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
                                                  const MotionGoal &goal);
 
-        /** \brief Whether \e path is valid: independent check plus OMPL's motion validator. */
-        bool pathIsValid(const ompl::geometric::PathGeometric &path, std::string &reason) const;
+        /** \brief Optimizes \e trajectory (replaced by the result, rebased) under \e settings: one Ipopt solve, or
+            the trust-region sequence (setTrustRegion()); \e anchor re-centres the goal chart before each solve. */
+        OptimizationResult optimizeTrajectory(Trajectory &trajectory, const MotionProblemSettings &settings,
+                                              const MotionGoal &goal,
+                                              const ompl::base::PlannerTerminationCondition &ptc,
+                                              const std::function<void(Trajectory &)> &anchor);
+
+        /** \brief The time steps for a trajectory along \e path: time_steps, or more (up to max_time_steps) so
+            that no keypoint moves more than its diameter in one step. */
+        unsigned int stepsAlong(const ompl::geometric::PathGeometric &path) const;
 
         ScenePtr scene_;
         MotionProblemSettings settings_;

@@ -6,7 +6,8 @@
 #include <limits>
 
 ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation,
-                                                  double margin, double temperature, bool midpoints, bool curvature)
+                                                  double margin, double temperature, bool midpoints, bool curvature,
+                                                  bool perObstacle)
     : ConstraintTerm("collision"),
       scene_(scene),
       steps_(evaluation.steps()),
@@ -18,7 +19,16 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
 {
     OMPL_IP_REQUIRE(!scene->obstacles().empty(), "A collision constraint needs obstacles");
     OMPL_IP_REQUIRE(temperature > 0.0, "The softmin temperature must be positive");
-    const std::size_t K = scene->robot().keypointCount(), pairs = K * scene->obstacles().size();
+    const std::size_t K = scene->robot().keypointCount(), M = scene->obstacles().size(), pairs = K * M;
+    if (perObstacle)
+        for (std::size_t j = 0; j < M; ++j)
+            groups_.push_back({j});
+    else
+    {
+        groups_.emplace_back();
+        for (std::size_t j = 0; j < M; ++j)
+            groups_.back().push_back(j);
+    }
     values_.resize(static_cast<Eigen::Index>(pairs));
     weights_.resize(static_cast<Eigen::Index>(pairs));
     pairGradients_.resize(pairs);
@@ -30,6 +40,7 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
 
 std::pair<unsigned int, unsigned int> ompl_ip::CollisionConstraint::rowSteps(unsigned int row) const
 {
+    row /= static_cast<unsigned int>(groups_.size());
     if (row < steps_)
         return {row + 1, row + 1};
     const unsigned int t = row - steps_ + 1;  // midpoint of (t - 1, t)
@@ -57,9 +68,11 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
     const unsigned int K = evaluation.keypointCount();
-    const std::size_t M = sdfs.size();
-    const bool midpoint = row >= steps_;
-    const unsigned int t = midpoint ? row - steps_ + 1 : row + 1;
+    const std::vector<std::size_t> &group = groups_[row % groups_.size()];
+    const std::size_t M = group.size();
+    const unsigned int base = row / static_cast<unsigned int>(groups_.size());
+    const bool midpoint = base >= steps_;
+    const unsigned int t = midpoint ? base - steps_ + 1 : base + 1;
     const auto [first, last] = rowSteps(row);
     const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
 
@@ -73,7 +86,7 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
         {
             const Eigen::Index p = static_cast<Eigen::Index>(k * M + j);
             Eigen::Vector3d gradient;
-            values_[p] = sdfs[j].compute(point, &gradient) - keypoints[k].radius;
+            values_[p] = sdfs[group[j]].compute(point, &gradient) - keypoints[k].radius;
             auto column = pairQ_.col(p).head(width);
             if (!midpoint)
                 column = evaluation.keypointJacobian(t, k).transpose() * gradient;
@@ -85,11 +98,12 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
             }
         }
     }
-    Eigen::Ref<Eigen::VectorXd> w(weights_);
-    Softmin::compute(values_, temperature_, &w);
-    const Eigen::VectorXd mean = pairQ_.topRows(width) * weights_;
+    const Eigen::Index pairs = static_cast<Eigen::Index>(K * M);
+    Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
+    Softmin::compute(values_.head(pairs), temperature_, &w);
+    const Eigen::VectorXd mean = pairQ_.topLeftCorner(width, pairs) * weights_.head(pairs);
     block.topLeftCorner(width, width).setZero();
-    for (Eigen::Index p = 0; p < weights_.size(); ++p)
+    for (Eigen::Index p = 0; p < pairs; ++p)
         if (weights_[p] > 1e-12)
         {
             const Eigen::VectorXd deviation = pairQ_.col(p).head(width) - mean;
@@ -119,7 +133,7 @@ void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluat
 
 unsigned int ompl_ip::CollisionConstraint::rowCount() const
 {
-    return midpoints_ ? 2 * steps_ : steps_;
+    return static_cast<unsigned int>(groups_.size()) * (midpoints_ ? 2 * steps_ : steps_);
 }
 
 void ompl_ip::CollisionConstraint::bounds(double *lower, double *upper) const
@@ -134,37 +148,36 @@ void ompl_ip::CollisionConstraint::bounds(double *lower, double *upper) const
 void ompl_ip::CollisionConstraint::pattern(std::vector<int> &rows, std::vector<int> &columns) const
 {
     const int n = static_cast<int>(n_);
-    for (unsigned int t = 1; t <= steps_; ++t)
-        for (int j = 0; j < n; ++j)
-        {
-            rows.push_back(static_cast<int>(t - 1));
-            columns.push_back(static_cast<int>(t - 1) * n + j);
-        }
-    if (!midpoints_)
-        return;
-    for (unsigned int t = 1; t <= steps_; ++t)
-        for (unsigned int s = (t == 1 ? 1 : t - 1); s <= t; ++s)
+    for (unsigned int row = 0; row < rowCount(); ++row)
+    {
+        const auto [first, last] = rowSteps(row);
+        for (unsigned int s = first; s <= last; ++s)
             for (int j = 0; j < n; ++j)
             {
-                rows.push_back(static_cast<int>(steps_ + t - 1));
+                rows.push_back(static_cast<int>(row));
                 columns.push_back(static_cast<int>(s - 1) * n + j);
             }
+    }
 }
 
 double ompl_ip::CollisionConstraint::clearance(const std::vector<Eigen::Vector3d> &points,
-                                               std::vector<Eigen::Vector3d> *gradients) const
+                                               std::vector<Eigen::Vector3d> *gradients, std::size_t groupIndex) const
 {
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
-    const std::size_t M = sdfs.size();
+    OMPL_IP_REQUIRE(groupIndex < groups_.size(), "No such obstacle group");
+    const std::vector<std::size_t> &group = groups_[groupIndex];
+    const std::size_t M = group.size();
+    const Eigen::Index pairs = static_cast<Eigen::Index>(points.size() * M);
     for (std::size_t k = 0; k < points.size(); ++k)
         for (std::size_t j = 0; j < M; ++j)
             values_[static_cast<Eigen::Index>(k * M + j)] =
-                sdfs[j].compute(points[k], gradients ? &pairGradients_[k * M + j] : nullptr) - keypoints[k].radius;
+                sdfs[group[j]].compute(points[k], gradients ? &pairGradients_[k * M + j] : nullptr) -
+                keypoints[k].radius;
     if (!gradients)
-        return Softmin::compute(values_, temperature_);
-    Eigen::Ref<Eigen::VectorXd> w(weights_);
-    const double value = Softmin::compute(values_, temperature_, &w);
+        return Softmin::compute(values_.head(pairs), temperature_);
+    Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
+    const double value = Softmin::compute(values_.head(pairs), temperature_, &w);
     for (std::size_t k = 0; k < points.size(); ++k)
     {
         (*gradients)[k].setZero();
@@ -178,20 +191,24 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
                                             double *jacobian) const
 {
     const unsigned int K = evaluation.keypointCount();
+    const std::size_t G = groups_.size();
     std::vector<Eigen::Vector3d> *gradients = jacobian ? &gradients_ : nullptr;
     std::size_t entry = 0;
     for (unsigned int t = 1; t <= steps_; ++t)
     {
         for (unsigned int k = 0; k < K; ++k)
             points_[k] = evaluation.keypoint(t, k);
-        values[t - 1] = clearance(points_, gradients);
-        if (!jacobian)
-            continue;
-        Eigen::Map<Eigen::RowVectorXd> row(jacobian + entry, n_);
-        row.setZero();
-        for (unsigned int k = 0; k < K; ++k)
-            row += gradients_[k].transpose() * evaluation.keypointJacobian(t, k);
-        entry += n_;
+        for (std::size_t g = 0; g < G; ++g)
+        {
+            values[(t - 1) * G + g] = clearance(points_, gradients, g);
+            if (!jacobian)
+                continue;
+            Eigen::Map<Eigen::RowVectorXd> row(jacobian + entry, n_);
+            row.setZero();
+            for (unsigned int k = 0; k < K; ++k)
+                row += gradients_[k].transpose() * evaluation.keypointJacobian(t, k);
+            entry += n_;
+        }
     }
     if (!midpoints_)
         return;
@@ -199,16 +216,19 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
     {
         for (unsigned int k = 0; k < K; ++k)
             points_[k] = 0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k));
-        values[steps_ + t - 1] = clearance(points_, gradients);
-        if (!jacobian)
-            continue;
-        for (unsigned int s = (t == 1 ? 1 : t - 1); s <= t; ++s)
+        for (std::size_t g = 0; g < G; ++g)
         {
-            Eigen::Map<Eigen::RowVectorXd> row(jacobian + entry, n_);
-            row.setZero();
-            for (unsigned int k = 0; k < K; ++k)
-                row += 0.5 * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
-            entry += n_;
+            values[(steps_ + t - 1) * G + g] = clearance(points_, gradients, g);
+            if (!jacobian)
+                continue;
+            for (unsigned int s = (t == 1 ? 1 : t - 1); s <= t; ++s)
+            {
+                Eigen::Map<Eigen::RowVectorXd> row(jacobian + entry, n_);
+                row.setZero();
+                for (unsigned int k = 0; k < K; ++k)
+                    row += 0.5 * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
+                entry += n_;
+            }
         }
     }
 }

@@ -13,7 +13,13 @@ namespace ompl_ip
         midpoints \f$ \tfrac12 (x_k(q_{t-1}) + x_k(q_t)) \f$, so that the optimum cannot clip a corner between
         time steps.
 
-        Rows: T (plus T with midpoints). Jacobian: n entries per step row, 2n per midpoint row (n for the first,
+        Per obstacle (optional): one row per step (and midpoint) and obstacle j, the softmin over the keypoints
+        only. One scalar per step cannot hold a body between opposite walls (inside a hole the closest pairs
+        pull in opposite directions and their weighted gradient nearly cancels, so the linearization sees no
+        walls); one row per obstacle keeps each wall's own half-space.
+
+        Rows: G T (plus G T with midpoints), G = 1 or the obstacle count; step rows first (t major, obstacle
+        minor), then midpoint rows. Jacobian: n entries per step row, 2n per midpoint row (n for the first,
         whose q_0 is fixed); the pattern does not depend on which pair is closest.
 
         Curvature (optional): with pair distances \f$ d_p \f$, softmin weights \f$ w_p \f$ and
@@ -29,7 +35,7 @@ namespace ompl_ip
         /** \brief The constraint for the obstacles of \e scene, margin \e margin, softmin temperature
             \e temperature, for trajectories shaped like \e evaluation's. */
         CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation, double margin,
-                            double temperature, bool midpoints, bool curvature = true);
+                            double temperature, bool midpoints, bool curvature = true, bool perObstacle = false);
 
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
@@ -40,9 +46,11 @@ namespace ompl_ip
         void curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
                        double *values) const override;
 
-        /** \brief The softmin clearance of the keypoints at \e points (one per keypoint), and when
-            \e gradients is not null, d/d point for each keypoint. */
-        double clearance(const std::vector<Eigen::Vector3d> &points, std::vector<Eigen::Vector3d> *gradients) const;
+        /** \brief The softmin clearance of the keypoints at \e points (one per keypoint) from the obstacles of
+            group \e group (all obstacles unless per obstacle), and when \e gradients is not null, d/d point for
+            each keypoint. */
+        double clearance(const std::vector<Eigen::Vector3d> &points, std::vector<Eigen::Vector3d> *gradients,
+                         std::size_t group = 0) const;
 
     private:
         /** \brief The scene. */
@@ -65,6 +73,9 @@ namespace ompl_ip
 
         /** \brief Whether curvature() contributes. */
         bool curvature_;
+
+        /** \brief The obstacles of each row group: all in one, or one each. */
+        std::vector<std::vector<std::size_t>> groups_;
 
         /** \brief The variable steps a row depends on (first, last; first = last for step rows). */
         std::pair<unsigned int, unsigned int> rowSteps(unsigned int row) const;

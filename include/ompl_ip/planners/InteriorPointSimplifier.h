@@ -1,0 +1,86 @@
+#ifndef OMPL_IP_PLANNERS_INTERIOR_POINT_SIMPLIFIER_
+#define OMPL_IP_PLANNERS_INTERIOR_POINT_SIMPLIFIER_
+
+#include "ompl_ip/geometry/Scene.h"
+#include "ompl_ip/planners/InteriorPoint.h"
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
+#include <string>
+
+namespace ompl_ip
+{
+    /** \brief What InteriorPointSimplifier::refine() did. */
+    struct RefinementResult
+    {
+        bool refined{false};         //!< whether the path was replaced
+        std::string reason;          //!< why it was not (empty when it was)
+        double costBefore{0.0};      //!< the input path's cost in the chosen objective
+        double costAfter{0.0};       //!< the optimized path's cost (the input's when there was none)
+        unsigned int iterations{0};  //!< Ipopt iterations
+        unsigned int steps{0};       //!< time steps of the optimized trajectory
+        double time{0.0};            //!< wall time of the call, seconds
+    };
+
+    /** \brief Refines a path found by any planner with the interior-point trajectory optimizer, as OMPL's
+        ompl::geometric::PathSimplifier post-processes paths (OMPL has no hook to replace SimpleSetup's
+        simplifier, so this is a class of its own that users call on a PathGeometric).
+
+        refine() resamples the path by arc length to the optimizer's time steps (more for long paths, so that no
+        keypoint moves more than its diameter between steps), optimizes it with every term of InteriorPoint from
+        there, keeping its first and last states, and writes the result back only if it passes the independent
+        validity check and OMPL's motion validator and is no worse in the chosen objective (path length when
+        none is given); otherwise the path is left as it was and lastResult() says why. An invalid input path is
+        refused. The optimizer is an InteriorPoint whose parameters are all settable (optimizer(), params()); it
+        starts with the Euclidean attractor (the path already found its way, and the goal is an exact state) and
+        no restarts.
+
+        The space information must come from ompl_ip::createSpaceInformation() (or the scene be given). */
+    class InteriorPointSimplifier
+    {
+    public:
+        /** \brief A refiner for paths of \e si, optionally towards \e goal (a refined path must still satisfy it)
+            and comparing paths in \e objective (path length when null). Throws ompl_ip::Exception when there is
+            no scene. */
+        InteriorPointSimplifier(const ompl::base::SpaceInformationPtr &si,
+                                const ompl::base::GoalPtr &goal = ompl::base::GoalPtr(),
+                                const ompl::base::OptimizationObjectivePtr &objective = nullptr,
+                                ScenePtr scene = nullptr);
+
+        /** \brief Refines \e path in place while \e ptc allows; true when it was replaced. */
+        bool refine(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** \brief refine() with a time limit of \e maxTime seconds. */
+        bool refine(ompl::geometric::PathGeometric &path, double maxTime);
+
+        /** \brief What the last refine() did. */
+        const RefinementResult &lastResult() const { return result_; }
+
+        /** \brief The optimizer, to set its parameters. */
+        InteriorPoint &optimizer() { return *optimizer_; }
+
+        /** \brief The optimizer's parameters by name (the same names as InteriorPoint's). */
+        ompl::base::ParamSet &params() { return optimizer_->params(); }
+
+        /** \brief The cost of \e path in the chosen objective (its length without one). */
+        double cost(const ompl::geometric::PathGeometric &path) const;
+
+    private:
+        /** \brief Refuses \e reason: fills result_ and returns false. */
+        bool refuse(const std::string &reason);
+
+        ompl::base::SpaceInformationPtr si_;
+        ompl::base::GoalPtr goal_;
+        ompl::base::OptimizationObjectivePtr objective_;
+        ScenePtr scene_;
+        std::shared_ptr<InteriorPoint> optimizer_;
+        RefinementResult result_;
+    };
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,116 @@
+#include "ompl_ip/planners/InteriorPointSimplifier.h"
+#include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
+
+#include <cmath>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+ompl_ip::InteriorPointSimplifier::InteriorPointSimplifier(const ob::SpaceInformationPtr &si, const ob::GoalPtr &goal,
+                                                          const ob::OptimizationObjectivePtr &objective, ScenePtr scene)
+    : si_(si), goal_(goal), objective_(objective), scene_(std::move(scene))
+{
+    OMPL_IP_REQUIRE(si_, "InteriorPointSimplifier needs a SpaceInformation");
+    if (!scene_)
+    {
+        auto checker = std::dynamic_pointer_cast<FclStateValidityChecker>(si_->getStateValidityChecker());
+        OMPL_IP_REQUIRE(checker,
+                        "InteriorPointSimplifier: the SpaceInformation must come from "
+                        "ompl_ip::createSpaceInformation(), or the scene be given");
+        scene_ = checker->scene();
+    }
+    optimizer_ = std::make_shared<InteriorPoint>(si_, scene_);
+    optimizer_->setName("InteriorPointSimplifier");
+    optimizer_->setAttractor("euclidean");
+    optimizer_->setRestarts(0);
+}
+
+double ompl_ip::InteriorPointSimplifier::cost(const og::PathGeometric &path) const
+{
+    return objective_ ? path.cost(objective_).value() : path.length();
+}
+
+bool ompl_ip::InteriorPointSimplifier::refuse(const std::string &reason)
+{
+    result_.refined = false;
+    result_.reason = reason;
+    result_.costAfter = result_.costBefore;
+    return false;
+}
+
+bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, double maxTime)
+{
+    return refine(path, ob::timedPlannerTerminationCondition(maxTime));
+}
+
+bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc)
+{
+    const ompl::time::point begin = ompl::time::now();
+    result_ = RefinementResult();
+    struct Timer  // the time of the call, whichever way it returns
+    {
+        RefinementResult &result;
+        ompl::time::point begin;
+        ~Timer() { result.time = ompl::time::seconds(ompl::time::now() - begin); }
+    } timer{result_, begin};
+
+    if (path.getStateCount() < 2)
+        return refuse("the path has fewer than two states");
+    if (path.getSpaceInformation() != si_)
+        return refuse("the path belongs to another SpaceInformation");
+    result_.costBefore = result_.costAfter = cost(path);
+    if (!optimizer_->isSetup())
+        optimizer_->setup();
+    std::string reason;
+    if (!optimizer_->pathIsValid(path, reason))
+        return refuse("the input path is invalid: " + reason);
+
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+    pdef->addStartState(path.getState(0));
+    auto end = std::make_shared<ob::GoalState>(si_);
+    end->setState(path.getState(path.getStateCount() - 1));
+    end->setThreshold(1e-9);
+    pdef->setGoal(end);
+    optimizer_->clear();
+    optimizer_->setProblemDefinition(pdef);
+    optimizer_->setInitialPath(path);
+    ob::PlannerStatus status;
+    try
+    {
+        status = optimizer_->solve(ptc);
+    }
+    catch (...)
+    {
+        optimizer_->clearInitialPath();
+        throw;
+    }
+    optimizer_->clearInitialPath();
+    result_.iterations = optimizer_->lastResult().iterations;
+    result_.steps = optimizer_->lastPath() ? static_cast<unsigned int>(optimizer_->lastPath()->getStateCount() - 1) : 0;
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
+        return refuse(std::string("the optimizer found no valid path (") + status.asString() + ")");
+    const auto refined = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (goal_ && !goal_->isSatisfied(refined.getState(refined.getStateCount() - 1)))
+        return refuse("the refined path does not end in the goal");
+    const double after = cost(refined);
+    const double tolerance = 1e-6 * std::max(1.0, std::abs(result_.costBefore));
+    const bool better = objective_ ? objective_->isCostBetterThan(ob::Cost(after), ob::Cost(result_.costBefore)) &&
+                                         std::abs(after - result_.costBefore) > tolerance
+                                   : after < result_.costBefore - tolerance;
+    if (!better)
+    {
+        refuse("the refined path is no better in the objective");
+        result_.costAfter = after;
+        return false;
+    }
+    path = refined;
+    result_.refined = true;
+    result_.costAfter = after;
+    return true;
+}
