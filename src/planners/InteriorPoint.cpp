@@ -37,10 +37,15 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = false;
     specs_.directed = true;
-    // The best condition of the paper's ablation (benchmarks/README.md, Table III): the geodesic attractor with
-    // a strong geodesic term.
+    // The best condition of the ablation study (benchmarks/README.md, Table III): the geodesic attractor with
+    // the geodesic term.
     settings_.attractor = Attractor::GEODESIC;
-    settings_.geodesicWeight = 50.0;
+    settings_.geodesicWeight = 10.0;
+    // What makes the SE(3) scenes solvable (benchmarks/README.md): a row per obstacle, so that bodies are held
+    // between opposite walls, and trust-region solves, so that Newton steps stay where the linearized
+    // constraints hold.
+    settings_.collisionPerObstacle = true;
+    settings_.trustRadius = 0.2;
 
     using P = InteriorPoint;
     declareParam<unsigned int>("time_steps", this, &P::setTimeSteps, &P::getTimeSteps, "4:1:400");
@@ -507,13 +512,21 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
     };
     OptimizationResult total;
     const unsigned int d = scene_->dimension();
+    // The trust region protects the linearized collision constraints; without obstacles there are none.
+    MotionProblemSettings roundSettings = settings;
+    if (scene_->obstacles().empty())
+        roundSettings.trustRadius = 0.0;
     const double scale =
         settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);
     do
     {
         anchor(trajectory);
-        auto nlp = buildMotionProblem(scene_, trajectory, settings, goal);
-        const OptimizationResult round = TrajectoryOptimizer::optimize(*nlp, ptc, ipopt_, progress);
+        auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal);
+        // A round only has to get across its region: a few dozen iterations, then re-centre.
+        IpoptOptions options = ipopt_;
+        if (roundSettings.trustRadius > 0.0)
+            options.maxIterations = std::min(options.maxIterations, kTrustRegionRoundIterations);
+        const OptimizationResult round = TrajectoryOptimizer::optimize(*nlp, ptc, options, progress);
         const unsigned int iterations = total.iterations + round.iterations;
         const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime;
         total = round;
@@ -527,14 +540,14 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
                                       scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
         result.rebase();
         trajectory = result;
-        if (settings.trustRadius <= 0.0 || round.status == OptimizationStatus::STOPPED ||
+        if (roundSettings.trustRadius <= 0.0 || round.status == OptimizationStatus::STOPPED ||
             round.status == OptimizationStatus::FAILED)
             break;
         const bool converged =
             round.status == OptimizationStatus::SOLVED || round.status == OptimizationStatus::ACCEPTABLE;
         // Done when a round converged inside its region; a round that could not reach the goal (infeasible or
         // out of iterations) within its region continues from where it got, while it still gets somewhere.
-        if ((converged && moved < 0.9 * settings.trustRadius) || moved < 0.1 * settings.trustRadius)
+        if ((converged && moved < 0.9 * roundSettings.trustRadius) || moved < 0.1 * roundSettings.trustRadius)
             break;
     } while (!ptc());
     return total;

@@ -228,6 +228,9 @@ namespace ompl_ip
         /** \brief Every step at \e start, but the last at \e goalPose's orientation (its winding in SE(2)). */
         Trajectory stationaryTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose) const;
 
+        /** \brief Ipopt iterations of one trust-region round (at most max_iterations). */
+        static constexpr int kTrustRegionRoundIterations = 50;
+
         /** \brief Whether the attractor, a term or the initialization needs the geodesic field. */
         bool needsGeodesicField() const;
 
@@ -269,7 +272,7 @@ namespace ompl_ip
             STRAIGHT,
             STATIONARY,
             FLOW
-        } initialization_{Initialization::STRAIGHT};
+        } initialization_{Initialization::FLOW};
         double heatInflation_{0.5};
         unsigned int heatResolution_{0};
         HeatMethodSettings heatSettings_;
