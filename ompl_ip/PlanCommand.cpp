@@ -8,6 +8,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/io/SvgWriter.h"
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
@@ -117,7 +118,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
         // Our optimizer's paths are smooth already: OMPL's shortcutting would make them polylines again, so they
         // are simplified only when asked explicitly.
-        const bool ours = std::dynamic_pointer_cast<InteriorPoint>(planner) != nullptr;
+        const bool ours = std::dynamic_pointer_cast<InteriorPoint>(planner) != nullptr ||
+                          std::dynamic_pointer_cast<SeededInteriorPoint>(planner) != nullptr;
         if (exact && simplifyTime > 0.0 && (!ours || !vm["simplify-time"].defaulted()))
         {
             const ompl::time::point simplifyBegin = ompl::time::now();

@@ -30,6 +30,8 @@ namespace
         "commands:\n"
         "  plan FILE.cfg [--planner NAME[key=value,...]] [--time S] [--seed N] [--path-out F] [--svg F] [--json]\n"
         "  field FILE.cfg --svg F [--diffusion] [--goal-index K] [--resolution N]\n"
+        "  benchmark FILE.cfg [--planners A,B[k=v]] [--runs N] [--time S] [--memory MB] [--log F]\n"
+        "  refine FILE.cfg --path-in F [--time S] [--path-out F] [--json]\n"
         "run `ompl_ip COMMAND --help` for the options of a command\n";
 }  // namespace
 
@@ -52,6 +54,10 @@ int main(int argc, char **argv)
             return ompl_ip::cli::plan(arguments);
         if (command == "field")
             return ompl_ip::cli::field(arguments);
+        if (command == "benchmark")
+            return ompl_ip::cli::benchmark(arguments);
+        if (command == "refine")
+            return ompl_ip::cli::refine(arguments);
         if (command == "--help" || command == "-h" || command == "help")
         {
             std::cout << usage;

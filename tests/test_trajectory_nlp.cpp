@@ -252,3 +252,21 @@ TEST(MotionProblem, TrustRegionBoundsEveryVariableAroundTheInitialTrajectory)
     EXPECT_THROW(bare.limitVariables(Eigen::VectorXd::Constant(N, 2.0), Eigen::VectorXd::Constant(N, 3.0)),
                  ompl::Exception);
 }
+
+TEST(CollisionConstraint, RowsBeyondReachAreLeftOut)
+{
+    const Problem problem = loadProblem(problems + "cartesian_narrow.cfg");
+    // Resting at the start, about a metre from the wall.
+    const Trajectory resting = Trajectory::straightLine(problem.start, problem.start, 3, 5);
+    TrajectoryEvaluation evaluation(problem.scene->robot(), resting);
+    const double clearance = problem.scene->keypointClearance(problem.start);
+    ASSERT_GT(clearance, 0.5);
+    const CollisionConstraint all(problem.scene, evaluation, 0.0, 1000.0, true, false, true);
+    EXPECT_EQ(all.rowCount(), 2u * 5u * 4u);
+    const CollisionConstraint near(problem.scene, evaluation, 0.0, 1000.0, true, false, true, clearance - 0.01);
+    EXPECT_EQ(near.rowCount(), 0u);
+    // Just past the nearest clearance: the rows of the nearest slab only, every step and midpoint.
+    const CollisionConstraint reached(problem.scene, evaluation, 0.0, 1000.0, true, false, true, clearance + 1e-6);
+    EXPECT_GE(reached.rowCount(), 10u);
+    EXPECT_LT(reached.rowCount(), all.rowCount());
+}

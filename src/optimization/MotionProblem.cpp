@@ -10,6 +10,7 @@
 #include "ompl_ip/optimization/costs/GeodesicTermCost.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <cmath>
 #include <limits>
 
 std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const ScenePtr &scene, const Trajectory &initial,
@@ -45,9 +46,17 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         nlp->addCost(CliqueCost::postural(settings.posturalWeight, evaluation, scale, settings.posturalPose));
 
     if (!scene->obstacles().empty())
-        nlp->addConstraint(std::make_shared<CollisionConstraint>(
+    {
+        // Within a trust region no keypoint moves farther than sqrt(3) r by translation plus sqrt(3) r by rotation
+        // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
+        const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + settings.margin
+                                                        : std::numeric_limits<double>::infinity();
+        auto collision = std::make_shared<CollisionConstraint>(
             scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionMidpoints,
-            settings.constraintCurvature, settings.collisionPerObstacle));
+            settings.constraintCurvature, settings.collisionPerObstacle, reach);
+        if (collision->rowCount() > 0)
+            nlp->addConstraint(collision);
+    }
     if (settings.maxStep >= 0.0 && !scene->obstacles().empty())
     {
         const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();

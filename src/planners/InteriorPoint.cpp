@@ -457,7 +457,7 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::initialTrajectory(const Eigen::Isome
     Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
     if (initialization_ == Initialization::STATIONARY)
         trajectory = stationaryTrajectory(start, goalPose);
-    else if (initialization_ == Initialization::FLOW)
+    else if (initialization_ == Initialization::FLOW && !(perturb == false && straightLineIsFree(trajectory)))
     {
         if (auto flow = flowTrajectory(start, goalPose, goal))
             trajectory = *flow;
@@ -553,12 +553,21 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
     return total;
 }
 
+bool ompl_ip::InteriorPoint::straightLineIsFree(const Trajectory &trajectory) const
+{
+    const og::PathGeometric path = trajectory.toPath(si_);
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        if (!si_->checkMotion(path.getState(i), path.getState(i + 1)))
+            return false;
+    return true;
+}
+
 unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path) const
 {
     const KeypointRobot &robot = scene_->robot();
     const double travel = path.length() * rigid_body::displacementPerUnitDistance(
                                               *si_->getStateSpace(), scene_->dimension(), robot.leverArm());
-    const double steps = std::ceil(travel / (2.0 * robot.minRadius()));
+    const double steps = std::ceil(travel / (4.0 * robot.minRadius()));
     return static_cast<unsigned int>(
         std::clamp(steps, static_cast<double>(timeSteps_), static_cast<double>(std::max(timeSteps_, maxTimeSteps_))));
 }

@@ -4,6 +4,7 @@
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
@@ -79,7 +80,14 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     pdef->setGoal(end);
     optimizer_->clear();
     optimizer_->setProblemDefinition(pdef);
-    optimizer_->setInitialPath(path);
+    og::PathGeometric initial = path;
+    if (shortcut_)
+    {
+        og::PathSimplifier simplifier(si_, goal_, objective_);
+        simplifier.reduceVertices(initial);
+        simplifier.shortcutPath(initial);
+    }
+    optimizer_->setInitialPath(initial);
     ob::PlannerStatus status;
     try
     {

@@ -1,5 +1,6 @@
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -110,6 +111,7 @@ ompl_ip::PlannerRegistry &ompl_ip::PlannerRegistry::instance()
 ompl_ip::PlannerRegistry::PlannerRegistry()
 {
     add("InteriorPoint", allocator<ompl_ip::InteriorPoint>());
+    add("SeededInteriorPoint", allocator<ompl_ip::SeededInteriorPoint>());
     add("RRTConnect", allocator<og::RRTConnect>());
     add("RRT", allocator<og::RRT>());
     add("RRTstar", allocator<og::RRTstar>());

@@ -55,8 +55,9 @@ namespace ompl_ip
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /** \brief Start the first solve from \e path instead of the straight line, resampled by arc length to the
-            time steps, or to more (up to the maximum) when a keypoint would move more than its diameter between
-            steps along it: a long path keeps the collision checks of its passages. */
+            time steps, or to more (up to the maximum) when a keypoint would move more than twice its diameter between
+            steps along it (with the midpoint rows, its spheres still overlap): a long path keeps the collision
+            checks of its passages. */
         void setInitialPath(const ompl::geometric::PathGeometric &path);
 
         /** \brief Forget the initial path: solves start from the straight line again. */
@@ -228,6 +229,10 @@ namespace ompl_ip
         /** \brief Every step at \e start, but the last at \e goalPose's orientation (its winding in SE(2)). */
         Trajectory stationaryTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose) const;
 
+        /** \brief Whether OMPL's motion validator accepts every segment of \e trajectory (the flow initialization
+            keeps a collision-free straight line: nothing to find a way around). */
+        bool straightLineIsFree(const Trajectory &trajectory) const;
+
         /** \brief Ipopt iterations of one trust-region round (at most max_iterations). */
         static constexpr int kTrustRegionRoundIterations = 50;
 
@@ -254,7 +259,7 @@ namespace ompl_ip
                                               const std::function<void(Trajectory &)> &anchor);
 
         /** \brief The time steps for a trajectory along \e path: time_steps, or more (up to max_time_steps) so
-            that no keypoint moves more than its diameter in one step. */
+            that no keypoint moves more than twice its diameter in one step. */
         unsigned int stepsAlong(const ompl::geometric::PathGeometric &path) const;
 
         ScenePtr scene_;

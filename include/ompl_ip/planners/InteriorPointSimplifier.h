@@ -31,7 +31,9 @@ namespace ompl_ip
         ompl::geometric::PathSimplifier post-processes paths (OMPL has no hook to replace SimpleSetup's
         simplifier, so this is a class of its own that users call on a PathGeometric).
 
-        refine() resamples the path by arc length to the optimizer's time steps (more for long paths, so that no
+        refine() first shortens a copy of the path with OMPL's own PathSimplifier (vertex reduction and
+        shortcutting, unless setShortcut(false)), so that loops of a sampling planner's path are gone, then
+        resamples it by arc length to the optimizer's time steps (more for long paths, so that no
         keypoint moves more than its diameter between steps), optimizes it with every term of InteriorPoint from
         there, keeping its first and last states, and writes the result back only if it passes the independent
         validity check and OMPL's motion validator and is no worse in the chosen objective (path length when
@@ -67,6 +69,17 @@ namespace ompl_ip
         /** \brief The optimizer's parameters by name (the same names as InteriorPoint's). */
         ompl::base::ParamSet &params() { return optimizer_->params(); }
 
+        /** \brief Compare paths in \e objective (path length when null). */
+        void setObjective(const ompl::base::OptimizationObjectivePtr &objective) { objective_ = objective; }
+
+        /** \brief Require refined paths to end in \e goal (none when null). */
+        void setGoal(const ompl::base::GoalPtr &goal) { goal_ = goal; }
+
+        /** \brief Whether refine() shortcuts the path with OMPL's PathSimplifier before optimizing (default). */
+        void setShortcut(bool shortcut) { shortcut_ = shortcut; }
+        /** \brief Whether refine() shortcuts first. */
+        bool getShortcut() const { return shortcut_; }
+
         /** \brief The cost of \e path in the chosen objective (its length without one). */
         double cost(const ompl::geometric::PathGeometric &path) const;
 
@@ -80,6 +93,7 @@ namespace ompl_ip
         ScenePtr scene_;
         std::shared_ptr<InteriorPoint> optimizer_;
         RefinementResult result_;
+        bool shortcut_{true};
     };
 }  // namespace ompl_ip
 

@@ -7,7 +7,7 @@
 
 ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation,
                                                   double margin, double temperature, bool midpoints, bool curvature,
-                                                  bool perObstacle)
+                                                  bool perObstacle, double reach)
     : ConstraintTerm("collision"),
       scene_(scene),
       steps_(evaluation.steps()),
@@ -36,14 +36,48 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     gradients_.resize(K);
     pairQ_.resize(2 * n_, static_cast<Eigen::Index>(pairs));
     block_.resize(2 * n_, 2 * n_);
+
+    const auto &keypoints = scene->robot().keypoints();
+    const auto &sdfs = scene->obstacleDistances();
+    for (unsigned int base = 0; base < (midpoints_ ? 2 * steps_ : steps_); ++base)
+    {
+        basePoints(evaluation, base);
+        for (std::size_t g = 0; g < groups_.size(); ++g)
+        {
+            bool near = !(reach < std::numeric_limits<double>::infinity());
+            for (std::size_t k = 0; k < K && !near; ++k)
+                for (std::size_t j : groups_[g])
+                    if (sdfs[j].compute(points_[k]) - keypoints[k].radius <= reach)
+                    {
+                        near = true;
+                        break;
+                    }
+            if (near)
+                rows_.push_back({base, g});
+        }
+    }
+}
+
+void ompl_ip::CollisionConstraint::basePoints(const TrajectoryEvaluation &evaluation, unsigned int base) const
+{
+    const unsigned int K = evaluation.keypointCount();
+    if (base < steps_)
+        for (unsigned int k = 0; k < K; ++k)
+            points_[k] = evaluation.keypoint(base + 1, k);
+    else
+    {
+        const unsigned int t = base - steps_ + 1;
+        for (unsigned int k = 0; k < K; ++k)
+            points_[k] = 0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k));
+    }
 }
 
 std::pair<unsigned int, unsigned int> ompl_ip::CollisionConstraint::rowSteps(unsigned int row) const
 {
-    row /= static_cast<unsigned int>(groups_.size());
-    if (row < steps_)
-        return {row + 1, row + 1};
-    const unsigned int t = row - steps_ + 1;  // midpoint of (t - 1, t)
+    const unsigned int base = rows_[row].base;
+    if (base < steps_)
+        return {base + 1, base + 1};
+    const unsigned int t = base - steps_ + 1;  // midpoint of (t - 1, t)
     return {t == 1 ? 1 : t - 1, t};
 }
 
@@ -68,9 +102,9 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
     const unsigned int K = evaluation.keypointCount();
-    const std::vector<std::size_t> &group = groups_[row % groups_.size()];
+    const std::vector<std::size_t> &group = groups_[rows_[row].group];
     const std::size_t M = group.size();
-    const unsigned int base = row / static_cast<unsigned int>(groups_.size());
+    const unsigned int base = rows_[row].base;
     const bool midpoint = base >= steps_;
     const unsigned int t = midpoint ? base - steps_ + 1 : base + 1;
     const auto [first, last] = rowSteps(row);
@@ -133,7 +167,7 @@ void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluat
 
 unsigned int ompl_ip::CollisionConstraint::rowCount() const
 {
-    return static_cast<unsigned int>(groups_.size()) * (midpoints_ ? 2 * steps_ : steps_);
+    return static_cast<unsigned int>(rows_.size());
 }
 
 void ompl_ip::CollisionConstraint::bounds(double *lower, double *upper) const
@@ -191,44 +225,28 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
                                             double *jacobian) const
 {
     const unsigned int K = evaluation.keypointCount();
-    const std::size_t G = groups_.size();
     std::vector<Eigen::Vector3d> *gradients = jacobian ? &gradients_ : nullptr;
     std::size_t entry = 0;
-    for (unsigned int t = 1; t <= steps_; ++t)
+    unsigned int current = std::numeric_limits<unsigned int>::max();
+    for (std::size_t row = 0; row < rows_.size(); ++row)
     {
-        for (unsigned int k = 0; k < K; ++k)
-            points_[k] = evaluation.keypoint(t, k);
-        for (std::size_t g = 0; g < G; ++g)
+        if (rows_[row].base != current)
         {
-            values[(t - 1) * G + g] = clearance(points_, gradients, g);
-            if (!jacobian)
-                continue;
-            Eigen::Map<Eigen::RowVectorXd> row(jacobian + entry, n_);
-            row.setZero();
-            for (unsigned int k = 0; k < K; ++k)
-                row += gradients_[k].transpose() * evaluation.keypointJacobian(t, k);
-            entry += n_;
+            current = rows_[row].base;
+            basePoints(evaluation, current);
         }
-    }
-    if (!midpoints_)
-        return;
-    for (unsigned int t = 1; t <= steps_; ++t)
-    {
-        for (unsigned int k = 0; k < K; ++k)
-            points_[k] = 0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k));
-        for (std::size_t g = 0; g < G; ++g)
+        values[row] = clearance(points_, gradients, rows_[row].group);
+        if (!jacobian)
+            continue;
+        const auto [first, last] = rowSteps(static_cast<unsigned int>(row));
+        const double factor = current < steps_ ? 1.0 : 0.5;  // a midpoint moves half with each end
+        for (unsigned int s = first; s <= last; ++s)
         {
-            values[(steps_ + t - 1) * G + g] = clearance(points_, gradients, g);
-            if (!jacobian)
-                continue;
-            for (unsigned int s = (t == 1 ? 1 : t - 1); s <= t; ++s)
-            {
-                Eigen::Map<Eigen::RowVectorXd> row(jacobian + entry, n_);
-                row.setZero();
-                for (unsigned int k = 0; k < K; ++k)
-                    row += 0.5 * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
-                entry += n_;
-            }
+            Eigen::Map<Eigen::RowVectorXd> jacobianRow(jacobian + entry, n_);
+            jacobianRow.setZero();
+            for (unsigned int k = 0; k < K; ++k)
+                jacobianRow += factor * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
+            entry += n_;
         }
     }
 }

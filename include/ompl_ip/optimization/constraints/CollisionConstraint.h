@@ -4,6 +4,8 @@
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/optimization/ConstraintTerm.h"
 
+#include <limits>
+
 namespace ompl_ip
 {
     /** \brief One collision inequality per time step (paper, Table II):
@@ -18,7 +20,10 @@ namespace ompl_ip
         pull in opposite directions and their weighted gradient nearly cancels, so the linearization sees no
         walls); one row per obstacle keeps each wall's own half-space.
 
-        Rows: G T (plus G T with midpoints), G = 1 or the obstacle count; step rows first (t major, obstacle
+        Reach (optional): rows whose obstacles are all farther than \e reach from every keypoint at the initial
+        trajectory are left out (a trust region bounds how far keypoints can move, so they cannot matter).
+
+        Rows: up to G T (plus G T with midpoints), G = 1 or the obstacle count; step rows first (t major, obstacle
         minor), then midpoint rows. Jacobian: n entries per step row, 2n per midpoint row (n for the first,
         whose q_0 is fixed); the pattern does not depend on which pair is closest.
 
@@ -35,7 +40,8 @@ namespace ompl_ip
         /** \brief The constraint for the obstacles of \e scene, margin \e margin, softmin temperature
             \e temperature, for trajectories shaped like \e evaluation's. */
         CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation, double margin,
-                            double temperature, bool midpoints, bool curvature = true, bool perObstacle = false);
+                            double temperature, bool midpoints, bool curvature = true, bool perObstacle = false,
+                            double reach = std::numeric_limits<double>::infinity());
 
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
@@ -76,6 +82,20 @@ namespace ompl_ip
 
         /** \brief The obstacles of each row group: all in one, or one each. */
         std::vector<std::vector<std::size_t>> groups_;
+
+        /** \brief A row: its base (step t - 1 for t = 1..T, then T + t - 1 for the midpoint of (t - 1, t)) and its
+            obstacle group. */
+        struct Row
+        {
+            unsigned int base;
+            std::size_t group;
+        };
+
+        /** \brief The rows, by base then group. */
+        std::vector<Row> rows_;
+
+        /** \brief The keypoints of row base \e base into points_. */
+        void basePoints(const TrajectoryEvaluation &evaluation, unsigned int base) const;
 
         /** \brief The variable steps a row depends on (first, last; first = last for step rows). */
         std::pair<unsigned int, unsigned int> rowSteps(unsigned int row) const;

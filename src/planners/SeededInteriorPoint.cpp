@@ -1,0 +1,164 @@
+#include "ompl_ip/planners/SeededInteriorPoint.h"
+#include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr &si, ScenePtr scene)
+    : ob::Planner(si, "SeededInteriorPoint"), scene_(std::move(scene))
+{
+    specs_.approximateSolutions = false;
+    specs_.optimizingPaths = true;
+    specs_.directed = true;
+    if (!scene_)
+    {
+        auto checker = std::dynamic_pointer_cast<FclStateValidityChecker>(si_->getStateValidityChecker());
+        if (!checker)
+            throw Exception(
+                "SeededInteriorPoint: the SpaceInformation must come from "
+                "ompl_ip::createSpaceInformation(), or the scene be given to the constructor");
+        scene_ = checker->scene();
+    }
+    refiner_ = std::make_unique<InteriorPointSimplifier>(si_, nullptr, nullptr, scene_);
+
+    // The refinement's parameters by their InteriorPoint names, then our own (which win on a clash).
+    params_.include(refiner_->params());
+    using P = SeededInteriorPoint;
+    declareParam<std::string>("seed_planner", this, &P::setSeedPlanner, &P::getSeedPlanner);
+    declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
+
+    const ob::Planner::PlannerProgressProperties &inner = refiner_->optimizer().getPlannerProgressProperties();
+    for (const char *name : {"iterations INTEGER", "constraint violation REAL"})
+        addPlannerProgressProperty(name, inner.at(name));
+    addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
+    addPlannerProgressProperty("seed time REAL", [this] { return std::to_string(seedTime_.load()); });
+}
+
+ompl_ip::SeededInteriorPoint::~SeededInteriorPoint() = default;
+
+void ompl_ip::SeededInteriorPoint::setSeedPlanner(const std::string &spec)
+{
+    const PlannerSpec parsed = PlannerSpec::parse(spec);
+    if (!PlannerRegistry::instance().has(parsed.name))
+        throw InputError("SeededInteriorPoint: unknown seed planner '" + parsed.name + "'");
+    seedPlanner_ = spec;
+}
+
+void ompl_ip::SeededInteriorPoint::setup()
+{
+    ob::Planner::setup();
+    // A seed planner that cannot be made (bad parameters) fails here, before any time is spent.
+    PlannerRegistry::instance().create(PlannerSpec::parse(seedPlanner_), si_);
+    if (!refiner_->optimizer().isSetup())
+        refiner_->optimizer().setup();
+}
+
+void ompl_ip::SeededInteriorPoint::clear()
+{
+    ob::Planner::clear();
+    bestPath_.reset();
+    bestCost_ = std::numeric_limits<double>::infinity();
+    seedTime_ = refineTime_ = 0.0;
+}
+
+void ompl_ip::SeededInteriorPoint::getPlannerData(ob::PlannerData &data) const
+{
+    ob::Planner::getPlannerData(data);
+    if (!bestPath_)
+        return;
+    const std::size_t n = bestPath_->getStateCount();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const ob::PlannerDataVertex vertex(bestPath_->getState(i));
+        if (i == 0)
+            data.addStartVertex(vertex);
+        else if (i + 1 == n)
+            data.addGoalVertex(vertex);
+        else
+            data.addVertex(vertex);
+        if (i > 0)
+            data.addEdge(ob::PlannerDataVertex(bestPath_->getState(i - 1)), vertex);
+    }
+}
+
+ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    bestPath_.reset();
+    bestCost_ = std::numeric_limits<double>::infinity();
+    seedTime_ = refineTime_ = 0.0;
+    const ob::OptimizationObjectivePtr objective = pdef_->getOptimizationObjective();
+    refiner_->setObjective(objective);
+    refiner_->setGoal(pdef_->getGoal());
+    const auto better = [&](double a, double b)
+    { return objective ? objective->isCostBetterThan(ob::Cost(a), ob::Cost(b)) : a < b; };
+
+    ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+    bool seeded = false;
+    while (!ptc())
+    {
+        // The seed, on a clone of the problem (the inner planner's solutions must not land in ours).
+        ob::PlannerPtr seeder;
+        try
+        {
+            seeder = PlannerRegistry::instance().create(PlannerSpec::parse(seedPlanner_), si_);
+        }
+        catch (const ompl::Exception &e)
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::ABORT;
+        }
+        ob::ProblemDefinitionPtr clone = pdef_->clone();
+        clone->clearSolutionPaths();
+        seeder->setProblemDefinition(clone);
+        seeder->setup();
+        const ompl::time::point seedBegin = ompl::time::now();
+        const ob::PlannerStatus seedStatus = seeder->solve(ptc);
+        seedTime_ = seedTime_ + ompl::time::seconds(ompl::time::now() - seedBegin);
+        if (seedStatus == ob::PlannerStatus::INVALID_START || seedStatus == ob::PlannerStatus::INVALID_GOAL ||
+            seedStatus == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+            return seedStatus;
+        if (seedStatus != ob::PlannerStatus::EXACT_SOLUTION || !clone->getSolutionPath())
+        {
+            if (!seeded)
+                status = seedStatus;
+            if (!anytime_ || ptc())
+                break;
+            continue;
+        }
+        auto seed = std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>());
+        seeded = true;
+        status = ob::PlannerStatus::EXACT_SOLUTION;
+        const double seedCost = refiner_->cost(*seed);
+        if (!bestPath_ || better(seedCost, bestCost_))
+        {
+            bestPath_ = seed;
+            bestCost_ = seedCost;
+            pdef_->addSolutionPath(seed, false, 0.0, getName() + " (seed)");
+        }
+
+        // The refinement of the seed.
+        auto refined = std::make_shared<og::PathGeometric>(*seed);
+        const ompl::time::point refineBegin = ompl::time::now();
+        const bool improved = refiner_->refine(*refined, ptc);
+        refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
+        if (improved && better(refiner_->lastResult().costAfter, bestCost_))
+        {
+            bestPath_ = refined;
+            bestCost_ = refiner_->lastResult().costAfter;
+            pdef_->addSolutionPath(refined, false, 0.0, getName());
+        }
+        else if (!improved)
+            OMPL_DEBUG("%s: refinement kept the seed: %s", getName().c_str(), refiner_->lastResult().reason.c_str());
+        if (!anytime_)
+            break;
+    }
+    return status;
+}
