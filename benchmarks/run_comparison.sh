@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The comparison of issue 5: `ompl_ip benchmark` on the three paper scenes, the easy scene and the two scenes
+# of this project, for InteriorPoint, SeededInteriorPoint, RRTConnect, RRT, PRM (OMPL's simplifier on
+# OMPL's planners), and the anytime RRTstar and BITstar (kBITstar) with fewer runs; two scenes at a time
+# on the two cores. Logs, the Planner Arena database, pictures and the table go to benchmarks/results/.
+#   benchmarks/run_comparison.sh [BUILD_DIR=build] [RUNS=10] [TIME_LIMIT=10] [ANYTIME_RUNS=5]
+set -euo pipefail
+build=${1:-build}
+runs=${2:-10}
+limit=${3:-10}
+anytime_runs=${4:-5}
+here=$(cd "$(dirname "$0")" && pwd)
+out="$here/results"
+mkdir -p "$out"
+start=$(date +%s)
+scene() {
+    local name=$1
+    "$build/bin/ompl_ip" benchmark "$here/problems/$name.cfg" --seed 1 --runs "$runs" --time "$limit" \
+        --planners "InteriorPoint,SeededInteriorPoint,RRTConnect,RRT,PRM" --log "$out/$name.log" 2>/dev/null
+    "$build/bin/ompl_ip" benchmark "$here/problems/$name.cfg" --seed 1 --runs "$anytime_runs" --time "$limit" \
+        --planners "RRTstar,kBITstar" --log "$out/$name-anytime.log" 2>/dev/null
+}
+(scene planar_narrow; scene cartesian_narrow; scene planar_easy) &
+(scene cartesian_maze; scene planar_bugtrap; scene cartesian_two_holes)
+wait
+echo "wall time: $(( $(date +%s) - start )) s" >&2
+rm -f "$out/comparison.db"
+ompl_benchmark_statistics "$out"/*.log -d "$out/comparison.db" > /dev/null
+python3 "$here/comparison_report.py" "$out/comparison.db" "$out"

@@ -1,0 +1,227 @@
+// InteriorPointSimplifier and SeededInteriorPoint: refinement of sampling-based paths (valid, start and goal
+// kept, smoother), refusal of invalid input and of no improvement, parameters by name, SimpleSetup,
+// termination, repeated solves and progress properties read from another thread.
+
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/optimization/PathMetrics.h"
+#include "ompl_ip/planners/InteriorPointSimplifier.h"
+#include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/planners/SeededInteriorPoint.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Time.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+using namespace ompl_ip;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    const std::string problems = std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/";
+
+    ob::ProblemDefinitionPtr definition(const ob::SpaceInformationPtr &si, const Problem &problem)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        const unsigned int d = problem.scene->dimension();
+        ob::ScopedState<> start(si), goal(si);
+        rigid_body::poseToState(problem.start, start.get(), d);
+        rigid_body::poseToState(problem.goal, goal.get(), d);
+        pdef->setStartAndGoalStates(start, goal, 1e-6);
+        return pdef;
+    }
+
+    /** An RRTConnect path of \e problem (unsimplified: jumpy, many detours). */
+    og::PathGeometric rrtConnectPath(const ob::SpaceInformationPtr &si, const Problem &problem)
+    {
+        auto pdef = definition(si, problem);
+        og::RRTConnect rrt(si);
+        rrt.setProblemDefinition(pdef);
+        rrt.setup();
+        EXPECT_EQ(static_cast<ob::Planner &>(rrt).solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+        return *pdef->getSolutionPath()->as<og::PathGeometric>();
+    }
+}  // namespace
+
+TEST(InteriorPointSimplifier, RefinesAnRrtConnectPathKeepingItsEnds)
+{
+    for (const char *file : {"planar_narrow.cfg", "cartesian_two_holes.cfg"})
+    {
+        const Problem problem = loadProblem(problems + file);
+        auto si = createSpaceInformation(problem.scene);
+        const og::PathGeometric seed = rrtConnectPath(si, problem);
+        og::PathGeometric path = seed;
+        InteriorPointSimplifier refiner(si);
+        ASSERT_TRUE(refiner.refine(path, 30.0)) << file << ": " << refiner.lastResult().reason;
+        const RefinementResult &result = refiner.lastResult();
+        EXPECT_TRUE(result.refined);
+        EXPECT_LT(result.costAfter, result.costBefore);
+        EXPECT_NEAR(result.costAfter, path.length(), 1e-9);
+        EXPECT_GT(result.iterations, 0u);
+        EXPECT_LT(si->distance(path.getState(0), seed.getState(0)), 1e-9) << file;
+        EXPECT_LT(si->distance(path.getState(path.getStateCount() - 1), seed.getState(seed.getStateCount() - 1)), 1e-9)
+            << file;
+        const PathMetrics before = measurePath(si, problem.scene, seed), after = measurePath(si, problem.scene, path);
+        EXPECT_TRUE(after.valid) << after.reason;
+        EXPECT_LT(after.length, before.length);
+        EXPECT_LT(after.accelerationCost, before.accelerationCost);
+    }
+}
+
+TEST(InteriorPointSimplifier, LeavesAnOptimalPathAsItIs)
+{
+    const Problem problem = loadProblem(problems + "planar_easy.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    // The straight line from start to goal is free in this scene, and no path is shorter.
+    og::PathGeometric path(si);
+    ob::ScopedState<> start(si), goal(si);
+    rigid_body::poseToState(problem.start, start.get(), 2);
+    rigid_body::poseToState(problem.goal, goal.get(), 2);
+    path.append(start.get());
+    path.append(goal.get());
+    ASSERT_TRUE(PathVerifier(si, problem.scene).verify(path).valid);
+    InteriorPointSimplifier refiner(si);
+    EXPECT_FALSE(refiner.refine(path, 10.0));
+    EXPECT_FALSE(refiner.lastResult().reason.empty());
+    ASSERT_EQ(path.getStateCount(), 2u);
+    EXPECT_LT(si->distance(path.getState(1), goal.get()), 1e-12);
+}
+
+TEST(InteriorPointSimplifier, RefusesAnInvalidPathAndLeavesIt)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    og::PathGeometric path(si);  // straight through the wall
+    ob::ScopedState<> start(si), goal(si);
+    rigid_body::poseToState(problem.start, start.get(), 2);
+    rigid_body::poseToState(problem.goal, goal.get(), 2);
+    path.append(start.get());
+    path.append(goal.get());
+    InteriorPointSimplifier refiner(si);
+    EXPECT_FALSE(refiner.refine(path, 5.0));
+    EXPECT_NE(refiner.lastResult().reason.find("invalid"), std::string::npos) << refiner.lastResult().reason;
+    EXPECT_EQ(path.getStateCount(), 2u);
+    EXPECT_LT(refiner.lastResult().time, 1.0);
+    // Too short a path is refused as well, and a space information without a scene at construction.
+    og::PathGeometric single(si);
+    single.append(start.get());
+    EXPECT_FALSE(refiner.refine(single, 1.0));
+    auto bare = std::make_shared<ob::SpaceInformation>(si->getStateSpace());
+    EXPECT_THROW(InteriorPointSimplifier{bare}, ompl::Exception);
+}
+
+TEST(SeededInteriorPoint, EveryParameterIsSettableByNameAndUnknownOnesAreRejected)
+{
+    const Problem problem = loadProblem(problems + "planar_easy.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    SeededInteriorPoint planner(si);
+    // Its own, and every InteriorPoint parameter by the same name.
+    for (const auto &[key, value] :
+         std::vector<std::pair<std::string, std::string>>{{"seed_planner", "RRTConnect[range=0.5]"},
+                                                          {"anytime", "1"},
+                                                          {"time_steps", "40"},
+                                                          {"geodesic_weight", "5"},
+                                                          {"trust_region", "0.1"},
+                                                          {"collision_per_obstacle", "0"}})
+        EXPECT_TRUE(planner.params().setParam(key, value)) << key;
+    EXPECT_EQ(planner.getSeedPlanner(), "RRTConnect[range=0.5]");
+    EXPECT_EQ(planner.refiner().optimizer().getTimeSteps(), 40u);
+    EXPECT_DOUBLE_EQ(planner.refiner().optimizer().getTrustRegion(), 0.1);
+    EXPECT_FALSE(planner.params().setParam("no_such_parameter", "1"));
+    EXPECT_THROW(planner.setSeedPlanner("NoSuchPlanner"), InputError);
+    EXPECT_THROW(planner.params().setParam("seed_planner", "NoSuchPlanner"), InputError);
+    // Through the registry, as the command line and the benchmark make it.
+    EXPECT_THROW(PlannerRegistry::instance().create(PlannerSpec::parse("SeededInteriorPoint[bogus=1]"), si),
+                 InputError);
+    EXPECT_NO_THROW(PlannerRegistry::instance().create(
+        PlannerSpec::parse("SeededInteriorPoint[seed_planner=RRT,time_steps=30]"), si));
+}
+
+TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndARefinedPathAfter)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    og::SimpleSetup setup(si);
+    ob::ScopedState<> start(si), goal(si);
+    rigid_body::poseToState(problem.start, start.get(), 2);
+    rigid_body::poseToState(problem.goal, goal.get(), 2);
+    setup.setStartAndGoalStates(start, goal, 1e-6);
+    auto planner = std::make_shared<SeededInteriorPoint>(si);
+    setup.setPlanner(planner);
+    ASSERT_EQ(setup.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto solutions = setup.getProblemDefinition()->getSolutions();
+    ASSERT_GE(solutions.size(), 1u);
+    const og::PathGeometric &best = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    EXPECT_TRUE(PathVerifier(si, problem.scene).verify(best).valid);
+    EXPECT_GT(planner->phaseTimes().first, 0.0);
+    if (planner->lastRefinement().refined)
+    {
+        // The refined path was added after the seed and is the best one.
+        EXPECT_GE(solutions.size(), 2u);
+        EXPECT_NEAR(best.length(), planner->lastRefinement().costAfter, 1e-9);
+        EXPECT_LT(accelerationCost(best, *problem.scene),
+                  accelerationCost(*solutions.back().path_->as<og::PathGeometric>(), *problem.scene) + 1e-9);
+    }
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_EQ(data.numGoalVertices(), 1u);
+}
+
+TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressFromAnotherThread)
+{
+    const Problem problem = loadProblem(problems + "cartesian_maze.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    auto planner = std::make_shared<SeededInteriorPoint>(si);
+    auto pdef = definition(si, problem);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const ompl::time::point begin = ompl::time::now();
+    const ob::PlannerStatus status = planner->solve(0.05);
+    EXPECT_LT(ompl::time::seconds(ompl::time::now() - begin), 0.5);
+    EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+
+    // An easy problem, solved while another thread polls the progress properties; then clear and again.
+    const Problem easy = loadProblem(problems + "planar_narrow.cfg");
+    auto easySi = createSpaceInformation(easy.scene);
+    auto seeded = std::make_shared<SeededInteriorPoint>(easySi);
+    for (int round = 0; round < 2; ++round)
+    {
+        auto easyPdef = definition(easySi, easy);
+        seeded->clear();
+        seeded->setProblemDefinition(easyPdef);
+        std::atomic<bool> stop{false};
+        std::atomic<int> polls{0};
+        std::thread poller(
+            [&]
+            {
+                while (!stop)
+                {
+                    for (const auto &[name, property] : seeded->getPlannerProgressProperties())
+                        EXPECT_FALSE(property().empty()) << name;
+                    ++polls;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                }
+            });
+        const ob::PlannerStatus solved = seeded->solve(60.0);
+        stop = true;
+        poller.join();
+        EXPECT_EQ(solved, ob::PlannerStatus::EXACT_SOLUTION) << "round " << round;
+        EXPECT_GT(polls.load(), 0);
+        for (const char *name : {"iterations INTEGER", "best cost REAL", "constraint violation REAL", "seed time REAL"})
+            EXPECT_EQ(seeded->getPlannerProgressProperties().count(name), 1u) << name;
+        EXPECT_TRUE(
+            PathVerifier(easySi, easy.scene).verify(*easyPdef->getSolutionPath()->as<og::PathGeometric>()).valid);
+    }
+}
