@@ -37,10 +37,10 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = false;
     specs_.directed = true;
-    // The best condition of the ablation study (benchmarks/README.md, Table III): the geodesic attractor with
-    // the geodesic term.
+    // The best condition of the ablation study (benchmarks/README.md, Table III): the geodesic attractor, and
+    // with the structure below the geodesic term no longer helps (it only slows).
     settings_.attractor = Attractor::GEODESIC;
-    settings_.geodesicWeight = 10.0;
+    settings_.geodesicWeight = 0.0;
     // What makes the SE(3) scenes solvable (benchmarks/README.md): a row per obstacle, so that bodies are held
     // between opposite walls, and trust-region solves, so that Newton steps stay where the linearized
     // constraints hold.
