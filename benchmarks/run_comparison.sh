@@ -13,12 +13,18 @@ here=$(cd "$(dirname "$0")" && pwd)
 out="$here/results"
 mkdir -p "$out"
 start=$(date +%s)
+# One log per planner group; a crash of one (OMPL 1.5.2's kBITstar segfaults under Benchmark on some scenes,
+# see benchmarks/README.md) loses only its own log.
+bench() {
+    local name=$1 planners=$2 count=$3 log=$4
+    "$build/bin/ompl_ip" benchmark "$here/problems/$name.cfg" --seed 1 --runs "$count" --time "$limit" \
+        --planners "$planners" --log "$out/$log.log" 2>/dev/null || echo "$name: $planners exited with $?" >&2
+}
 scene() {
     local name=$1
-    "$build/bin/ompl_ip" benchmark "$here/problems/$name.cfg" --seed 1 --runs "$runs" --time "$limit" \
-        --planners "InteriorPoint,SeededInteriorPoint,RRTConnect,RRT,PRM" --log "$out/$name.log" 2>/dev/null
-    "$build/bin/ompl_ip" benchmark "$here/problems/$name.cfg" --seed 1 --runs "$anytime_runs" --time "$limit" \
-        --planners "RRTstar,kBITstar" --log "$out/$name-anytime.log" 2>/dev/null
+    bench "$name" "InteriorPoint,SeededInteriorPoint,RRTConnect,RRT,PRM" "$runs" "$name"
+    bench "$name" RRTstar "$anytime_runs" "$name-anytime"
+    bench "$name" kBITstar "$anytime_runs" "$name-bitstar"
 }
 (scene planar_narrow; scene cartesian_narrow; scene planar_easy) &
 (scene cartesian_maze; scene planar_bugtrap; scene cartesian_two_holes)
