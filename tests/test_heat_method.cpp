@@ -518,3 +518,36 @@ TEST(GeodesicField, StreamlineThroughTheCartesianHoleReachesAnOffCentreGoal)
         EXPECT_TRUE(crossed) << "goal " << g;
     }
 }
+
+TEST(GeodesicField, DescentThroughTheMazeReachesTheGoalWhereTheStreamlineStops)
+{
+    // The maze's baffles are about one cell thick at 64 nodes along x: the spline's streamline stops in front of
+    // the first one, the descent over the reached nodes goes through every hole.
+    const Problem problem = loadProblem(std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/cartesian_maze.cfg");
+    HeatMethodSettings settings;
+    settings.inflation = 0.5 * problem.scene->robot().minRadius();
+    settings.resolution = 64;
+    const auto heat = std::make_shared<const HeatMethodDistance>(*problem.scene, settings);
+    const Eigen::Vector3d &effector = problem.scene->robot().keypoints()[problem.scene->robot().endEffector()].position;
+    const GeodesicField field(heat, problem.goalSet[5] * effector);
+    const Eigen::Vector3d start = problem.start * effector;
+    const std::vector<Eigen::Vector3d> streamline = field.streamline(start, 0.5 * field.spacing());
+    EXPECT_GT((streamline.back() - field.goal()).norm(), 1.0);
+    const std::vector<Eigen::Vector3d> path = field.descent(start);
+    ASSERT_GE(path.size(), 10u);
+    EXPECT_LT((path.front() - start).norm(), 1e-12);
+    EXPECT_LT((path.back() - field.goal()).norm(), 1e-12);
+    double length = 0.0;
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    {
+        EXPECT_GT(problem.scene->signedDistance(path[i]), 0.0) << "point " << i;
+        EXPECT_LT(field.distance(path[i + 1]), field.distance(path[i]) + 1e-9) << "point " << i;
+        length += (path[i + 1] - path[i]).norm();
+    }
+    // Through the four holes: longer than the straight line, not absurdly so.
+    const double straight = (field.goal() - start).norm();
+    EXPECT_GT(length, straight);
+    EXPECT_LT(length, 2.0 * straight);
+    // Far from every reached node there is no descent.
+    EXPECT_TRUE(field.descent(Eigen::Vector3d(10.0, 10.0, 10.0)).empty());
+}

@@ -270,7 +270,9 @@ std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectory(const 
     const unsigned int d = scene_->dimension(), T = timeSteps_;
     const Eigen::Vector3d &b = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const GeodesicFieldPtr field = geodesicField(goalPose * b);
-    const std::vector<Eigen::Vector3d> points = field->streamline(start * b, 0.5 * field->spacing());
+    std::vector<Eigen::Vector3d> points = field->streamline(start * b, 0.5 * field->spacing());
+    if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
+        points = field->descent(start * b);  // the spline misled the streamline: down the node values instead
     if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
         return std::nullopt;
     std::vector<double> arc(1, 0.0);

@@ -61,6 +61,13 @@ namespace ompl_ip
             whose values continue the field into obstacles (nearest reached value plus the grid distance). */
         const std::vector<std::uint8_t> &reachedNodes() const { return reached_; }
 
+        /** \brief Grid nodes from the reached node nearest \e start, each the neighbour (26- or 8-neighbourhood,
+            reached nodes only) with the smallest distance, down to the goal's node, then the goal itself: a
+            path along the flow that, unlike streamline(), cannot cross a wall thinner than the spline's support
+            nor stop at the spline's spurious minima. Empty when the descent stops before the goal (a local
+            minimum of the node values) or no reached node is within two cells of \e start. */
+        std::vector<Eigen::Vector3d> descent(const Eigen::Vector3d &start) const;
+
         /** \brief The distances at the grid nodes (continued through blocked and unreached nodes). */
         const Eigen::VectorXd &nodeDistances() const { return spline_->values(); }
 
