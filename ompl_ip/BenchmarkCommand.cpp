@@ -83,14 +83,11 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
         ("seed", po::value<unsigned long>(), "random seed (default: OMPL picks one)")
         ("verbose,v", "print OMPL's informational messages on stderr");
     // clang-format on
-    const po::variables_map vm = parseArguments(arguments, options);
-    if (vm.count("help"))
-    {
-        std::cout << options << "\n";
+    const std::optional<po::variables_map> parsed =
+        parseCommand(arguments, options, "benchmark", "ompl_ip benchmark FILE.cfg");
+    if (!parsed)
         return SUCCESS;
-    }
-    if (!vm.count("problem"))
-        throw InputError("benchmark: no problem file given (ompl_ip benchmark FILE.cfg)");
+    const po::variables_map &vm = *parsed;
     ompl::msg::setLogLevel(vm.count("verbose") ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN);
     if (vm.count("seed"))
         ompl::RNG::setSeed(vm["seed"].as<unsigned long>());

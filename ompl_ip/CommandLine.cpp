@@ -2,6 +2,8 @@
 
 #include "ompl_ip/util/Exception.h"
 
+#include <iostream>
+
 namespace po = boost::program_options;
 
 po::variables_map ompl_ip::cli::parseArguments(const std::vector<std::string> &arguments,
@@ -12,6 +14,22 @@ po::variables_map ompl_ip::cli::parseArguments(const std::vector<std::string> &a
     po::variables_map vm;
     po::store(po::command_line_parser(arguments).options(options).positional(positional).run(), vm);
     po::notify(vm);
+    return vm;
+}
+
+std::optional<po::variables_map> ompl_ip::cli::parseCommand(const std::vector<std::string> &arguments,
+                                                            const po::options_description &options,
+                                                            const std::string &command, const std::string &synopsis,
+                                                            const std::string &help)
+{
+    po::variables_map vm = parseArguments(arguments, options);
+    if (vm.count("help"))
+    {
+        std::cout << options << "\n" << help;
+        return std::nullopt;
+    }
+    if (!vm.count("problem"))
+        throw InputError(command + ": no problem file given (" + synopsis + ")");
     return vm;
 }
 

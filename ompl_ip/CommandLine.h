@@ -5,6 +5,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,12 @@ namespace ompl_ip
         /** \brief Parse \e arguments with \e options, the first positional argument being `problem`. */
         boost::program_options::variables_map parseArguments(
             const std::vector<std::string> &arguments, const boost::program_options::options_description &options);
+
+        /** \brief parseArguments() for command \e command: `--help` prints \e options and \e help and gives no
+            result (the command is done); a missing problem file is an InputError naming \e synopsis. */
+        std::optional<boost::program_options::variables_map> parseCommand(
+            const std::vector<std::string> &arguments, const boost::program_options::options_description &options,
+            const std::string &command, const std::string &synopsis, const std::string &help = "");
 
         /** \brief The problem's goal pose, or goal K of its [goal_set] when `--goal-index K` was given (InputError
             when there is no such goal). */

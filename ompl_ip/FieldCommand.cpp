@@ -50,20 +50,17 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
         ("time-factor", po::value<double>()->default_value(HeatMethodSettings().timeFactor), "heat method time t = T h^2 (> 0)")
         ("inflation", po::value<double>()->default_value(0.5), "obstacles grown by this fraction of the robot's smallest keypoint radius (>= 0; 0.5 is what InteriorPoint's heat_inflation uses)");
     // clang-format on
-    const po::variables_map vm = parseArguments(arguments, options);
-    if (vm.count("help"))
-    {
-        std::cout << options << "\n"
-                  << "The goal point is the end effector at the goal pose (of goal K of the [goal_set] with\n"
+    const std::optional<po::variables_map> parsed =
+        parseCommand(arguments, options, "field", "ompl_ip field FILE.cfg --svg F",
+                     "The goal point is the end effector at the goal pose (of goal K of the [goal_set] with\n"
                      "--goal-index K), the start point the end effector at the start pose. The picture shows the "
                      "geodesic distance\n"
                      "to it as a colour map (blue near, red far; grey: blocked grid nodes), iso-distance lines, the\n"
                      "flow arrows, the obstacles, the goal, the start's end effector and the streamline from it.\n"
-                     "3D problems are shown in the slices z = goal z (top view) and y = goal y (side view).\n";
+                     "3D problems are shown in the slices z = goal z (top view) and y = goal y (side view).\n");
+    if (!parsed)
         return SUCCESS;
-    }
-    if (!vm.count("problem"))
-        throw InputError("field: no problem file given (ompl_ip field FILE.cfg --svg F)");
+    const po::variables_map &vm = *parsed;
     if (!vm.count("svg"))
         throw InputError("field: no output file given: --svg F is required");
     const std::string svgFile = vm["svg"].as<std::string>();

@@ -72,14 +72,10 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         ("json", "print a JSON summary on stdout")
         ("verbose,v", "print OMPL's informational messages on stderr");
     // clang-format on
-    const po::variables_map vm = parseArguments(arguments, options);
-    if (vm.count("help"))
-    {
-        std::cout << options << "\n";
+    const std::optional<po::variables_map> parsed = parseCommand(arguments, options, "plan", "ompl_ip plan FILE.cfg");
+    if (!parsed)
         return SUCCESS;
-    }
-    if (!vm.count("problem"))
-        throw InputError("plan: no problem file given (ompl_ip plan FILE.cfg)");
+    const po::variables_map &vm = *parsed;
     if (vm.count("verbose"))
         ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
     if (vm.count("seed"))

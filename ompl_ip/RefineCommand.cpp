@@ -33,14 +33,11 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
         ("json", "print a JSON summary on stdout")
         ("verbose,v", "print OMPL's informational messages on stderr");
     // clang-format on
-    const po::variables_map vm = parseArguments(arguments, options);
-    if (vm.count("help"))
-    {
-        std::cout << options << "\n";
+    const std::optional<po::variables_map> parsed =
+        parseCommand(arguments, options, "refine", "ompl_ip refine FILE.cfg --path-in F");
+    if (!parsed)
         return SUCCESS;
-    }
-    if (!vm.count("problem"))
-        throw InputError("refine: no problem file given (ompl_ip refine FILE.cfg --path-in F)");
+    const po::variables_map &vm = *parsed;
     if (!vm.count("path-in"))
         throw InputError("refine: no path given (--path-in F)");
     if (vm.count("verbose"))

@@ -3,6 +3,7 @@
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/planners/KeypointGoal.h"
+#include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/robot/Rotation.h"
 #include "ompl_ip/util/Exception.h"
@@ -399,21 +400,8 @@ void ompl_ip::InteriorPoint::clear()
 void ompl_ip::InteriorPoint::getPlannerData(ob::PlannerData &data) const
 {
     ob::Planner::getPlannerData(data);
-    if (!bestPath_)
-        return;
-    const std::size_t n = bestPath_->getStateCount();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const ob::PlannerDataVertex vertex(bestPath_->getState(i));
-        if (i == 0)
-            data.addStartVertex(vertex);
-        else if (i + 1 == n)
-            data.addGoalVertex(vertex);
-        else
-            data.addVertex(vertex);
-        if (i > 0)
-            data.addEdge(ob::PlannerDataVertex(bestPath_->getState(i - 1)), vertex);
-    }
+    if (bestPath_)
+        addPathToPlannerData(*bestPath_, data);
 }
 
 std::optional<ob::PlannerStatus> ompl_ip::InteriorPoint::readGoal(const ob::State *start, MotionGoal &goal,

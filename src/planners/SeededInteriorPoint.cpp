@@ -1,5 +1,6 @@
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -71,21 +72,8 @@ void ompl_ip::SeededInteriorPoint::clear()
 void ompl_ip::SeededInteriorPoint::getPlannerData(ob::PlannerData &data) const
 {
     ob::Planner::getPlannerData(data);
-    if (!bestPath_)
-        return;
-    const std::size_t n = bestPath_->getStateCount();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const ob::PlannerDataVertex vertex(bestPath_->getState(i));
-        if (i == 0)
-            data.addStartVertex(vertex);
-        else if (i + 1 == n)
-            data.addGoalVertex(vertex);
-        else
-            data.addVertex(vertex);
-        if (i > 0)
-            data.addEdge(ob::PlannerDataVertex(bestPath_->getState(i - 1)), vertex);
-    }
+    if (bestPath_)
+        addPathToPlannerData(*bestPath_, data);
 }
 
 ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
