@@ -6,6 +6,7 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
@@ -122,6 +123,10 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
             continue;
         }
         auto seed = std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>());
+        // Shortcut first (OMPL's own, a few milliseconds): the answer when the refinement does not finish.
+        og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
+        shortcutter.reduceVertices(*seed);
+        shortcutter.shortcutPath(*seed);
         seeded = true;
         status = ob::PlannerStatus::EXACT_SOLUTION;
         const double seedCost = refiner_->cost(*seed);

@@ -18,12 +18,13 @@ namespace ompl_ip
 
         solve() runs the seed planner (parameter `seed_planner`: any geometric planner of the registry by name,
         with its own parameters as `NAME[key=value,...]`; RRTConnect by default) on a clone of the problem
-        definition, adds its path as a solution at once (so a solution exists early, and it stays if the
-        optimizer fails), then refines it with InteriorPointSimplifier (OMPL's shortcutting, then the
-        optimizer with every InteriorPoint term) and adds the refined path when it passes the independent check
-        and is no worse in the problem's objective. With `anytime` it spends the remaining time on further seeds
-        and refinements, keeping the best. Every InteriorPoint parameter is a parameter of this planner too, by
-        the same name (they configure the refinement); unknown names are rejected by OMPL's ParamSet.
+        definition, shortens its path with OMPL's vertex reduction and shortcutting and adds it as a solution at
+        once (so a solution exists early, and it stays if the optimizer fails), then refines it with
+       InteriorPointSimplifier (OMPL's shortcutting, then the optimizer with every InteriorPoint term) and adds the
+       refined path when it passes the independent check and is no worse in the problem's objective. With `anytime` it
+       spends the remaining time on further seeds and refinements, keeping the best. Every InteriorPoint parameter is a
+       parameter of this planner too, by the same name (they configure the refinement); unknown names are rejected by
+       OMPL's ParamSet.
 
         Progress properties: "iterations INTEGER", "best cost REAL", "constraint violation REAL" (the
         refinement's), "seed time REAL" (seconds the seed planner took, summed over seeds). */
