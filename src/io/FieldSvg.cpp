@@ -215,6 +215,18 @@ namespace
                 g.origin[slice.v] + (slice.nv() - 0.5) * h};
     }
 
+    /** \brief The longest side of the cell windows of \e slices (world units): what sets the plots' scale. */
+    double longestWindow(const std::vector<std::pair<Slice, std::string>> &slices)
+    {
+        double longest = 0.0;
+        for (const auto &entry : slices)
+        {
+            const Window w = cellWindow(entry.first);
+            longest = std::max({longest, w.uMax - w.uMin, w.vMax - w.vMin});
+        }
+        return longest;
+    }
+
     /** \brief The pixel column of world coordinate \e wu in \e view. */
     double px(const FieldView &view, double wu)
     {
@@ -637,12 +649,7 @@ std::string ompl_ip::renderFieldSvg(const Scene &scene, const GeodesicField &fie
     const std::vector<std::pair<Slice, std::string>> slices = pictureSlices(field);
     const RegularGrid &grid = *slices.front().first.grid;
     const double h = grid.spacing;
-    double longest = 0.0;
-    for (const auto &entry : slices)
-    {
-        const Window w = cellWindow(entry.first);
-        longest = std::max({longest, w.uMax - w.uMin, w.vMax - w.vMin});
-    }
+    const double longest = longestWindow(slices);
     const double top = (options.title.empty() ? 0.0 : TITLE_HEIGHT) + MARGIN_TOP_LABEL;
     double right = 0.0, bottom = 0.0;
     const std::vector<Plot> plots = layoutPlots({slices}, options.plotSize / longest, top, &right, &bottom);
@@ -844,12 +851,7 @@ std::string ompl_ip::renderDiffusionSvg(const Scene &scene, const GeodesicField 
             rows[r].push_back({slices[r].first, where + text.str()});
         }
     }
-    double longest = 0.0;
-    for (const auto &entry : slices)
-    {
-        const Window w = cellWindow(entry.first);
-        longest = std::max({longest, w.uMax - w.uMin, w.vMax - w.vMin});
-    }
+    const double longest = longestWindow(slices);
     const double top = (options.title.empty() ? 0.0 : TITLE_HEIGHT) + MARGIN_TOP_LABEL;
     double right = 0.0, bottom = 0.0;
     const std::vector<Plot> plots = layoutPlots(rows, options.plotSize / longest, top, &right, &bottom);

@@ -13,7 +13,6 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
 
-
 #include <algorithm>
 #include <cmath>
 
