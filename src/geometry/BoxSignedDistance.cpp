@@ -62,37 +62,3 @@ double ompl_ip::BoxSignedDistance::compute(const Eigen::Vector3d &p, Eigen::Vect
         *hessian = box_.rotation * localHessian * box_.rotation.transpose();
     return distance;
 }
-
-namespace
-{
-    Eigen::Vector3d toPoint(const Eigen::Ref<const Eigen::VectorXd> &x)
-    {
-        Eigen::Vector3d p = Eigen::Vector3d::Zero();
-        p.head(x.size()) = x;
-        return p;
-    }
-}  // namespace
-
-void ompl_ip::BoxSignedDistance::evaluate(const Eigen::Ref<const Eigen::VectorXd> &x,
-                                          Eigen::Ref<Eigen::VectorXd> value) const
-{
-    value[0] = compute(toPoint(x));
-}
-
-void ompl_ip::BoxSignedDistance::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x,
-                                          Eigen::Ref<Eigen::MatrixXd> jacobian) const
-{
-    Eigen::Vector3d gradient;
-    compute(toPoint(x), &gradient);
-    jacobian = gradient.head(box_.dimension).transpose();
-}
-
-void ompl_ip::BoxSignedDistance::hessian(const Eigen::Ref<const Eigen::VectorXd> &x,
-                                         const Eigen::Ref<const Eigen::VectorXd> &weights,
-                                         Eigen::Ref<Eigen::MatrixXd> hessian) const
-{
-    Eigen::Vector3d gradient;
-    Eigen::Matrix3d h;
-    compute(toPoint(x), &gradient, &h);
-    hessian = weights[0] * h.topLeftCorner(box_.dimension, box_.dimension);
-}

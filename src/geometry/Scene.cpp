@@ -4,8 +4,13 @@
 #include <limits>
 
 ompl_ip::Scene::Scene(unsigned int dimension, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
-                      std::vector<OrientedBox> obstacles, KeypointRobot robot)
-    : dimension_(dimension), lower_(lower), upper_(upper), obstacles_(std::move(obstacles)), robot_(std::move(robot))
+                      std::vector<OrientedBox> obstacles, KeypointRobot robot, SceneMeshes meshes)
+    : dimension_(dimension),
+      lower_(lower),
+      upper_(upper),
+      obstacles_(std::move(obstacles)),
+      robot_(std::move(robot)),
+      meshes_(std::move(meshes))
 {
     OMPL_IP_REQUIRE(dimension == 2 || dimension == 3, "A scene is planar (2) or spatial (3)");
     OMPL_IP_REQUIRE(robot_.dimension() == dimension, "The robot's dimension differs from the scene's");
@@ -20,15 +25,24 @@ ompl_ip::Scene::Scene(unsigned int dimension, const Eigen::Vector3d &lower, cons
     for (const OrientedBox &box : obstacles_)
     {
         OMPL_IP_REQUIRE(box.dimension == dimension, "An obstacle's dimension differs from the scene's");
-        distances_.emplace_back(box);
+        distances_.push_back(std::make_shared<BoxSignedDistance>(box));
     }
+    if (meshes_.world)
+    {
+        OMPL_IP_REQUIRE(!meshes_.world->empty(), "The world mesh has no triangles");
+        OMPL_IP_REQUIRE(meshes_.worldDistance != nullptr, "A world mesh needs its signed distance field");
+        OMPL_IP_REQUIRE(meshes_.worldDistance->inputDimension() == dimension,
+                        "The world mesh's distance field has another dimension than the scene");
+        distances_.push_back(meshes_.worldDistance);
+    }
+    OMPL_IP_REQUIRE(!meshes_.robot || !meshes_.robot->empty(), "The robot mesh has no triangles");
 }
 
 double ompl_ip::Scene::signedDistance(const Eigen::Vector3d &p) const
 {
     double distance = std::numeric_limits<double>::infinity();
-    for (const BoxSignedDistance &sdf : distances_)
-        distance = std::min(distance, sdf.compute(p));
+    for (const SignedDistanceFieldPtr &sdf : distances_)
+        distance = std::min(distance, sdf->compute(p));
     return distance;
 }
 

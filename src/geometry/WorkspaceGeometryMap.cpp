@@ -20,7 +20,7 @@ void ompl_ip::WorkspaceGeometryMap::compute(const Eigen::Vector3d &p, Eigen::Ref
     Eigen::Vector3d gradient;
     for (Eigen::Index j = 0; j < M; ++j)
     {
-        const double sigma = sdfs[j].compute(p, jacobian ? &gradient : nullptr);
+        const double sigma = sdfs[j]->compute(p, jacobian ? &gradient : nullptr);
         const double potential = alpha_ * std::exp(-sigma / rho_);
         values[j] = potential;
         if (jacobian)

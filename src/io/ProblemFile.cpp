@@ -516,18 +516,19 @@ void ompl_ip::validateProblem(const Problem &problem)
             // Name the obstacle the robot hits.
             std::string hit;
             double worst = 0.0;
-            for (std::size_t i = 0; i < scene.obstacles().size(); ++i)
+            for (std::size_t i = 0; i < scene.obstacleDistances().size(); ++i)
                 for (const Keypoint &k : scene.robot().keypoints())
                 {
-                    const double c = scene.obstacleDistances()[i].compute(pose * k.position) - k.radius;
+                    const double c = scene.obstacleDistances()[i]->compute(pose * k.position) - k.radius;
                     if (c < worst)
                     {
                         worst = c;
-                        hit = problem.obstacleKeys[i];
+                        hit = i < problem.obstacleKeys.size() ? "[obstacles] " + problem.obstacleKeys[i]
+                                                              : "the world mesh";
                     }
                 }
             throw InputError(problem.file + ": " + what + " " + describe(pose) + " is in collision" +
-                             (hit.empty() ? std::string() : " with [obstacles] " + hit));
+                             (hit.empty() ? std::string() : " with " + hit));
         }
     };
     check(problem.start, "[problem] start");

@@ -45,7 +45,7 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
     if (settings.posturalWeight > 0.0)
         nlp->addCost(CliqueCost::postural(settings.posturalWeight, evaluation, scale, settings.posturalPose));
 
-    if (!scene->obstacles().empty())
+    if (!!scene->hasObstacles())
     {
         // Within a trust region no keypoint moves farther than sqrt(3) r by translation plus sqrt(3) r by rotation
         // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
@@ -57,7 +57,7 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         if (collision->rowCount() > 0)
             nlp->addConstraint(collision);
     }
-    if (settings.maxStep >= 0.0 && !scene->obstacles().empty())
+    if (settings.maxStep >= 0.0 && !!scene->hasObstacles())
     {
         const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();
         nlp->addConstraint(std::make_shared<StepBoundConstraint>(evaluation, step, scale));

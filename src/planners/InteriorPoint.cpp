@@ -364,7 +364,7 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
     const unsigned int d = scene_->dimension();
     // The trust region protects the linearized collision constraints; without obstacles there are none.
     MotionProblemSettings roundSettings = settings;
-    if (scene_->obstacles().empty())
+    if (!scene_->hasObstacles())
         roundSettings.trustRadius = 0.0;
     const double scale =
         settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);

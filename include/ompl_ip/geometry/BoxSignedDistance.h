@@ -2,7 +2,7 @@
 #define OMPL_IP_GEOMETRY_BOX_SIGNED_DISTANCE_
 
 #include "ompl_ip/geometry/OrientedBox.h"
-#include "ompl_ip/util/DifferentiableMap.h"
+#include "ompl_ip/geometry/SignedDistanceField.h"
 
 namespace ompl_ip
 {
@@ -19,26 +19,20 @@ namespace ompl_ip
         bounded by using \f$ \max(\sigma, 1/\kappa_{max}) \f$, with \f$ \kappa_{max} \f$ = maxCurvature().
 
         Input: a point (dimension 2 or 3, the box's). Output: one value. */
-    class BoxSignedDistance : public DifferentiableMap
+    class BoxSignedDistance : public SignedDistanceField
     {
     public:
         /** \brief The signed distance to \e box; \e maxCurvature bounds the Hessian near edges and corners. */
         explicit BoxSignedDistance(const OrientedBox &box, double maxCurvature = 100.0);
 
         unsigned int inputDimension() const override { return box_.dimension; }
-        unsigned int outputDimension() const override { return 1; }
         std::string name() const override { return "BoxSignedDistance"; }
-        void evaluate(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> value) const override;
-        void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> jacobian) const override;
-        bool hasHessian() const override { return true; }
-        void hessian(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::Ref<const Eigen::VectorXd> &weights,
-                     Eigen::Ref<Eigen::MatrixXd> hessian) const override;
 
         /** \brief The signed distance at a world point \e p (z ignored in 2D), with its gradient (world frame,
             size 3, z = 0 in 2D) and, when \e hessian is not null, the bounded Hessian (3 x 3). This is the
             allocation-free kernel the other methods call. */
         double compute(const Eigen::Vector3d &p, Eigen::Vector3d *gradient = nullptr,
-                       Eigen::Matrix3d *hessian = nullptr) const;
+                       Eigen::Matrix3d *hessian = nullptr) const override;
 
         /** \brief The box. */
         const OrientedBox &box() const { return box_; }

@@ -3,6 +3,7 @@
 
 #include "ompl_ip/geometry/BoxSignedDistance.h"
 #include "ompl_ip/geometry/OrientedBox.h"
+#include "ompl_ip/geometry/TriangleMesh.h"
 #include "ompl_ip/robot/KeypointRobot.h"
 
 #include <memory>
@@ -10,16 +11,34 @@
 
 namespace ompl_ip
 {
+    /** \brief The mesh part of a scene (an OMPL.app problem): the world and the robot as the validity check sees
+        them, and the world as the optimizer sees it. */
+    struct SceneMeshes
+    {
+        /** \brief The world mesh in world coordinates (null: boxes only). */
+        TriangleMeshPtr world;
+
+        /** \brief The signed distance to the world mesh (required with a world mesh), e.g. a MeshDistanceGrid. */
+        SignedDistanceFieldPtr worldDistance;
+
+        /** \brief The robot mesh in the body frame, centred as OMPL.app centres it (null: the robot is its
+            keypoint spheres). The keypoints must contain it. */
+        TriangleMeshPtr robot;
+    };
+
     /** \brief A motion planning scene for a free-flying rigid body: workspace bounds, box obstacles and a
         keypoint robot, all of one dimension (2: SE(2) planning in the plane, 3: SE(3) planning in space).
 
-        The bounds limit the robot's origin, as the `volume.*` bounds of an OMPL.app problem do. */
+        The bounds limit the robot's origin, as the `volume.*` bounds of an OMPL.app problem do. Obstacles are
+        boxes and, optionally, a world mesh (SceneMeshes); the robot is a keypoint robot and, optionally, a mesh
+        the keypoints cover. The optimizer sees the keypoints and obstacleDistances(); the FCL validity check sees
+        the boxes, the world mesh and the robot mesh (or the keypoints when there is none). */
     class Scene
     {
     public:
         /** \brief A scene; throws ompl_ip::Exception on inconsistent dimensions, empty bounds or bad boxes. */
         Scene(unsigned int dimension, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
-              std::vector<OrientedBox> obstacles, KeypointRobot robot);
+              std::vector<OrientedBox> obstacles, KeypointRobot robot, SceneMeshes meshes = {});
 
         /** \brief 2 or 3. */
         unsigned int dimension() const { return dimension_; }
@@ -30,11 +49,18 @@ namespace ompl_ip
         /** \brief Upper corner of the bounds of the robot's origin (z unused in 2D). */
         const Eigen::Vector3d &upperBound() const { return upper_; }
 
-        /** \brief The obstacles. */
+        /** \brief The box obstacles. */
         const std::vector<OrientedBox> &obstacles() const { return obstacles_; }
 
-        /** \brief The signed distance function of every obstacle, in the order of obstacles(). */
-        const std::vector<BoxSignedDistance> &obstacleDistances() const { return distances_; }
+        /** \brief The signed distance field of every obstacle: one per box, in the order of obstacles(), then the
+            world mesh's when there is one. */
+        const std::vector<SignedDistanceFieldPtr> &obstacleDistances() const { return distances_; }
+
+        /** \brief Whether there is anything to collide with (boxes or a world mesh). */
+        bool hasObstacles() const { return !distances_.empty(); }
+
+        /** \brief The meshes (members null when absent). */
+        const SceneMeshes &meshes() const { return meshes_; }
 
         /** \brief The robot. */
         const KeypointRobot &robot() const { return robot_; }
@@ -58,10 +84,13 @@ namespace ompl_ip
         std::vector<OrientedBox> obstacles_;
 
         /** \brief One exact signed distance per obstacle. */
-        std::vector<BoxSignedDistance> distances_;
+        std::vector<SignedDistanceFieldPtr> distances_;
 
         /** \brief The moving body. */
         KeypointRobot robot_;
+
+        /** \brief World and robot meshes. */
+        SceneMeshes meshes_;
     };
 
     /** \brief Shared pointer to an immutable scene. */

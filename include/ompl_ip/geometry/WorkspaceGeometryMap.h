@@ -23,7 +23,7 @@ namespace ompl_ip
         unsigned int inputDimension() const override { return scene_->dimension(); }
         unsigned int outputDimension() const override
         {
-            return static_cast<unsigned int>(scene_->obstacles().size()) + scene_->dimension();
+            return static_cast<unsigned int>(scene_->obstacleDistances().size()) + scene_->dimension();
         }
         std::string name() const override { return "WorkspaceGeometryMap"; }
         void evaluate(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> value) const override;

@@ -17,17 +17,27 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
       midpoints_(midpoints),
       curvature_(curvature)
 {
-    OMPL_IP_REQUIRE(!scene->obstacles().empty(), "A collision constraint needs obstacles");
+    OMPL_IP_REQUIRE(!!scene->hasObstacles(), "A collision constraint needs obstacles");
     OMPL_IP_REQUIRE(temperature > 0.0, "The softmin temperature must be positive");
-    const std::size_t K = scene->robot().keypointCount(), M = scene->obstacles().size(), pairs = K * M;
+    const auto &sdfs = scene->obstacleDistances();
+    const std::size_t K = scene->robot().keypointCount(), M = sdfs.size(), pairs = K * M;
+    std::vector<unsigned int> everyKeypoint(K);
+    for (unsigned int k = 0; k < K; ++k)
+        everyKeypoint[k] = k;
     if (perObstacle)
+    {
         for (std::size_t j = 0; j < M; ++j)
-            groups_.push_back({j});
+            if (sdfs[j]->coversManyObstacles())
+                for (unsigned int k = 0; k < K; ++k)
+                    groups_.push_back({{j}, {k}});
+            else
+                groups_.push_back({{j}, everyKeypoint});
+    }
     else
     {
-        groups_.emplace_back();
+        groups_.push_back({{}, everyKeypoint});
         for (std::size_t j = 0; j < M; ++j)
-            groups_.back().push_back(j);
+            groups_.back().obstacles.push_back(j);
     }
     values_.resize(static_cast<Eigen::Index>(pairs));
     weights_.resize(static_cast<Eigen::Index>(pairs));
@@ -38,20 +48,22 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     block_.resize(2 * n_, 2 * n_);
 
     const auto &keypoints = scene->robot().keypoints();
-    const auto &sdfs = scene->obstacleDistances();
     for (unsigned int base = 0; base < (midpoints_ ? 2 * steps_ : steps_); ++base)
     {
         basePoints(evaluation, base);
         for (std::size_t g = 0; g < groups_.size(); ++g)
         {
             bool near = !(reach < std::numeric_limits<double>::infinity());
-            for (std::size_t k = 0; k < K && !near; ++k)
-                for (std::size_t j : groups_[g])
-                    if (sdfs[j].compute(points_[k]) - keypoints[k].radius <= reach)
+            for (std::size_t a = 0; a < groups_[g].keypoints.size() && !near; ++a)
+                for (std::size_t j : groups_[g].obstacles)
+                {
+                    const unsigned int k = groups_[g].keypoints[a];
+                    if (sdfs[j]->compute(points_[k]) - keypoints[k].radius <= reach)
                     {
                         near = true;
                         break;
                     }
+                }
             if (near)
                 rows_.push_back({base, g});
         }
@@ -101,9 +113,9 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
 {
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
-    const unsigned int K = evaluation.keypointCount();
-    const std::vector<std::size_t> &group = groups_[rows_[row].group];
-    const std::size_t M = group.size();
+    const std::vector<std::size_t> &group = groups_[rows_[row].group].obstacles;
+    const std::vector<unsigned int> &members = groups_[rows_[row].group].keypoints;
+    const std::size_t K = members.size(), M = group.size();
     const unsigned int base = rows_[row].base;
     const bool midpoint = base >= steps_;
     const unsigned int t = midpoint ? base - steps_ + 1 : base + 1;
@@ -111,16 +123,17 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
     const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
 
     // Pair distances and their gradients with respect to the row's variables.
-    for (unsigned int k = 0; k < K; ++k)
+    for (std::size_t a = 0; a < K; ++a)
     {
+        const unsigned int k = members[a];
         const Eigen::Vector3d point =
             midpoint ? Eigen::Vector3d(0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k)))
                      : evaluation.keypoint(t, k);
         for (std::size_t j = 0; j < M; ++j)
         {
-            const Eigen::Index p = static_cast<Eigen::Index>(k * M + j);
+            const Eigen::Index p = static_cast<Eigen::Index>(a * M + j);
             Eigen::Vector3d gradient;
-            values_[p] = sdfs[group[j]].compute(point, &gradient) - keypoints[k].radius;
+            values_[p] = sdfs[group[j]]->compute(point, &gradient) - keypoints[k].radius;
             auto column = pairQ_.col(p).head(width);
             if (!midpoint)
                 column = evaluation.keypointJacobian(t, k).transpose() * gradient;
@@ -200,31 +213,30 @@ double ompl_ip::CollisionConstraint::clearance(const std::vector<Eigen::Vector3d
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
     OMPL_IP_REQUIRE(groupIndex < groups_.size(), "No such obstacle group");
-    const std::vector<std::size_t> &group = groups_[groupIndex];
-    const std::size_t M = group.size();
-    const Eigen::Index pairs = static_cast<Eigen::Index>(points.size() * M);
-    for (std::size_t k = 0; k < points.size(); ++k)
+    const std::vector<std::size_t> &group = groups_[groupIndex].obstacles;
+    const std::vector<unsigned int> &members = groups_[groupIndex].keypoints;
+    const std::size_t M = group.size(), K = members.size();
+    const Eigen::Index pairs = static_cast<Eigen::Index>(K * M);
+    for (std::size_t a = 0; a < K; ++a)
         for (std::size_t j = 0; j < M; ++j)
-            values_[static_cast<Eigen::Index>(k * M + j)] =
-                sdfs[group[j]].compute(points[k], gradients ? &pairGradients_[k * M + j] : nullptr) -
-                keypoints[k].radius;
+            values_[static_cast<Eigen::Index>(a * M + j)] =
+                sdfs[group[j]]->compute(points[members[a]], gradients ? &pairGradients_[a * M + j] : nullptr) -
+                keypoints[members[a]].radius;
     if (!gradients)
         return Softmin::compute(values_.head(pairs), temperature_);
     Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
     const double value = Softmin::compute(values_.head(pairs), temperature_, &w);
-    for (std::size_t k = 0; k < points.size(); ++k)
-    {
-        (*gradients)[k].setZero();
+    for (Eigen::Vector3d &g : *gradients)
+        g.setZero();
+    for (std::size_t a = 0; a < K; ++a)
         for (std::size_t j = 0; j < M; ++j)
-            (*gradients)[k] += weights_[static_cast<Eigen::Index>(k * M + j)] * pairGradients_[k * M + j];
-    }
+            (*gradients)[members[a]] += weights_[static_cast<Eigen::Index>(a * M + j)] * pairGradients_[a * M + j];
     return value;
 }
 
 void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
                                             double *jacobian) const
 {
-    const unsigned int K = evaluation.keypointCount();
     std::vector<Eigen::Vector3d> *gradients = jacobian ? &gradients_ : nullptr;
     std::size_t entry = 0;
     unsigned int current = std::numeric_limits<unsigned int>::max();
@@ -244,7 +256,7 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
         {
             Eigen::Map<Eigen::RowVectorXd> jacobianRow(jacobian + entry, n_);
             jacobianRow.setZero();
-            for (unsigned int k = 0; k < K; ++k)
+            for (unsigned int k : groups_[rows_[row].group].keypoints)
                 jacobianRow += factor * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
             entry += n_;
         }

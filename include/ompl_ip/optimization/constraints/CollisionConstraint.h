@@ -18,7 +18,8 @@ namespace ompl_ip
         Per obstacle (optional): one row per step (and midpoint) and obstacle j, the softmin over the keypoints
         only. One scalar per step cannot hold a body between opposite walls (inside a hole the closest pairs
         pull in opposite directions and their weighted gradient nearly cancels, so the linearization sees no
-        walls); one row per obstacle keeps each wall's own half-space.
+        walls); one row per obstacle keeps each wall's own half-space. A field that covers many obstacles at
+        once (SignedDistanceField::coversManyObstacles(), a world mesh) gets one row per keypoint instead.
 
         Reach (optional): rows whose obstacles are all farther than \e reach from every keypoint at the initial
         trajectory are left out (a trust region bounds how far keypoints can move, so they cannot matter).
@@ -80,8 +81,16 @@ namespace ompl_ip
         /** \brief Whether curvature() contributes. */
         bool curvature_;
 
-        /** \brief The obstacles of each row group: all in one, or one each. */
-        std::vector<std::vector<std::size_t>> groups_;
+        /** \brief The obstacles and keypoints whose pairs one row's softmin covers. */
+        struct Group
+        {
+            std::vector<std::size_t> obstacles;
+            std::vector<unsigned int> keypoints;
+        };
+
+        /** \brief The row groups: all pairs in one, or one per obstacle (per obstacle and keypoint for fields
+            that cover many obstacles). */
+        std::vector<Group> groups_;
 
         /** \brief A row: its base (step t - 1 for t = 1..T, then T + t - 1 for the midpoint of (t - 1, t)) and its
             obstacle group. */
