@@ -43,3 +43,8 @@ pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 if(NOT IPOPT_FOUND)
     ompl_ip_missing("Ipopt (pkg-config module ipopt)" "coinor-libipopt-dev")
 endif()
+
+find_package(assimp 5 QUIET CONFIG)
+if(NOT assimp_FOUND)
+    ompl_ip_missing("assimp 5 (assimpConfig.cmake)" "libassimp-dev")
+endif()

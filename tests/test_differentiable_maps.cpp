@@ -3,6 +3,7 @@
 
 #include "FiniteDifference.h"
 
+#include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/BoxSignedDistance.h"
 #include "ompl_ip/util/Exception.h"
 #include "ompl_ip/geometry/Softmin.h"
@@ -68,6 +69,22 @@ namespace
                  return std::make_shared<WorkspaceGeometryMap>(scene, 2.0, 1.0);
              },
              1.5},
+            {"MeshDistanceGrid 2D",
+             []
+             {
+                 const TriangleMesh mesh = TriangleMesh::box(Eigen::Vector3d(0.8, 0.5, 1.0));
+                 return std::make_shared<MeshDistanceGrid>(mesh, 2, Eigen::Vector3d(-2, -2, 0),
+                                                           Eigen::Vector3d(2, 2, 0), 40);
+             },
+             2.2},
+            {"MeshDistanceGrid 3D",
+             []
+             {
+                 const TriangleMesh mesh = TriangleMesh::box(Eigen::Vector3d(0.8, 0.5, 0.6));
+                 return std::make_shared<MeshDistanceGrid>(mesh, 3, Eigen::Vector3d::Constant(-1.5),
+                                                           Eigen::Vector3d::Constant(1.5), 16);
+             },
+             1.7},
             {"Softmin cold", [] { return std::make_shared<Softmin>(6, 2.0); }, 1.0},
             {"Softmin hot", [] { return std::make_shared<Softmin>(10, 50.0); }, 0.1},
             {"KeypointKinematics SE(2)", [] { return std::make_shared<KeypointKinematics>(lShapedRobot(2)); }, 4.0},

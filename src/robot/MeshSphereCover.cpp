@@ -1,0 +1,151 @@
+#include "ompl_ip/robot/MeshSphereCover.h"
+#include "ompl_ip/util/Exception.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+    using Piece = std::array<Eigen::Vector3d, 3>;
+
+    /** Split \e piece at its edge midpoints until no edge is longer than \e longest. */
+    void split(const Piece &piece, double longest, std::vector<Piece> &pieces, int depth = 0)
+    {
+        double edge = 0.0;
+        for (int c = 0; c < 3; ++c)
+            edge = std::max(edge, (piece[c] - piece[(c + 1) % 3]).norm());
+        if (edge <= longest || depth >= 12)
+        {
+            pieces.push_back(piece);
+            return;
+        }
+        const Eigen::Vector3d ab = 0.5 * (piece[0] + piece[1]), bc = 0.5 * (piece[1] + piece[2]),
+                              ca = 0.5 * (piece[2] + piece[0]);
+        split({piece[0], ab, ca}, longest, pieces, depth + 1);
+        split({ab, piece[1], bc}, longest, pieces, depth + 1);
+        split({ca, bc, piece[2]}, longest, pieces, depth + 1);
+        split({ab, bc, ca}, longest, pieces, depth + 1);
+    }
+
+    /** The radius a sphere at \e centre needs to contain \e piece. */
+    double reach(const Eigen::Vector3d &centre, const Piece &piece)
+    {
+        return std::max({(piece[0] - centre).norm(), (piece[1] - centre).norm(), (piece[2] - centre).norm()});
+    }
+}  // namespace
+
+ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, unsigned int dimension,
+                                                     unsigned int count)
+{
+    OMPL_IP_REQUIRE(!mesh.empty(), "Cannot cover an empty robot mesh with spheres");
+    OMPL_IP_REQUIRE(count > 0, "A sphere cover needs at least one sphere");
+    OMPL_IP_REQUIRE(dimension == 2 || dimension == 3, "A sphere cover is planar (2) or spatial (3)");
+
+    // The triangles (projected in 2D), split into pieces.
+    auto project = [&](const Eigen::Vector3d &v) { return dimension == 2 ? Eigen::Vector3d(v.x(), v.y(), 0.0) : v; };
+    Eigen::AlignedBox3d box;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int c = 0; c < 3; ++c)
+            box.extend(project(mesh.corner(t, c)));
+    const double size = std::max(box.diagonal().norm(), 1e-9);
+    std::vector<Piece> pieces;
+    const double longest = size / (4.0 * count);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        split({project(mesh.corner(t, 0)), project(mesh.corner(t, 1)), project(mesh.corner(t, 2))}, longest, pieces);
+    std::vector<Eigen::Vector3d> centroids;
+    for (const Piece &p : pieces)
+        centroids.push_back((p[0] + p[1] + p[2]) / 3.0);
+    const std::size_t k = std::min<std::size_t>(count, pieces.size());
+
+    // Farthest-point start from the piece nearest the origin, then k-means on the centroids.
+    std::vector<Eigen::Vector3d> centres;
+    std::vector<double> nearest(pieces.size(), std::numeric_limits<double>::infinity());
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        if (centroids[i].norm() < centroids[first].norm())
+            first = i;
+    centres.push_back(centroids[first]);
+    while (centres.size() < k)
+    {
+        std::size_t farthest = 0;
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+        {
+            nearest[i] = std::min(nearest[i], (centroids[i] - centres.back()).squaredNorm());
+            if (nearest[i] > nearest[farthest])
+                farthest = i;
+        }
+        centres.push_back(centroids[farthest]);
+    }
+    std::vector<std::size_t> owner(pieces.size(), 0);
+    for (int round = 0; round < 20; ++round)
+    {
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+            for (std::size_t s = 1; s < k; ++s)
+                if ((centroids[i] - centres[s]).squaredNorm() < (centroids[i] - centres[owner[i]]).squaredNorm())
+                    owner[i] = s;
+        std::vector<Eigen::Vector3d> sum(k, Eigen::Vector3d::Zero());
+        std::vector<double> members(k, 0.0);
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+        {
+            sum[owner[i]] += centroids[i];
+            members[owner[i]] += 1.0;
+        }
+        for (std::size_t s = 0; s < k; ++s)
+            if (members[s] > 0.0)
+                centres[s] = sum[s] / members[s];
+    }
+
+    // Minimax rounds: each piece to the sphere it grows least, each sphere to the centre of its corners' box.
+    std::vector<double> radius(k, 0.0);
+    auto radii = [&]
+    {
+        std::fill(radius.begin(), radius.end(), 0.0);
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+            radius[owner[i]] = std::max(radius[owner[i]], reach(centres[owner[i]], pieces[i]));
+    };
+    radii();
+    for (int round = 0; round < 10; ++round)
+    {
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+        {
+            double best = std::max(0.0, reach(centres[owner[i]], pieces[i]) - radius[owner[i]]);
+            for (std::size_t s = 0; s < k && best > 0.0; ++s)
+            {
+                const double growth = std::max(0.0, reach(centres[s], pieces[i]) - radius[s]);
+                if (growth < best)
+                {
+                    best = growth;
+                    owner[i] = s;
+                }
+            }
+        }
+        std::vector<Eigen::AlignedBox3d> boxes(k);
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+            for (const Eigen::Vector3d &c : pieces[i])
+                boxes[owner[i]].extend(c);
+        for (std::size_t s = 0; s < k; ++s)
+            if (!boxes[s].isEmpty())
+                centres[s] = boxes[s].center();
+        radii();
+    }
+
+    std::vector<bool> owns(k, false);
+    for (std::size_t s : owner)
+        owns[s] = true;
+    std::vector<Keypoint> keypoints;
+    unsigned int endEffector = 0;
+    for (std::size_t s = 0; s < k; ++s)
+    {
+        if (!owns[s])
+            continue;
+        Keypoint keypoint;
+        keypoint.position = centres[s];
+        keypoint.radius = radius[s] * (1.0 + 1e-9) + 1e-9 * size;
+        if (keypoints.empty() || centres[s].norm() < keypoints[endEffector].position.norm())
+            endEffector = static_cast<unsigned int>(keypoints.size());
+        keypoints.push_back(keypoint);
+    }
+    return KeypointRobot(dimension, keypoints, endEffector);
+}
