@@ -1,6 +1,7 @@
 #include "ompl_ip/geometry/TriangleMesh.h"
 
 #include <algorithm>
+#include <cmath>
 
 Eigen::AlignedBox3d ompl_ip::TriangleMesh::bounds() const
 {
@@ -85,4 +86,18 @@ Eigen::Vector3d ompl_ip::closestPointOnTriangle(const Eigen::Vector3d &p, const 
     }
     const double v = vb / sum, w = vc / sum;
     return a + v * ab + w * ac;
+}
+
+double ompl_ip::windingNumber(const TriangleMesh &mesh, const Eigen::Vector3d &p)
+{
+    double sum = 0.0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    {
+        const Eigen::Vector3d a = mesh.corner(t, 0) - p, b = mesh.corner(t, 1) - p, c = mesh.corner(t, 2) - p;
+        const double la = a.norm(), lb = b.norm(), lc = c.norm();
+        const double numerator = a.dot(b.cross(c));
+        const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+        sum += 2.0 * std::atan2(numerator, denominator);
+    }
+    return sum / (4.0 * M_PI);
 }

@@ -49,6 +49,9 @@ namespace ompl_ip
                        Eigen::Matrix3d *hessian = nullptr) const override;
         bool coversManyObstacles() const override { return true; }
 
+        /** \brief The grid spacing (the measured interpolation error is below a fifth of it, tests/test_meshes). */
+        double errorBound() const override { return grid_.spacing; }
+
         /** \brief The grid. */
         const RegularGrid &grid() const { return interpolation_.grid(); }
 

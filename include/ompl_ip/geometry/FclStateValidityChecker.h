@@ -10,13 +10,16 @@
 namespace ompl_ip
 {
     /** \brief State validity for a rigid body in a Scene, decided by FCL on the real geometry: the state is in
-        the space's bounds and no robot sphere intersects an obstacle box (fcl::collide through a dynamic AABB
-        tree broad phase). Planar scenes are checked in 3D with boxes extruded far along z, which gives exactly
-        the planar disc–rectangle answer.
+        the space's bounds and the robot (its mesh as a BVH of OBBRSS volumes when it has one, else its spheres)
+        intersects no obstacle (the boxes, and the world mesh as a BVH of OBBRSS volumes; fcl::collide through a
+        dynamic AABB tree broad phase). Planar scenes are checked in 3D with boxes extruded far along z, which
+        gives exactly the planar disc–rectangle answer; a planar robot mesh is placed at z = 0 and meets the world
+        mesh in 3D, as OMPL.app checks it.
 
-        clearance() is implemented with fcl::distance: the smallest distance between a robot sphere and an
-        obstacle, and for an invalid state the negated largest penetration depth (FCL's signed distance), so
-        OMPL's Benchmark records a meaningful "solution clearance".
+        clearance() is implemented with fcl::distance: the smallest distance between the robot and an obstacle;
+        for an invalid state of a sphere robot the negated largest penetration depth (FCL's signed distance), for
+        a mesh robot 0 (FCL computes no depth between meshes), so OMPL's Benchmark records a meaningful "solution
+        clearance".
 
         A safety margin m inflates every sphere for isValid(): a state is valid when its clearance is at least m.
         Together with a motion-check resolution such that no keypoint moves more than 2 m between checked states
@@ -46,6 +49,16 @@ namespace ompl_ip
 
         /** \brief The FCL clearance of the robot at \e pose, as clearance(). */
         double poseClearance(const Eigen::Isometry3d &pose) const;
+
+        /** \brief Continuous collision of the robot moving from \e from to \e to as OMPL's SE(2)/SE(3)
+            interpolation moves it (origin on a straight line, rotation by slerp): conservative advancement on
+            FCL's exact distances (the robot is advanced by its clearance over a bound on the speed of its
+            farthest point), true geometry without the safety margin. Returns the first time of contact in [0, 1]
+            (within 1e-4 of the robot's size), or -1 when the motion is free; with \e clearance > 0, the first time
+            the clearance drops to that instead. FCL 0.7's own continuousCollide() is
+            not used: its conservative advancement reports a bar tunnelling through a mesh plate as free and
+            crashes on sphere–mesh pairs. */
+        double firstContact(const Eigen::Isometry3d &from, const Eigen::Isometry3d &to, double clearance = 0.0) const;
 
         /** \brief The clearance every valid state keeps. */
         double safetyMargin() const { return safetyMargin_; }

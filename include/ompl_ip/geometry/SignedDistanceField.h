@@ -30,6 +30,10 @@ namespace ompl_ip
             cannot hold a body between two opposite walls of the same field. False for a single box. */
         virtual bool coversManyObstacles() const { return false; }
 
+        /** \brief A bound on the error of compute()'s value: where |value| exceeds it, its sign is certain. 0 for
+            exact fields (boxes), the grid spacing for an interpolated grid. */
+        virtual double errorBound() const { return 0.0; }
+
         unsigned int outputDimension() const override { return 1; }
         void evaluate(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> value) const override;
         void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> jacobian) const override;

@@ -46,6 +46,11 @@ namespace ompl_ip
     /** \brief Shared pointer to an immutable mesh. */
     using TriangleMeshPtr = std::shared_ptr<const TriangleMesh>;
 
+    /** \brief The generalized winding number of \e mesh at \e p (the sum of the triangles' signed solid angles
+        over 4 pi, van Oosterom and Strackee's formula): about 1 inside a closed mesh with outward normals (-1 with
+        inward ones, n inside n overlapping parts), 0 outside, robust to small gaps. O(triangles). */
+    double windingNumber(const TriangleMesh &mesh, const Eigen::Vector3d &p);
+
     /** \brief The point of triangle (a, b, c) closest to \e p (Ericson, Real-Time Collision Detection, 5.1.5:
         Voronoi regions of the vertices, edges and face), exact for degenerate triangles too. */
     Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
