@@ -12,3 +12,10 @@ foreach(source ${OMPL_IP_BENCHMARK_SOURCES})
     target_compile_options(${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
     target_compile_definitions(${name} PRIVATE OMPL_IP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The generator of the project's own mesh problems (benchmarks/problems/meshes/).
+add_executable(make_mesh_problems ${CMAKE_CURRENT_SOURCE_DIR}/problems/meshes/make_mesh_problems.cpp)
+set_target_properties(make_mesh_problems PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(make_mesh_problems PRIVATE ompl_ip)
+target_compile_options(make_mesh_problems PRIVATE ${OMPL_IP_WARNING_FLAGS})
+target_compile_definitions(make_mesh_problems PRIVATE OMPL_IP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

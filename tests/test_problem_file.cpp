@@ -193,7 +193,7 @@ TEST(ProblemFile, RejectsInconsistentOrBadValues)
     expectError(replace("[robot]\nsphere.1 = 0.0 0.0 0.0 0.1\nsphere.2 = 0.3 0.0 0.0 0.05\nsphere.10 = 0.0 0.3 0.0 "
                         "0.05\nend_effector = 10\n",
                         ""),
-                {"[robot] section is missing"});
+                {"the robot is missing"});
 }
 
 TEST(ProblemFile, ValidateNamesTheObstacleHit)

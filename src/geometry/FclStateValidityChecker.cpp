@@ -71,6 +71,9 @@ struct ompl_ip::FclStateValidityChecker::Impl
     /** \brief The scene. */
     ompl_ip::ScenePtr scene;
 
+    /** \brief The largest error bound of the scene's distance fields. */
+    double distanceErrorBound{0.0};
+
     /** \brief Whether \e p is inside the world mesh. FCL sees meshes as surfaces, so a robot wholly inside a
         wall touches no triangle; this closes that gap: the distance grid's sign where it is certain, else the
         exact winding number. */
@@ -97,7 +100,13 @@ struct ompl_ip::FclStateValidityChecker::Impl
         // connected body).
         if (insideWorld(pose * scene->meshes().robot->vertices.front()))
             return true;
-        return margin > 0.0 && meshDistance(pose) < margin;
+        if (margin <= 0.0)
+            return false;
+        // The spheres contain the mesh: where their clearance on the distance fields exceeds the margin by the
+        // fields' error bound, the mesh keeps the margin too, without FCL's (ten times slower) distance query.
+        if (scene->keypointClearance(pose) > margin + distanceErrorBound)
+            return false;
+        return meshDistance(pose) < margin;
     }
 
     /** \brief The distance from the robot mesh at \e pose to the nearest obstacle (0 when they touch or it is
@@ -136,6 +145,8 @@ ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::Spac
       impl_(std::make_unique<Impl>())
 {
     impl_->scene = scene_;
+    for (const SignedDistanceFieldPtr &field : scene_->obstacleDistances())
+        impl_->distanceErrorBound = std::max(impl_->distanceErrorBound, field->errorBound());
     OMPL_IP_REQUIRE(safetyMargin >= 0.0 && std::isfinite(safetyMargin), "The safety margin must be >= 0");
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 

@@ -1,5 +1,8 @@
 #include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/MeshFile.h"
+#include "ompl_ip/robot/MeshSphereCover.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -11,6 +14,7 @@
 #include <boost/property_tree/ptree.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -383,7 +387,8 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
     }
     Source source{file, keyLines(text)};
 
-    static const std::set<std::string> known{"problem", "benchmark", "planner", "obstacles", "robot", "goal_set"};
+    static const std::set<std::string> known{"problem", "benchmark", "planner", "obstacles", "robot", "goal_set",
+                                             "meshes"};
     for (const auto &section : tree)
     {
         if (section.second.empty() && !section.second.data().empty())
@@ -417,19 +422,42 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
                 spatial = true;
     const unsigned int dimension = spatial ? 3 : 2;
 
-    if (!sectionTree("robot"))
+    const Section meshSection(source, "meshes", sectionTree("meshes"));
+    if (!sectionTree("robot") && !problemSection.has("robot"))
+        throw InputError(file + ": the robot is missing: give `[problem] robot = MESH` or a [robot] section " +
+                         "(`bar = ...` or `sphere.N = ...`)");
+    // Mesh files, relative to the cfg's folder.
+    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+    auto meshFile = [&](const std::string &key)
     {
-        const std::string mesh = problemSection.has("robot") ? " (robot = " + problemSection.text("robot") + ")" : "";
-        throw InputError(file + ": the [robot] section is missing" + mesh +
-                         "; this version plans for sphere robots given by `[robot] bar = ...` or `sphere.N = ...`");
-    }
-    for (const char *meshKey : {"robot", "world"})
-        if (problemSection.has(meshKey))
+        const std::filesystem::path name(problemSection.text(key));
+        const std::string path = (name.is_absolute() ? name : folder / name).string();
+        try
         {
-            problemSection.use(meshKey);
-            OMPL_WARN("%s: mesh files are not read by this version; the [robot] and [obstacles] sections are used",
-                      problemSection.where(meshKey).c_str());
+            return std::make_shared<TriangleMesh>(mesh_file::load(path));
         }
+        catch (const InputError &e)
+        {
+            throw InputError(problemSection.where(key) + " = " + problemSection.text(key) + ": " + e.what());
+        }
+    };
+    std::shared_ptr<TriangleMesh> robotMesh, worldMesh;
+    if (problemSection.has("world"))
+        worldMesh = meshFile("world");
+    if (problemSection.has("robot"))
+    {
+        if (sectionTree("robot"))
+        {
+            problemSection.use("robot");
+            OMPL_WARN("%s: the [robot] section's spheres are the robot; the robot mesh is not used",
+                      problemSection.where("robot").c_str());
+        }
+        else
+        {
+            robotMesh = meshFile("robot");
+            robotMesh->translate(-mesh_file::robotCentre(*robotMesh, dimension));  // OMPL.app's centring
+        }
+    }
 
     problem.start = readPose(problemSection, "start", dimension);
     problem.goal = readPose(problemSection, "goal", dimension);
@@ -444,19 +472,77 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
 
     Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();
     const char *axes[] = {"x", "y", "z"};
-    for (unsigned int i = 0; i < dimension; ++i)
+    bool anyVolume = false;
+    for (const auto &kv : problemSection.entries())
+        anyVolume = anyVolume || boost::algorithm::starts_with(kv.first, "volume.");
+    if (!anyVolume && worldMesh)
     {
-        lower[i] = problemSection.number(std::string("volume.min.") + axes[i]);
-        upper[i] = problemSection.number(std::string("volume.max.") + axes[i]);
-        if (!(lower[i] < upper[i]))
-            throw InputError(problemSection.where(std::string("volume.max.") + axes[i]) + " = " +
-                             problemSection.text(std::string("volume.max.") + axes[i]) + ": must exceed volume.min." +
-                             axes[i]);
+        // OMPL.app: the world mesh's bounding box, widened to include the start and the goal.
+        Eigen::AlignedBox3d box = worldMesh->bounds();
+        box.extend(problem.start.translation());
+        box.extend(problem.goal.translation());
+        lower = box.min();
+        upper = box.max();
+        for (unsigned int i = 0; i < dimension; ++i)
+            if (!(lower[i] < upper[i]))
+                throw InputError(problemSection.where("world") + ": the world mesh and the start and goal span no " +
+                                 "volume along " + axes[i] + "; give volume.min/max." + axes[i]);
+        OMPL_INFORM("%s: no volume.* bounds: the world mesh's box widened to the start and goal, [%g %g %g] - "
+                    "[%g %g %g]",
+                    file.c_str(), lower.x(), lower.y(), lower.z(), upper.x(), upper.y(), upper.z());
     }
+    else
+        for (unsigned int i = 0; i < dimension; ++i)
+        {
+            lower[i] = problemSection.number(std::string("volume.min.") + axes[i]);
+            upper[i] = problemSection.number(std::string("volume.max.") + axes[i]);
+            if (!(lower[i] < upper[i]))
+                throw InputError(problemSection.where(std::string("volume.max.") + axes[i]) + " = " +
+                                 problemSection.text(std::string("volume.max.") + axes[i]) +
+                                 ": must exceed volume.min." + axes[i]);
+        }
 
     std::vector<OrientedBox> boxes;
     readObstacles(obstacleSection, dimension, boxes, problem.obstacleKeys);
-    problem.scene = std::make_shared<Scene>(dimension, lower, upper, boxes, readRobot(robotSection, dimension));
+    const KeypointRobot robot =
+        robotMesh ? coverMeshWithSpheres(*robotMesh, dimension,
+                                         meshSection.has("sphere_count")
+                                             ? meshSection.count("sphere_count", meshSection.number("sphere_count"))
+                                             : kDefaultSphereCount)
+                  : readRobot(robotSection, dimension);
+    if (robotMesh)
+    {
+        const Eigen::Vector3d extent = robotMesh->bounds().sizes(), room = upper - lower;
+        for (unsigned int i = 0; i < dimension; ++i)
+            if (extent[i] > room[i])
+                throw InputError(problemSection.where("robot") + " = " + problemSection.text("robot") +
+                                 ": the robot is larger than the volume.* bounds (" + axes[i] + " extent " +
+                                 std::to_string(extent[i]) + " > " + std::to_string(room[i]) + ")");
+    }
+    SceneMeshes meshes;
+    meshes.robot = robotMesh;
+    if (worldMesh)
+    {
+        // The optimizer's view: a distance grid over everything a keypoint can reach.
+        const double reach = robot.boundingRadius() + 0.1 * (upper - lower).head(dimension).maxCoeff();
+        const Eigen::Vector3d gridLower = lower - Eigen::Vector3d::Constant(reach),
+                              gridUpper = upper + Eigen::Vector3d::Constant(reach);
+        const double longest = (gridUpper - gridLower).head(dimension).maxCoeff();
+        int resolution = static_cast<int>(std::ceil(longest / (0.5 * robot.minRadius()))) + 1;
+        resolution = std::clamp(resolution, 32, dimension == 2 ? 400 : 128);
+        if (meshSection.has("sdf_resolution"))
+        {
+            resolution = static_cast<int>(meshSection.count("sdf_resolution", meshSection.number("sdf_resolution")));
+            if (resolution < 4)
+                throw InputError(meshSection.where("sdf_resolution") + " = " + meshSection.text("sdf_resolution") +
+                                 ": must be at least 4");
+        }
+        const double slice = robotMesh ? robotMesh->bounds().center().z() : 0.0;
+        meshes.world = worldMesh;
+        meshes.worldDistance =
+            std::make_shared<MeshDistanceGrid>(*worldMesh, dimension, gridLower, gridUpper, resolution, slice, 3);
+    }
+    problem.scene = std::make_shared<Scene>(dimension, lower, upper, boxes, robot, meshes);
 
     if (const auto *goals = sectionTree("goal_set"))
     {
@@ -477,6 +563,7 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
     problemSection.warnUnused();
     robotSection.warnUnused();
     obstacleSection.warnUnused();
+    meshSection.warnUnused();
     return problem;
 }
 

@@ -22,6 +22,8 @@ namespace ompl_ip
         clearance".
 
         A safety margin m inflates every sphere for isValid(): a state is valid when its clearance is at least m.
+        A mesh robot keeps m by FCL's distance query, skipped where the sphere cover (which contains the mesh) is
+        clear of the margin by more than the distance fields' error bound (SignedDistanceField::errorBound()).
         Together with a motion-check resolution such that no keypoint moves more than 2 m between checked states
         (createSpaceInformation() sets both), this makes OMPL's discrete motion checking exact: a point of a
         keypoint's path is never more than m (by arc length) from a checked state, and distances are 1-Lipschitz,
