@@ -387,8 +387,8 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
     }
     Source source{file, keyLines(text)};
 
-    static const std::set<std::string> known{"problem", "benchmark", "planner", "obstacles", "robot", "goal_set",
-                                             "meshes"};
+    static const std::set<std::string> known{"problem", "benchmark", "planner", "obstacles",
+                                             "robot",   "goal_set",  "meshes"};
     for (const auto &section : tree)
     {
         if (section.second.empty() && !section.second.data().empty())
@@ -487,9 +487,10 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
             if (!(lower[i] < upper[i]))
                 throw InputError(problemSection.where("world") + ": the world mesh and the start and goal span no " +
                                  "volume along " + axes[i] + "; give volume.min/max." + axes[i]);
-        OMPL_INFORM("%s: no volume.* bounds: the world mesh's box widened to the start and goal, [%g %g %g] - "
-                    "[%g %g %g]",
-                    file.c_str(), lower.x(), lower.y(), lower.z(), upper.x(), upper.y(), upper.z());
+        OMPL_INFORM(
+            "%s: no volume.* bounds: the world mesh's box widened to the start and goal, [%g %g %g] - "
+            "[%g %g %g]",
+            file.c_str(), lower.x(), lower.y(), lower.z(), upper.x(), upper.y(), upper.z());
     }
     else
         for (unsigned int i = 0; i < dimension; ++i)

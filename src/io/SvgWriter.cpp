@@ -353,6 +353,10 @@ namespace
                 out_ << "<polygon class=\"obstacle\" points=\"" << pointList(boxOutline(box, panel)) << "\" fill=\""
                      << OBSTACLE_FILL << "\" fill-opacity=\"" << (scene_.dimension() == 2 ? "1" : "0.55")
                      << "\" stroke=\"" << OBSTACLE_STROKE << "\" stroke-width=\"1\" stroke-linejoin=\"round\"/>\n";
+            if (const ompl_ip::TriangleMeshPtr &world = scene_.meshes().world)
+                out_ << "<path class=\"obstacle world-mesh\" d=\""
+                     << meshPath(*world, Eigen::Isometry3d::Identity(), panel) << "\" fill=\"" << OBSTACLE_FILL
+                     << "\" fill-opacity=\"" << (scene_.dimension() == 2 ? "1" : "0.35") << "\" stroke=\"none\"/>\n";
 
             for (std::size_t k = 0; k < trace.size(); ++k)
             {
@@ -439,6 +443,25 @@ namespace
         {
             const KeypointRobot &robot = scene_.robot();
             out_ << "<g class=\"" << cls << "\" opacity=\"" << num(opacity) << "\">\n";
+            if (const ompl_ip::TriangleMeshPtr &mesh = scene_.meshes().robot)
+            {
+                // The robot as the validity check sees it; its keypoint spheres as thin outlines.
+                out_ << "<path class=\"robot-mesh\" d=\"" << meshPath(*mesh, pose, panel) << "\" fill=\"" << fill
+                     << "\" stroke=\"none\"/>\n";
+                for (const ompl_ip::Keypoint &k : robot.keypoints())
+                {
+                    const Eigen::Vector2d c = panel.project(pose * k.position);
+                    out_ << "<circle class=\"keypoint\" cx=\"" << num(c.x()) << "\" cy=\"" << num(c.y()) << "\" r=\""
+                         << num(k.radius * panel.scale) << "\" fill=\"none\" stroke=\"" << stroke
+                         << "\" stroke-width=\"0.4\"/>\n";
+                }
+                if (markEndEffector)
+                    out_ << "<path class=\"end-effector\" d=\""
+                         << cross(panel.project(pose * robot.keypoints()[robot.endEffector()].position), 4.0)
+                         << "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+                out_ << "</g>\n";
+                return;
+            }
             std::vector<Eigen::Vector2d> centres;
             centres.reserve(robot.keypointCount());
             for (const ompl_ip::Keypoint &k : robot.keypoints())
@@ -458,6 +481,28 @@ namespace
                      << cross(panel.project(pose * robot.keypoints()[robot.endEffector()].position), 4.0)
                      << "\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
             out_ << "</g>\n";
+        }
+
+        /** \brief The path data of \e mesh at \e pose projected into \e panel: one closed subpath per triangle
+            that does not project to a segment (filled with the nonzero rule, the union of the projections). */
+        static std::string meshPath(const ompl_ip::TriangleMesh &mesh, const Eigen::Isometry3d &pose,
+                                    const Panel &panel)
+        {
+            std::string d;
+            for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+            {
+                const Eigen::Vector2d a = panel.project(pose * mesh.corner(t, 0)),
+                                      b = panel.project(pose * mesh.corner(t, 1)),
+                                      c = panel.project(pose * mesh.corner(t, 2));
+                const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+                if (std::abs(area) < 1e-6)
+                    continue;
+                // Counter-clockwise on screen, so that overlapping triangles do not cancel.
+                const Eigen::Vector2d &second = area > 0 ? b : c, &third = area > 0 ? c : b;
+                d += "M" + num(a.x()) + ',' + num(a.y()) + "L" + num(second.x()) + ',' + num(second.y()) + "L" +
+                     num(third.x()) + ',' + num(third.y()) + "Z";
+            }
+            return d;
         }
 
         /** \brief The path data of an "x" of half size \e size centred at \e c. */

@@ -26,7 +26,8 @@ namespace
 {
     void addBox(TriangleMesh &mesh, double cx, double cy, double cz, double sx, double sy, double sz)
     {
-        mesh.append(TriangleMesh::box(Eigen::Vector3d(sx, sy, sz)), Eigen::Isometry3d(Eigen::Translation3d(cx, cy, cz)));
+        mesh.append(TriangleMesh::box(Eigen::Vector3d(sx, sy, sz)),
+                    Eigen::Isometry3d(Eigen::Translation3d(cx, cy, cz)));
     }
 
     /** A planar wall from (x0, y0) to (x1, y1) (axis-aligned), thickness t, extruded over z in [-0.5, 0.5]. */
@@ -69,20 +70,21 @@ int main(int argc, char **argv)
         addBox(world, 0, 0, (h + outer) / 2, t, 2 * h, outer - h);
         addBox(world, 0, 0, -(h + outer) / 2, t, 2 * h, outer - h);
         writeMeshes(folder, "wall_hole_L", robot, world, 3);
-        writeText(folder + "/wall_hole_L.cfg",
-                  "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): an L-shaped robot\n"
-                  "# (arms 1.0 and 0.45, 0.15 thick) through a 0.6 x 0.6 hole in a wall 0.2 thick; it starts and ends\n"
-                  "# turned by 90 degrees about z, its long arm across the hole.\n"
-                  "[problem]\nname = wall_hole_L\nrobot = wall_hole_L_robot.dae\nworld = wall_hole_L_env.dae\n"
-                  "start.x = -1.5\nstart.y = 0.0\nstart.z = 0.0\nstart.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
-                  "start.theta = 1.5707963\n"
-                  "goal.x = 1.5\ngoal.y = 0.0\ngoal.z = 0.0\ngoal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
-                  "goal.theta = 1.5707963\n"
-                  "volume.min.x = -2.5\nvolume.min.y = -1.5\nvolume.min.z = -1.5\n"
-                  "volume.max.x = 2.5\nvolume.max.y = 1.5\nvolume.max.z = 1.5\n"
-                  "[meshes]\nsphere_count = 24\n"
-                  "[benchmark]\ntime_limit = 10\nmem_limit = 4096\nrun_count = 10\n"
-                  "[planner]\nrrtconnect =\ninteriorpoint =\nseededinteriorpoint =\n");
+        writeText(
+            folder + "/wall_hole_L.cfg",
+            "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): an L-shaped robot\n"
+            "# (arms 1.0 and 0.45, 0.15 thick) through a 0.6 x 0.6 hole in a wall 0.2 thick; it starts and ends\n"
+            "# turned by 90 degrees about z, its long arm across the hole.\n"
+            "[problem]\nname = wall_hole_L\nrobot = wall_hole_L_robot.dae\nworld = wall_hole_L_env.dae\n"
+            "start.x = -1.5\nstart.y = 0.0\nstart.z = 0.0\nstart.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
+            "start.theta = 1.5707963\n"
+            "goal.x = 1.5\ngoal.y = 0.0\ngoal.z = 0.0\ngoal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
+            "goal.theta = 1.5707963\n"
+            "volume.min.x = -2.5\nvolume.min.y = -1.5\nvolume.min.z = -1.5\n"
+            "volume.max.x = 2.5\nvolume.max.y = 1.5\nvolume.max.z = 1.5\n"
+            "[meshes]\nsphere_count = 24\n"
+            "[benchmark]\ntime_limit = 10\nmem_limit = 4096\nrun_count = 10\n"
+            "[planner]\nrrtconnect =\ninteriorpoint =\nseededinteriorpoint =\n");
     }
     {  // rod_trap
         TriangleMesh robot, world;
@@ -100,20 +102,21 @@ int main(int argc, char **argv)
         addBox(world, half, 0, (hole + rim) / 2, t, hole, rim);
         addBox(world, half, 0, -(hole + rim) / 2, t, hole, rim);
         writeMeshes(folder, "rod_trap", robot, world, 3);
-        writeText(folder + "/rod_trap.cfg",
-                  "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): a rod 1.2 long and\n"
-                  "# 0.1 thick inside a closed cage of inner side 1.1 (it lies diagonally) with one 0.3 x 0.3 hole in\n"
-                  "# its +x face; the goal is outside, the rod along x.\n"
-                  "[problem]\nname = rod_trap\nrobot = rod_trap_robot.dae\nworld = rod_trap_env.dae\n"
-                  "start.x = 0.0\nstart.y = 0.0\nstart.z = 0.0\nstart.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
-                  "start.theta = 0.7853982\n"
-                  "goal.x = 1.6\ngoal.y = 0.0\ngoal.z = 0.0\ngoal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
-                  "goal.theta = 0.0\n"
-                  "volume.min.x = -1.0\nvolume.min.y = -1.0\nvolume.min.z = -1.0\n"
-                  "volume.max.x = 2.2\nvolume.max.y = 1.0\nvolume.max.z = 1.0\n"
-                  "[meshes]\nsphere_count = 12\n"
-                  "[benchmark]\ntime_limit = 10\nmem_limit = 4096\nrun_count = 10\n"
-                  "[planner]\nrrtconnect =\ninteriorpoint =\nseededinteriorpoint =\n");
+        writeText(
+            folder + "/rod_trap.cfg",
+            "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): a rod 1.2 long and\n"
+            "# 0.1 thick inside a closed cage of inner side 1.1 (it lies diagonally) with one 0.3 x 0.3 hole in\n"
+            "# its +x face; the goal is outside, the rod along x.\n"
+            "[problem]\nname = rod_trap\nrobot = rod_trap_robot.dae\nworld = rod_trap_env.dae\n"
+            "start.x = 0.0\nstart.y = 0.0\nstart.z = 0.0\nstart.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
+            "start.theta = 0.7853982\n"
+            "goal.x = 1.6\ngoal.y = 0.0\ngoal.z = 0.0\ngoal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\n"
+            "goal.theta = 0.0\n"
+            "volume.min.x = -1.0\nvolume.min.y = -1.0\nvolume.min.z = -1.0\n"
+            "volume.max.x = 2.2\nvolume.max.y = 1.0\nvolume.max.z = 1.0\n"
+            "[meshes]\nsphere_count = 12\n"
+            "[benchmark]\ntime_limit = 10\nmem_limit = 4096\nrun_count = 10\n"
+            "[planner]\nrrtconnect =\ninteriorpoint =\nseededinteriorpoint =\n");
     }
     {  // maze_planar: a 4 x 4 maze of unit cells over [0, 4]^2, entrance cell (0, 0), exit cell (3, 3).
         TriangleMesh robot, world;
@@ -127,18 +130,19 @@ int main(int argc, char **argv)
         addPlanarWall(world, 0, 1, 3, 1, t);
         addPlanarWall(world, 1, 2, 4, 2, t);
         addPlanarWall(world, 0, 3, 3, 3, t);
-        addPlanarWall(world, 2, 0, 2, 0.6, t);   // a stub in the first corridor
-        addPlanarWall(world, 2, 2.4, 2, 3, t);   // and one in the third
+        addPlanarWall(world, 2, 0, 2, 0.6, t);  // a stub in the first corridor
+        addPlanarWall(world, 2, 2.4, 2, 3, t);  // and one in the third
         writeMeshes(folder, "maze_planar", robot, world, 2);
-        writeText(folder + "/maze_planar.cfg",
-                  "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): a bar 0.5 x 0.12\n"
-                  "# through a serpentine maze of corridors 0.9 wide (walls 0.1 thick, extruded over z in [-0.5, 0.5]).\n"
-                  "[problem]\nname = maze_planar\nrobot = maze_planar_robot.dae\nworld = maze_planar_env.dae\n"
-                  "start.x = 0.5\nstart.y = 0.5\nstart.theta = 0.0\n"
-                  "goal.x = 3.5\ngoal.y = 3.5\ngoal.theta = 0.0\n"
-                  "volume.min.x = 0.0\nvolume.min.y = 0.0\nvolume.max.x = 4.0\nvolume.max.y = 4.0\n"
-                  "[benchmark]\ntime_limit = 10\nmem_limit = 4096\nrun_count = 10\n"
-                  "[planner]\nrrtconnect =\ninteriorpoint =\nseededinteriorpoint =\n");
+        writeText(
+            folder + "/maze_planar.cfg",
+            "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): a bar 0.5 x 0.12\n"
+            "# through a serpentine maze of corridors 0.9 wide (walls 0.1 thick, extruded over z in [-0.5, 0.5]).\n"
+            "[problem]\nname = maze_planar\nrobot = maze_planar_robot.dae\nworld = maze_planar_env.dae\n"
+            "start.x = 0.5\nstart.y = 0.5\nstart.theta = 0.0\n"
+            "goal.x = 3.5\ngoal.y = 3.5\ngoal.theta = 0.0\n"
+            "volume.min.x = 0.0\nvolume.min.y = 0.0\nvolume.max.x = 4.0\nvolume.max.y = 4.0\n"
+            "[benchmark]\ntime_limit = 10\nmem_limit = 4096\nrun_count = 10\n"
+            "[planner]\nrrtconnect =\ninteriorpoint =\nseededinteriorpoint =\n");
     }
     {  // bugtrap_planar
         TriangleMesh robot, world;
