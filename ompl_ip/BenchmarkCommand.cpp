@@ -73,6 +73,7 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     // clang-format off
     options.add_options()
         ("help,h", "this help")
+        ("motion-checking", po::value<std::string>()->default_value("discrete"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
         ("planners", po::value<std::string>(), "planners, comma separated, NAME or NAME[key=value,...] (default: the cfg's [planner] section)")
         ("runs", po::value<unsigned int>(), "runs per planner (default: [benchmark] run_count, else 10)")
@@ -131,7 +132,7 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
         throw InputError(problem.file + ": no planners (give --planners or a [planner] section)");
 
     const unsigned int dim = problem.scene->dimension();
-    auto si = createSpaceInformation(problem.scene);
+    auto si = spaceInformation(problem, vm);
     ompl::geometric::SimpleSetup setup(si);
     ompl::base::ScopedState<> start(si), goal(si);
     rigid_body::poseToState(problem.start, start.get(), dim);

@@ -43,3 +43,20 @@ Eigen::Isometry3d ompl_ip::cli::selectedGoal(const Problem &problem, const po::v
                          std::to_string(problem.goalSet.size()) + " goals in its [goal_set]");
     return problem.goalSet[index];
 }
+
+ompl::base::SpaceInformationPtr ompl_ip::cli::spaceInformation(const Problem &problem, const po::variables_map &vm)
+{
+    MotionChecking checking = MotionChecking::Discrete;
+    if (vm.count("motion-checking"))
+    {
+        try
+        {
+            checking = parseMotionChecking(vm["motion-checking"].as<std::string>());
+        }
+        catch (const InputError &e)
+        {
+            throw InputError(std::string("--motion-checking: ") + e.what());
+        }
+    }
+    return createSpaceInformation(problem.scene, 0.0, checking);
+}

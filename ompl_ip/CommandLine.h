@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_CLI_COMMAND_LINE_
 #define OMPL_IP_CLI_COMMAND_LINE_
 
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
 
 #include <boost/program_options.hpp>
@@ -22,6 +23,16 @@ namespace ompl_ip
         std::optional<boost::program_options::variables_map> parseCommand(
             const std::vector<std::string> &arguments, const boost::program_options::options_description &options,
             const std::string &command, const std::string &synopsis, const std::string &help = "");
+
+        /** \brief The `--motion-checking` option's help line. */
+        constexpr const char *kMotionCheckingHelp =
+            "discrete (OMPL's validator at the robot's resolution) or continuous (FCL distances, conservative "
+            "advancement)";
+
+        /** \brief The scene's SpaceInformation with the motion checking `--motion-checking` names (InputError for
+            another name). */
+        ompl::base::SpaceInformationPtr spaceInformation(const Problem &problem,
+                                                         const boost::program_options::variables_map &vm);
 
         /** \brief The problem's goal pose, or goal K of its [goal_set] when `--goal-index K` was given (InputError
             when there is no such goal). */

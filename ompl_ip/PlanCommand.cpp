@@ -61,6 +61,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     // clang-format off
     options.add_options()
         ("help,h", "this help")
+        ("motion-checking", po::value<std::string>()->default_value("discrete"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
         ("planner", po::value<std::string>()->default_value("RRTConnect"), "planner, NAME or NAME[key=value,...]")
         ("time", po::value<double>()->default_value(10.0), "planning time limit, seconds")
@@ -91,7 +92,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     const Eigen::Isometry3d goalPose = selectedGoal(problem, vm);
     const PlannerSpec spec = PlannerSpec::parse(vm["planner"].as<std::string>());
     const unsigned int dim = problem.scene->dimension();
-    auto si = createSpaceInformation(problem.scene);
+    auto si = spaceInformation(problem, vm);
     ompl::base::PlannerPtr planner = PlannerRegistry::instance().create(spec, si);
 
     auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);

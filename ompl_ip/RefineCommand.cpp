@@ -25,6 +25,7 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
     // clang-format off
     options.add_options()
         ("help,h", "this help")
+        ("motion-checking", po::value<std::string>()->default_value("discrete"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
         ("path-in", po::value<std::string>(), "the path to refine, in OMPL.app's path format")
         ("time", po::value<double>()->default_value(10.0), "time limit, seconds")
@@ -49,7 +50,7 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
     const Problem problem = loadProblem(vm["problem"].as<std::string>());
     validateProblem(problem);
     const unsigned int dim = problem.scene->dimension();
-    auto si = createSpaceInformation(problem.scene);
+    auto si = spaceInformation(problem, vm);
     ompl::geometric::PathGeometric path = path_file::read(vm["path-in"].as<std::string>(), si, dim);
     if (path.getStateCount() < 2)
         throw InputError(vm["path-in"].as<std::string>() + ": a path needs at least two states");
