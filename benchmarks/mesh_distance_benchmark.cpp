@@ -72,8 +72,9 @@ namespace
 
     void printSummary()
     {
-        std::printf("| problem | triangles (world) | grid nodes | spacing h | build (s) | point-triangle distances | "
-                    "spheres | max error outside (h) | mean error outside (h) |\n|---|---|---|---|---|---|---|---|---|\n");
+        std::printf(
+            "| problem | triangles (world) | grid nodes | spacing h | build (s) | point-triangle distances | "
+            "spheres | max error outside (h) | mean error outside (h) |\n|---|---|---|---|---|---|---|---|---|\n");
         for (const char *name : kProblems)
         {
             const ompl_ip::Problem problem = load(name);
@@ -156,9 +157,9 @@ namespace
             if (problem.scene->dimension() == 2)
             {
                 pose.translation().z() = 0.0;
-                pose.linear() =
-                    Eigen::AngleAxisd(std::uniform_real_distribution<double>(-M_PI, M_PI)(random), Eigen::Vector3d::UnitZ())
-                        .toRotationMatrix();
+                pose.linear() = Eigen::AngleAxisd(std::uniform_real_distribution<double>(-M_PI, M_PI)(random),
+                                                  Eigen::Vector3d::UnitZ())
+                                    .toRotationMatrix();
             }
             else
                 pose.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();

@@ -236,13 +236,7 @@ double ompl_ip::FclStateValidityChecker::firstContact(const Eigen::Isometry3d &f
     // Conservative advancement on FCL's distance queries: no point of the robot moves faster (per unit of t)
     // than |translation change| + lever x rotation angle, so after a clearance d it is safe to advance by d / speed.
     // (FCL 0.7's own continuousCollide misses contacts of meshes and crashes on sphere-mesh pairs.)
-    double lever = scene_->robot().boundingRadius();
-    if (const TriangleMeshPtr &mesh = scene_->meshes().robot)
-    {
-        lever = 0.0;
-        for (const Eigen::Vector3d &v : mesh->vertices)
-            lever = std::max(lever, v.norm());
-    }
+    const double lever = scene_->checkedLeverArm();
     const Eigen::Quaterniond qa(from.linear()), qb(to.linear());
     const double speed = (to.translation() - from.translation()).norm() + lever * qa.angularDistance(qb);
     const double tolerance = 1e-4 * std::max(lever, 1e-3);

@@ -13,7 +13,7 @@ ompl_ip::PathVerifier::PathVerifier(const ompl::base::SpaceInformationPtr &si, S
       checker_(si, scene),
       keypointStep_(keypointStep > 0.0 ? keypointStep : 0.25 * defaultKeypointStep(*scene)),
       displacementPerDistance_(
-          rigid_body::displacementPerUnitDistance(*si->getStateSpace(), scene->dimension(), scene->robot().leverArm()))
+          rigid_body::displacementPerUnitDistance(*si->getStateSpace(), scene->dimension(), scene->checkedLeverArm()))
 {
 }
 

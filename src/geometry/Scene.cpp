@@ -1,6 +1,7 @@
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <algorithm>
 #include <limits>
 
 ompl_ip::Scene::Scene(unsigned int dimension, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
@@ -52,4 +53,14 @@ double ompl_ip::Scene::keypointClearance(const Eigen::Isometry3d &pose) const
     for (const Keypoint &k : robot_.keypoints())
         clearance = std::min(clearance, signedDistance(pose * k.position) - k.radius);
     return clearance;
+}
+
+double ompl_ip::Scene::checkedLeverArm() const
+{
+    if (!meshes_.robot)
+        return robot_.leverArm();
+    double lever = 0.0;
+    for (const Eigen::Vector3d &v : meshes_.robot->vertices)
+        lever = std::max(lever, dimension_ == 2 ? v.head<2>().norm() : v.norm());
+    return lever;
 }

@@ -14,14 +14,7 @@ double ompl_ip::defaultKeypointStep(const Scene &scene)
 double ompl_ip::motionCheckSegmentLength(const Scene &scene, const ompl::base::StateSpace &space, double keypointStep)
 {
     OMPL_IP_REQUIRE(keypointStep > 0.0, "The keypoint step between motion checks must be positive");
-    double lever = scene.robot().leverArm();
-    if (const TriangleMeshPtr &mesh = scene.meshes().robot)
-    {
-        lever = 0.0;
-        for (const Eigen::Vector3d &v : mesh->vertices)
-            lever = std::max(lever, scene.dimension() == 2 ? v.head<2>().norm() : v.norm());
-    }
-    return keypointStep / rigid_body::displacementPerUnitDistance(space, scene.dimension(), lever);
+    return keypointStep / rigid_body::displacementPerUnitDistance(space, scene.dimension(), scene.checkedLeverArm());
 }
 
 const char *ompl_ip::motionCheckingName(MotionChecking checking)

@@ -4,7 +4,7 @@
 //   ./build/bin/make_mesh_problems [FOLDER]
 //
 // wall_hole_L      3D: an L-shaped robot (arms 1.0 and 0.45) through a 0.6 x 0.6 hole in a wall, turned.
-// rod_trap         3D: a 1.2 rod inside a closed 1.1 cage with one 0.3 x 0.3 hole in a side.
+// rod_trap         3D: a 1.2 rod inside a closed 1.15 cage with one 0.45 x 0.45 hole in a side.
 // maze_planar      2D: a bar through a 4 x 4 maze of 1.0 cells (walls extruded over z in [-0.5, 0.5]).
 // bugtrap_planar   2D: a bar out of a bug trap (a box with an inward funnel); no volume.* bounds, so the
 //                  bounds are OMPL.app's: the world's box widened to the start and the goal.
@@ -89,7 +89,7 @@ int main(int argc, char **argv)
     {  // rod_trap
         TriangleMesh robot, world;
         addBox(robot, 0, 0, 0, 1.2, 0.1, 0.1);
-        const double inner = 1.1, t = 0.1, half = inner / 2 + t / 2, side = inner + 2 * t, hole = 0.3;
+        const double inner = 1.15, t = 0.1, half = inner / 2 + t / 2, side = inner + 2 * t, hole = 0.45;
         addBox(world, -half, 0, 0, t, side, side);  // -x face
         addBox(world, 0, half, 0, side, t, side);   // +y, -y, +z, -z faces
         addBox(world, 0, -half, 0, side, t, side);
@@ -105,8 +105,8 @@ int main(int argc, char **argv)
         writeText(
             folder + "/rod_trap.cfg",
             "# ompl_ip's own mesh problem (benchmarks/problems/meshes/make_mesh_problems.cpp): a rod 1.2 long and\n"
-            "# 0.1 thick inside a closed cage of inner side 1.1 (it lies diagonally) with one 0.3 x 0.3 hole in\n"
-            "# its +x face; the goal is outside, the rod along x.\n"
+            "# 0.1 thick inside a closed cage of inner side 1.15 (it lies diagonally) with one 0.45 x 0.45 hole\n"
+            "# in its +x face 0.1 thick; the goal is outside, the rod along x.\n"
             "[problem]\nname = rod_trap\nrobot = rod_trap_robot.dae\nworld = rod_trap_env.dae\n"
             "start.x = 0.0\nstart.y = 0.0\nstart.z = 0.0\nstart.axis.x = 0\nstart.axis.y = 0\nstart.axis.z = 1\n"
             "start.theta = 0.7853982\n"

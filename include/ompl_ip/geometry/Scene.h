@@ -65,6 +65,11 @@ namespace ompl_ip
         /** \brief The robot. */
         const KeypointRobot &robot() const { return robot_; }
 
+        /** \brief How far the checked geometry reaches from the body origin: the robot mesh's farthest vertex
+            (in the plane for 2D), else the keypoint centres' lever arm (a sphere's clearance changes no faster
+            than its centre moves). Bounds how fast the validity check's geometry moves with the state. */
+        double checkedLeverArm() const;
+
         /** \brief The signed distance from \e p to the nearest obstacle (+infinity without obstacles). */
         double signedDistance(const Eigen::Vector3d &p) const;
 
