@@ -225,3 +225,32 @@ TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressF
             PathVerifier(easySi, easy.scene).verify(*easyPdef->getSolutionPath()->as<og::PathGeometric>()).valid);
     }
 }
+
+TEST(SeededInteriorPoint, AnApproximateSeedIsReportedWithItsPath)
+{
+    // The goal sits in a closed box: no exact solution exists, RRTConnect ends with an approximate one.
+    const std::vector<OrientedBox> walls{
+        OrientedBox::planar(1.0, 0.6, 1.2, 0.2), OrientedBox::planar(1.0, -0.6, 1.2, 0.2),
+        OrientedBox::planar(0.5, 0.0, 0.2, 1.4), OrientedBox::planar(1.5, 0.0, 0.2, 1.4)};
+    auto scene = std::make_shared<Scene>(2, Eigen::Vector3d(-2, -2, 0), Eigen::Vector3d(2, 2, 0), walls,
+                                         KeypointRobot::bar(2, 0.3, 0.1, 3));
+    auto si = createSpaceInformation(scene);
+    Problem problem;
+    problem.scene = scene;
+    problem.start = rigid_body::planarPose(-1.0, 0.0, 0.0);
+    problem.goal = rigid_body::planarPose(1.0, 0.0, 0.0);
+    auto pdef = definition(si, problem);
+    SeededInteriorPoint planner(si, scene);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    const ob::PlannerStatus status = planner.ob::Planner::solve(0.5);
+    ASSERT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+    {
+        ASSERT_TRUE(pdef->hasApproximateSolution());
+        ASSERT_NE(pdef->getSolutionPath(), nullptr);
+        EXPECT_GT(pdef->getSolutionPath()->as<og::PathGeometric>()->getStateCount(), 0u);
+    }
+    else
+        EXPECT_FALSE(pdef->hasSolution());
+}

@@ -117,7 +117,17 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         if (seedStatus != ob::PlannerStatus::EXACT_SOLUTION || !clone->getSolutionPath())
         {
             if (!seeded)
+            {
                 status = seedStatus;
+                // The seed planner's approximate path is ours too: a status without a path would say nothing.
+                if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION && clone->getSolutionPath() &&
+                    !pdef_->hasSolution())
+                    pdef_->addSolutionPath(
+                        std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>()), true,
+                        clone->getSolutionDifference(), getName() + " (approximate seed)");
+                else if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+                    status = ob::PlannerStatus::TIMEOUT;
+            }
             if (!anytime_ || ptc())
                 break;
             continue;
