@@ -250,3 +250,24 @@ TEST(MeshProblemCli, BenchmarkRunsOnAMeshProblemAndContinuousMotionChecking)
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("--motion-checking"), std::string::npos) << bad.err;
 }
+
+TEST(MeshProblemCli, PathFileOfAMeshProblemRoundTripsThroughRefine)
+{
+    const std::string dir = temporaryDirectory();
+    const std::string cfg = meshProblems + "bugtrap_planar.cfg";
+    const CliResult plan =
+        runCli("plan '" + cfg + "' --planner RRTConnect --time 5 --seed 2 --path-out '" + dir + "/seed.path'");
+    ASSERT_EQ(plan.exitCode, 0) << plan.err;
+    // OMPL.app's 2D format: x y theta, one state a line.
+    const std::string text = readText(dir + "/seed.path");
+    std::vector<std::string> lines, numbers;
+    boost::algorithm::split(lines, boost::algorithm::trim_copy(text), boost::algorithm::is_any_of("\n"));
+    ASSERT_GE(lines.size(), 2u);
+    boost::algorithm::split(numbers, lines.front(), boost::algorithm::is_space(), boost::algorithm::token_compress_on);
+    EXPECT_EQ(numbers.size(), 3u) << lines.front();
+    const CliResult refine = runCli("refine '" + cfg + "' --path-in '" + dir + "/seed.path' --time 5 --path-out '" +
+                                    dir + "/refined.path' --json");
+    ASSERT_EQ(refine.exitCode, 0) << refine.err;
+    EXPECT_NE(refine.out.find("\"after_valid\": true"), std::string::npos) << refine.out;
+    EXPECT_TRUE(fileExists(dir + "/refined.path"));
+}
