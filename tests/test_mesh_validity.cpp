@@ -228,3 +228,66 @@ TEST(MeshValidity, ContinuousMotionValidatorCatchesATunnellingMotion)
             EXPECT_LT(collisions, 55);
         }
 }
+
+TEST(MeshValidity, ContainmentWithoutSurfaceContactIsACollision)
+{
+    // A world of one thick wall and one small block; the robot is two separate boxes, or a big hollow-free box.
+    const Eigen::Vector3d lower = Eigen::Vector3d::Constant(-3), upper = Eigen::Vector3d::Constant(3);
+    auto world = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(1.0, 4.0, 4.0)));
+    world->append(TriangleMesh::box(Eigen::Vector3d(0.1, 0.1, 0.1)),
+                  Eigen::Isometry3d(Eigen::Translation3d(2.0, 0, 0)));
+    SceneMeshes meshes;
+    meshes.world = world;
+    meshes.worldDistance = std::make_shared<MeshDistanceGrid>(*world, 3, lower, upper, 40);
+    auto twoParts = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(0.2, 0.2, 0.2)));
+    twoParts->append(TriangleMesh::box(Eigen::Vector3d(0.2, 0.2, 0.2)),
+                     Eigen::Isometry3d(Eigen::Translation3d(1.2, 0, 0)));
+    twoParts->translate(Eigen::Vector3d(-0.6, 0, 0));
+    meshes.robot = twoParts;
+    auto scene = std::make_shared<Scene>(3, lower, upper, std::vector<OrientedBox>{},
+                                         coverMeshWithSpheres(*twoParts, 3, 8), meshes);
+    auto si = createSpaceInformation(scene);
+    const auto *checker = dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get());
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    // The second part (at +0.6) wholly inside the wall (|x| < 0.5), the first (at -0.6) outside it, no contact.
+    pose.translation() = Eigen::Vector3d(-0.35, 0, 0);  // parts at -0.95 and +0.25
+    EXPECT_TRUE(checker->inCollision(pose));
+    EXPECT_EQ(checker->poseClearance(pose), 0.0);
+    pose.translation() = Eigen::Vector3d(-1.5, 0, 0);  // both outside
+    EXPECT_FALSE(checker->inCollision(pose));
+
+    // The small block wholly inside a big box robot.
+    auto big = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(0.8, 0.8, 0.8)));
+    meshes.robot = big;
+    auto bigScene =
+        std::make_shared<Scene>(3, lower, upper, std::vector<OrientedBox>{}, coverMeshWithSpheres(*big, 3, 8), meshes);
+    auto bigSi = createSpaceInformation(bigScene);
+    const auto *bigChecker = dynamic_cast<const FclStateValidityChecker *>(bigSi->getStateValidityChecker().get());
+    pose.translation() = Eigen::Vector3d(2.1, 0.1, 0.0);
+    EXPECT_TRUE(bigChecker->inCollision(pose));
+    pose.translation() = Eigen::Vector3d(1.2, -1.5, 0.0);
+    EXPECT_FALSE(bigChecker->inCollision(pose));
+}
+
+TEST(MeshValidity, ContinuousLastValidStateIsValidWhenTheEndLeavesTheBounds)
+{
+    const Eigen::Vector3d lower = Eigen::Vector3d::Constant(-2), upper = Eigen::Vector3d::Constant(2);
+    auto plate = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(0.1, 0.5, 0.5)));
+    SceneMeshes meshes;
+    meshes.world = plate;
+    meshes.worldDistance = std::make_shared<MeshDistanceGrid>(*plate, 2, lower, upper, 20);
+    auto scene = std::make_shared<Scene>(2, lower, upper, std::vector<OrientedBox>{},
+                                         KeypointRobot::bar(2, 0.3, 0.1, 3), meshes);
+    auto si = createSpaceInformation(scene, 0.0, MotionChecking::Continuous);
+    ompl::base::ScopedState<> a(si), b(si);
+    rigid_body::poseToState(rigid_body::planarPose(1.0, 1.0, 0.0), a.get(), 2);
+    rigid_body::poseToState(rigid_body::planarPose(1.9, 1.0, 0.0), b.get(), 2);
+    b[0] = 2.5;  // x beyond the bounds
+    ASSERT_FALSE(si->satisfiesBounds(b.get()));
+    std::pair<ompl::base::State *, double> last(si->allocState(), 0.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
+    EXPECT_TRUE(si->isValid(last.first));
+    EXPECT_GT(last.second, 0.5);  // x = 2 is reached at t = 2/3
+    EXPECT_LT(last.second, 2.0 / 3.0 + 1e-9);
+    si->freeState(last.first);
+}

@@ -297,3 +297,29 @@ TEST(MeshSphereCover, MoreSpheresFitTighter)
     EXPECT_THROW(coverMeshWithSpheres(TriangleMesh(), 3, 4), ompl::Exception);
     EXPECT_THROW(coverMeshWithSpheres(mesh, 3, 0), ompl::Exception);
 }
+
+TEST(ClosestPointOnTriangle, DegenerateTrianglesAreTheirEdges)
+{
+    std::mt19937 random(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto segment = [](const Eigen::Vector3d &p, const Eigen::Vector3d &s, const Eigen::Vector3d &e)
+    {
+        const Eigen::Vector3d d = e - s;
+        const double l2 = d.squaredNorm();
+        return (s + (l2 > 0 ? std::clamp((p - s).dot(d) / l2, 0.0, 1.0) : 0.0) * d - p).norm();
+    };
+    for (int i = 0; i < 2000; ++i)
+    {
+        const Eigen::Vector3d a(u(random), u(random), u(random)), c(u(random), u(random), u(random));
+        const Eigen::Vector3d p(u(random), u(random), u(random));
+        // Coincident corners, collinear corners, and a sliver 1e-9 thick.
+        const Eigen::Vector3d sliver = 0.5 * (a + c) + 1e-9 * (c - a).unitOrthogonal();
+        for (const Eigen::Vector3d &b : {a, Eigen::Vector3d(0.3 * a + 0.7 * c), sliver})
+        {
+            const Eigen::Vector3d q = closestPointOnTriangle(p, a, b, c);
+            ASSERT_TRUE(q.allFinite());
+            const double edges = std::min({segment(p, a, b), segment(p, b, c), segment(p, c, a)});
+            EXPECT_NEAR((q - p).norm(), edges, 1e-6);
+        }
+    }
+}

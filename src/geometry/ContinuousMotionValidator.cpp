@@ -4,6 +4,8 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <algorithm>
+
 ompl_ip::ContinuousMotionValidator::ContinuousMotionValidator(ompl::base::SpaceInformation *si)
     : ompl::base::MotionValidator(si),
       checker_(dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get()))
@@ -46,7 +48,18 @@ bool ompl_ip::ContinuousMotionValidator::checkMotion(const ompl::base::State *s1
     const unsigned int d = checker_->scene()->dimension();
     const double reach = checker_->firstContact(rigid_body::stateToPose(s1, d), rigid_body::stateToPose(s2, d),
                                                 checker_->safetyMargin() * (1.0 + 1e-6) + 1e-9);
-    const double t = reach >= 0.0 ? reach : (contact >= 0.0 ? contact : 1.0);
+    double t = reach >= 0.0 ? reach : (contact >= 0.0 ? contact : 1.0);
+    // The end state itself is invalid without a contact (out of bounds, or at the margin's tolerance): back off
+    // until the state is valid, down to s1.
+    ompl::base::State *state = si_->allocState();
+    for (int step = 0; t > 0.0; ++step)
+    {
+        si_->getStateSpace()->interpolate(s1, s2, t, state);
+        if (si_->isValid(state))
+            break;
+        t = step < 100 ? std::max(0.0, t - 0.01) : 0.0;
+    }
+    si_->freeState(state);
     if (lastValid.first != nullptr)
         si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
     lastValid.second = t;

@@ -12,8 +12,11 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 
 namespace
 {
@@ -31,6 +34,50 @@ namespace
         model->endModel();
         model->computeLocalAABB();
         return model;
+    }
+
+    /** \brief The triangles of \e mesh grouped by connected part (triangles sharing a vertex index). */
+    std::vector<std::vector<std::size_t>> connectedParts(const ompl_ip::TriangleMesh &mesh)
+    {
+        std::vector<std::size_t> parent(mesh.vertices.size());
+        for (std::size_t v = 0; v < parent.size(); ++v)
+            parent[v] = v;
+        auto root = [&](std::size_t v)
+        {
+            while (parent[v] != v)
+                v = parent[v] = parent[parent[v]];
+            return v;
+        };
+        for (const Eigen::Vector3i &t : mesh.triangles)
+            for (int c = 1; c < 3; ++c)
+                parent[root(static_cast<std::size_t>(t[c]))] = root(static_cast<std::size_t>(t[0]));
+        std::map<std::size_t, std::vector<std::size_t>> parts;
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+            parts[root(static_cast<std::size_t>(mesh.triangles[t][0]))].push_back(t);
+        std::vector<std::vector<std::size_t>> result;
+        for (auto &part : parts)
+            result.push_back(std::move(part.second));
+        return result;
+    }
+
+    /** \brief Whether every triangle of \e mesh that enters the open z range (low, high) (or crosses z = low
+        when low == high) is vertical and spans [low, high]: the mesh is a prism over that range. */
+    bool isPrismOver(const ompl_ip::TriangleMesh &mesh, double low, double high)
+    {
+        const double tolerance = 1e-9 * std::max(1.0, mesh.bounds().diagonal().norm());
+        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        {
+            const Eigen::Vector3d &a = mesh.corner(t, 0), &b = mesh.corner(t, 1), &c = mesh.corner(t, 2);
+            const double zmin = std::min({a.z(), b.z(), c.z()}), zmax = std::max({a.z(), b.z(), c.z()});
+            const bool enters = low < high ? (zmax > low + tolerance && zmin < high - tolerance)
+                                           : (zmax > low + tolerance && zmin < low - tolerance);
+            if (!enters)
+                continue;
+            const Eigen::Vector3d normal = (b - a).cross(c - a);
+            if (std::abs(normal.z()) > 1e-9 * normal.norm() || zmin > low + tolerance || zmax < high - tolerance)
+                return false;
+        }
+        return true;
     }
 
     fcl::Transform3d transformOf(const Eigen::Isometry3d &pose)
@@ -59,14 +106,45 @@ struct ompl_ip::FclStateValidityChecker::Impl
     /** \brief One sphere per keypoint with its true radius, for clearance. */
     std::vector<std::shared_ptr<fcl::Sphered>> trueSpheres;
 
+    /** \brief Serializes the construction of collision objects: FCL's CollisionObject constructor rewrites
+        its shared geometry's local AABB (computeLocalAABB()), which must not race with another thread's. */
+    mutable std::mutex construction;
+
+    /** \brief A collision object of the shared \e geometry at \e tf. */
+    fcl::CollisionObjectd objectAt(const std::shared_ptr<fcl::CollisionGeometryd> &geometry,
+                                   const fcl::Transform3d &tf) const
+    {
+        std::lock_guard<std::mutex> lock(construction);
+        return fcl::CollisionObjectd(geometry, tf);
+    }
+
     /** \brief A collision object for keypoint \e k of \e spheres at the robot pose \e pose. */
-    static fcl::CollisionObjectd sphereAt(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres,
-                                          const Eigen::Isometry3d &pose, const Keypoint &k, std::size_t index)
+    fcl::CollisionObjectd sphereAt(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres,
+                                   const Eigen::Isometry3d &pose, const Keypoint &k, std::size_t index) const
     {
         fcl::Transform3d tf = fcl::Transform3d::Identity();
         tf.translation() = pose * k.position;
-        return fcl::CollisionObjectd(spheres[index], tf);
+        return objectAt(spheres[index], tf);
     }
+
+    /** \brief One triangle corner of every connected part of the robot mesh (body frame). */
+    std::vector<Eigen::Vector3d> robotPartCorners;
+
+    /** \brief A connected part of the world mesh: one of its triangle corners and a sphere around it. */
+    struct WorldPart
+    {
+        Eigen::Vector3d corner, centre;
+        double radius;
+    };
+    std::vector<WorldPart> worldParts;
+
+    /** \brief The farthest robot mesh vertex from the body origin. */
+    double robotReach{0.0};
+
+    /** \brief Whether the world's distance field describes the world wherever the robot can be: always in 3D;
+        in 2D when the world is a prism over the robot's height (every triangle that enters the robot's z range
+        is vertical and spans it), so that the slice is the world at every height the robot occupies. */
+    bool fieldDescribesTheWorld{true};
 
     /** \brief The scene. */
     ompl_ip::ScenePtr scene;
@@ -82,29 +160,44 @@ struct ompl_ip::FclStateValidityChecker::Impl
         const ompl_ip::SceneMeshes &meshes = scene->meshes();
         if (!meshes.world)
             return false;
-        const double value = meshes.worldDistance->compute(p);
-        if (std::abs(value) > meshes.worldDistance->errorBound())
-            return value < 0.0;
+        if (fieldDescribesTheWorld)
+        {
+            const double value = meshes.worldDistance->compute(p);
+            if (std::abs(value) > meshes.worldDistance->errorBound())
+                return value < 0.0;
+        }
         return std::abs(ompl_ip::windingNumber(*meshes.world, p)) > 0.5;
+    }
+
+    /** \brief Whether, without any surface contact, the robot mesh at \e pose is inside the world or holds a
+        part of the world inside it: each connected part of either is then wholly on one side, so one corner of
+        each part tells (world parts only where they can reach the robot). */
+    bool meshContained(const Eigen::Isometry3d &pose) const
+    {
+        for (const Eigen::Vector3d &corner : robotPartCorners)
+            if (insideWorld(pose * corner))
+                return true;
+        const ompl_ip::TriangleMesh &robot = *scene->meshes().robot;
+        for (const WorldPart &part : worldParts)
+            if ((part.centre - pose.translation()).norm() <= part.radius + robotReach &&
+                std::abs(ompl_ip::windingNumber(robot, pose.inverse() * part.corner)) > 0.5)
+                return true;
+        return false;
     }
 
     /** \brief Whether the robot mesh at \e pose is closer than \e margin to an obstacle (touching when 0). */
     bool meshCollides(const Eigen::Isometry3d &pose, double margin)
     {
-        fcl::CollisionObjectd robot(robotMesh, transformOf(pose));
+        fcl::CollisionObjectd robot = objectAt(robotMesh, transformOf(pose));
         fcl::DefaultCollisionData<double> data;
         manager.collide(&robot, &data, fcl::DefaultCollisionFunction);
-        if (data.result.isCollision())
-            return true;
-        // No surface meets: the robot is wholly outside or wholly inside (one vertex tells, the robot being one
-        // connected body).
-        if (insideWorld(pose * scene->meshes().robot->vertices.front()))
+        if (data.result.isCollision() || meshContained(pose))
             return true;
         if (margin <= 0.0)
             return false;
         // The spheres contain the mesh: where their clearance on the distance fields exceeds the margin by the
         // fields' error bound, the mesh keeps the margin too, without FCL's (ten times slower) distance query.
-        if (scene->keypointClearance(pose) > margin + distanceErrorBound)
+        if (fieldDescribesTheWorld && scene->keypointClearance(pose) > margin + distanceErrorBound)
             return false;
         return meshDistance(pose) < margin;
     }
@@ -113,9 +206,9 @@ struct ompl_ip::FclStateValidityChecker::Impl
         inside). */
     double meshDistance(const Eigen::Isometry3d &pose)
     {
-        if (insideWorld(pose * scene->meshes().robot->vertices.front()))
+        if (meshContained(pose))
             return 0.0;
-        fcl::CollisionObjectd robot(robotMesh, transformOf(pose));
+        fcl::CollisionObjectd robot = objectAt(robotMesh, transformOf(pose));
         fcl::DefaultDistanceData<double> data;
         manager.distance(&robot, &data, fcl::DefaultDistanceFunction);
         return std::max(0.0, data.result.min_distance);
@@ -173,7 +266,32 @@ ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::Spac
         objects.push_back(impl_->obstacles.back().get());
     }
     if (const TriangleMeshPtr &robot = scene_->meshes().robot)
+    {
         impl_->robotMesh = bvhModel(*robot);
+        for (const std::vector<std::size_t> &part : connectedParts(*robot))
+            impl_->robotPartCorners.push_back(robot->corner(part.front(), 0));
+        impl_->robotReach = scene_->checkedLeverArm();
+        if (const TriangleMeshPtr &world = scene_->meshes().world)
+            for (const std::vector<std::size_t> &part : connectedParts(*world))
+            {
+                Eigen::AlignedBox3d box;
+                for (std::size_t t : part)
+                    for (int c = 0; c < 3; ++c)
+                        box.extend(world->corner(t, c));
+                impl_->worldParts.push_back(
+                    {world->corner(part.front(), 0), box.center(), 0.5 * box.diagonal().norm()});
+            }
+    }
+    if (scene_->dimension() == 2 && scene_->meshes().world)
+    {
+        double low = 0.0, high = 0.0;
+        if (scene_->meshes().robot)
+        {
+            low = scene_->meshes().robot->bounds().min().z();
+            high = scene_->meshes().robot->bounds().max().z();
+        }
+        impl_->fieldDescribesTheWorld = isPrismOver(*scene_->meshes().world, low, high);
+    }
     impl_->manager.registerObjects(objects);
     impl_->manager.setup();
     for (const Keypoint &k : scene_->robot().keypoints())
@@ -216,7 +334,7 @@ double ompl_ip::FclStateValidityChecker::poseClearance(const Eigen::Isometry3d &
     double clearance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < keypoints.size(); ++i)
     {
-        fcl::CollisionObjectd sphere = Impl::sphereAt(impl_->trueSpheres, pose, keypoints[i], i);
+        fcl::CollisionObjectd sphere = impl_->sphereAt(impl_->trueSpheres, pose, keypoints[i], i);
         fcl::DefaultDistanceData<double> data;  // a fresh result per query
         data.request.enable_signed_distance = colliding;
         impl_->manager.distance(&sphere, &data, fcl::DefaultDistanceFunction);

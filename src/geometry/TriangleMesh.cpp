@@ -48,6 +48,22 @@ Eigen::Vector3d ompl_ip::closestPointOnTriangle(const Eigen::Vector3d &p, const 
                                                 const Eigen::Vector3d &b, const Eigen::Vector3d &c)
 {
     const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+    // Degenerate (coincident or collinear corners, or a sliver): the nearest point of the three edges.
+    if (ab.cross(ac).squaredNorm() <= 1e-10 * ab.squaredNorm() * ac.squaredNorm())
+    {
+        auto onSegment = [&](const Eigen::Vector3d &s, const Eigen::Vector3d &e)
+        {
+            const Eigen::Vector3d d = e - s;
+            const double l2 = d.squaredNorm();
+            const double u = l2 > 0.0 ? std::clamp((p - s).dot(d) / l2, 0.0, 1.0) : 0.0;
+            return Eigen::Vector3d(s + u * d);
+        };
+        Eigen::Vector3d best = onSegment(a, b);
+        for (const Eigen::Vector3d &q : {onSegment(b, c), onSegment(c, a)})
+            if ((q - p).squaredNorm() < (best - p).squaredNorm())
+                best = q;
+        return best;
+    }
     const double d1 = ab.dot(ap), d2 = ac.dot(ap);
     if (d1 <= 0.0 && d2 <= 0.0)
         return a;
@@ -69,21 +85,6 @@ Eigen::Vector3d ompl_ip::closestPointOnTriangle(const Eigen::Vector3d &p, const 
     if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
         return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
     const double sum = va + vb + vc;
-    if (!(sum > 0.0))  // degenerate (collinear corners): the nearest of the three edges
-    {
-        auto onSegment = [&](const Eigen::Vector3d &s, const Eigen::Vector3d &e)
-        {
-            const Eigen::Vector3d d = e - s;
-            const double l2 = d.squaredNorm();
-            const double u = l2 > 0.0 ? std::clamp((p - s).dot(d) / l2, 0.0, 1.0) : 0.0;
-            return Eigen::Vector3d(s + u * d);
-        };
-        Eigen::Vector3d best = onSegment(a, b);
-        for (const Eigen::Vector3d &q : {onSegment(b, c), onSegment(c, a)})
-            if ((q - p).squaredNorm() < (best - p).squaredNorm())
-                best = q;
-        return best;
-    }
     const double v = vb / sum, w = vc / sum;
     return a + v * ab + w * ac;
 }

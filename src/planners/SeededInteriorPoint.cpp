@@ -10,6 +10,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
+#include <limits>
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -91,6 +93,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
 
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     bool seeded = false;
+    double approximateDifference = std::numeric_limits<double>::infinity();
     while (!ptc())
     {
         // The seed, on a clone of the problem (the inner planner's solutions must not land in ours).
@@ -118,15 +121,22 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         {
             if (!seeded)
             {
-                status = seedStatus;
-                // The seed planner's approximate path is ours too: a status without a path would say nothing.
+                // The seed planner's approximate path is ours too (the closest one so far): a status without a
+                // path would say nothing.
                 if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION && clone->getSolutionPath() &&
-                    !pdef_->hasSolution())
+                    clone->getSolutionDifference() < approximateDifference)
+                {
+                    approximateDifference = clone->getSolutionDifference();
                     pdef_->addSolutionPath(
                         std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>()), true,
-                        clone->getSolutionDifference(), getName() + " (approximate seed)");
+                        approximateDifference, getName() + " (approximate seed)");
+                }
+                if (approximateDifference < std::numeric_limits<double>::infinity())
+                    status = ob::PlannerStatus::APPROXIMATE_SOLUTION;
                 else if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION)
                     status = ob::PlannerStatus::TIMEOUT;
+                else
+                    status = seedStatus;
             }
             if (!anytime_ || ptc())
                 break;

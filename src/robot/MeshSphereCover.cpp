@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace
 {
@@ -106,21 +107,18 @@ ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, u
             radius[owner[i]] = std::max(radius[owner[i]], reach(centres[owner[i]], pieces[i]));
     };
     radii();
+    // Keep the best round (smallest sum of radii): the rounds need not improve monotonically.
+    auto total = [&] { return std::accumulate(radius.begin(), radius.end(), 0.0); };
+    std::vector<Eigen::Vector3d> bestCentres = centres;
+    std::vector<std::size_t> bestOwner = owner;
+    double bestTotal = total();
     for (int round = 0; round < 10; ++round)
     {
+        // Each piece to the sphere whose centre needs the smallest radius to hold it.
         for (std::size_t i = 0; i < pieces.size(); ++i)
-        {
-            double best = std::max(0.0, reach(centres[owner[i]], pieces[i]) - radius[owner[i]]);
-            for (std::size_t s = 0; s < k && best > 0.0; ++s)
-            {
-                const double growth = std::max(0.0, reach(centres[s], pieces[i]) - radius[s]);
-                if (growth < best)
-                {
-                    best = growth;
+            for (std::size_t s = 0; s < k; ++s)
+                if (reach(centres[s], pieces[i]) < reach(centres[owner[i]], pieces[i]))
                     owner[i] = s;
-                }
-            }
-        }
         std::vector<Eigen::AlignedBox3d> boxes(k);
         for (std::size_t i = 0; i < pieces.size(); ++i)
             for (const Eigen::Vector3d &c : pieces[i])
@@ -129,7 +127,16 @@ ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, u
             if (!boxes[s].isEmpty())
                 centres[s] = boxes[s].center();
         radii();
+        if (total() < bestTotal)
+        {
+            bestTotal = total();
+            bestCentres = centres;
+            bestOwner = owner;
+        }
     }
+    centres = bestCentres;
+    owner = bestOwner;
+    radii();
 
     std::vector<bool> owns(k, false);
     for (std::size_t s : owner)

@@ -52,7 +52,9 @@ namespace ompl_ip
     double windingNumber(const TriangleMesh &mesh, const Eigen::Vector3d &p);
 
     /** \brief The point of triangle (a, b, c) closest to \e p (Ericson, Real-Time Collision Detection, 5.1.5:
-        Voronoi regions of the vertices, edges and face), exact for degenerate triangles too. */
+        Voronoi regions of the vertices, edges and face). Degenerate triangles (coincident corners, collinear
+        ones, slivers whose corner angle has a sine below 1e-5) are taken as their three edges, within 1e-5 of
+        their size of the exact answer, with no division by a vanishing area. */
     Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                            const Eigen::Vector3d &c);
 }  // namespace ompl_ip

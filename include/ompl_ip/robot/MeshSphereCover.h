@@ -16,8 +16,9 @@ namespace ompl_ip
         than a fraction of the mesh's size, and every piece belongs to one sphere that contains its three
         corners, hence (a ball is convex) the whole piece. The spheres are chosen to be small: k-means on the
         pieces' centroids from a farthest-point start, then rounds that assign each piece to the sphere whose
-        radius it grows least and re-centre each sphere on the box of its corners; the radius is the farthest
-        corner. The end effector is the sphere nearest the body origin (the centred robot's centre).
+        centre needs the smallest radius to hold it and re-centre each sphere on the box of its corners, keeping
+        the round with the smallest sum of radii; each radius is its farthest corner. The end effector is the sphere
+       nearest the body origin (the centred robot's centre).
 
         Throws ompl::Exception for an empty mesh, a count of 0 or a dimension other than 2 or 3. */
     KeypointRobot coverMeshWithSpheres(const TriangleMesh &mesh, unsigned int dimension, unsigned int count);
