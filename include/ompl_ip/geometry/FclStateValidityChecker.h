@@ -14,7 +14,10 @@ namespace ompl_ip
         intersects no obstacle (the boxes, and the world mesh as a BVH of OBBRSS volumes; fcl::collide through a
         dynamic AABB tree broad phase). Planar scenes are checked in 3D with boxes extruded far along z, which
         gives exactly the planar disc–rectangle answer; a planar robot mesh is placed at z = 0 and meets the world
-        mesh in 3D, as OMPL.app checks it.
+        mesh in 3D, as OMPL.app checks it. FCL sees meshes as surfaces, so containment without contact (a robot
+        part wholly inside a wall, a small obstacle wholly inside the robot) is tested too: one corner of every
+        connected robot part against the world (distance grid sign where certain, else the winding number) and
+        one corner of every world part within reach against the robot's winding number.
 
         clearance() is implemented with fcl::distance: the smallest distance between the robot and an obstacle;
         for an invalid state of a sphere robot the negated largest penetration depth (FCL's signed distance), for
@@ -29,7 +32,8 @@ namespace ompl_ip
         keypoint's path is never more than m (by arc length) from a checked state, and distances are 1-Lipschitz,
         so the true clearance stays >= 0 along the whole motion. clearance() always reports the true clearance.
 
-        Thread-safe: every query uses its own FCL objects. FCL types do not appear in this header. */
+        Thread-safe: every query uses its own FCL objects, built under a mutex (FCL's CollisionObject constructor
+        rewrites the shared geometry's local AABB). FCL types do not appear in this header. */
     class FclStateValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
