@@ -178,7 +178,9 @@ namespace
         state.counters["spheres"] = problem.scene->robot().keypointCount();
     }
 
-    void fclMeshClearance(benchmark::State &state, const std::string &name)
+    /** FCL on the real meshes per pose: the robot–world distance (\e validity false) or the validity check with
+        its margin (true). */
+    void fclMesh(benchmark::State &state, const std::string &name, bool validity)
     {
         const ompl_ip::Problem problem = load(name);
         auto si = ompl_ip::createSpaceInformation(problem.scene);
@@ -186,18 +188,13 @@ namespace
         const std::vector<Eigen::Isometry3d> queries = poses(problem, 256);
         std::size_t i = 0;
         for (auto _ : state)
-            benchmark::DoNotOptimize(checker.poseClearance(queries[i++ & 255]));
-    }
-
-    void fclMeshValidity(benchmark::State &state, const std::string &name)
-    {
-        const ompl_ip::Problem problem = load(name);
-        auto si = ompl_ip::createSpaceInformation(problem.scene);
-        const auto &checker = dynamic_cast<const ompl_ip::FclStateValidityChecker &>(*si->getStateValidityChecker());
-        const std::vector<Eigen::Isometry3d> queries = poses(problem, 256);
-        std::size_t i = 0;
-        for (auto _ : state)
-            benchmark::DoNotOptimize(checker.inCollision(queries[i++ & 255]));
+        {
+            const Eigen::Isometry3d &pose = queries[i++ & 255];
+            if (validity)
+                benchmark::DoNotOptimize(checker.inCollision(pose));
+            else
+                benchmark::DoNotOptimize(checker.poseClearance(pose));
+        }
     }
 }  // namespace
 
@@ -214,10 +211,10 @@ int main(int argc, char **argv)
                                      std::string(name));
         benchmark::RegisterBenchmark((std::string("SphereClearanceOnGrid/") + name).c_str(), sphereClearanceOnGrid,
                                      std::string(name));
-        benchmark::RegisterBenchmark((std::string("FclMeshClearance/") + name).c_str(), fclMeshClearance,
-                                     std::string(name));
-        benchmark::RegisterBenchmark((std::string("FclMeshValidity/") + name).c_str(), fclMeshValidity,
-                                     std::string(name));
+        benchmark::RegisterBenchmark((std::string("FclMeshClearance/") + name).c_str(), fclMesh, std::string(name),
+                                     false);
+        benchmark::RegisterBenchmark((std::string("FclMeshValidity/") + name).c_str(), fclMesh, std::string(name),
+                                     true);
     }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();

@@ -65,3 +65,21 @@ std::string ompl_ip::svg::pointList(const std::vector<Eigen::Vector2d> &points, 
     }
     return list;
 }
+
+std::string ompl_ip::svg::meshPath(const TriangleMesh &mesh, const Eigen::Isometry3d &pose,
+                                   const std::function<Eigen::Vector2d(const Eigen::Vector3d &)> &project, int decimals)
+{
+    std::string d;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    {
+        const Eigen::Vector2d a = project(pose * mesh.corner(t, 0)), b = project(pose * mesh.corner(t, 1)),
+                              c = project(pose * mesh.corner(t, 2));
+        const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+        if (std::abs(area) < 1e-6)
+            continue;
+        const Eigen::Vector2d &second = area > 0 ? b : c, &third = area > 0 ? c : b;
+        d += "M" + pointList({a}, decimals) + "L" + pointList({second}, decimals) + "L" + pointList({third}, decimals) +
+             "Z";
+    }
+    return d;
+}

@@ -3,7 +3,11 @@
 
 // Private to the library: the text primitives every SVG writer of the project shares.
 
+#include "ompl_ip/geometry/TriangleMesh.h"
+
 #include <Eigen/Core>
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -24,6 +28,12 @@ namespace ompl_ip
 
         /** \brief "x,y x,y ..." of \e points with \e decimals digits. */
         std::string pointList(const std::vector<Eigen::Vector2d> &points, int decimals);
+
+        /** \brief Path data of the triangles of \e mesh at \e pose, each point through \e project (to pixels):
+            one closed subpath per triangle that does not project to a segment, all counter-clockwise on screen
+            so that overlapping ones do not cancel under the nonzero fill rule (the union of the projections). */
+        std::string meshPath(const TriangleMesh &mesh, const Eigen::Isometry3d &pose,
+                             const std::function<Eigen::Vector2d(const Eigen::Vector3d &)> &project, int decimals);
     }  // namespace svg
 }  // namespace ompl_ip
 

@@ -483,26 +483,12 @@ namespace
             out_ << "</g>\n";
         }
 
-        /** \brief The path data of \e mesh at \e pose projected into \e panel: one closed subpath per triangle
-            that does not project to a segment (filled with the nonzero rule, the union of the projections). */
+        /** \brief The path data of \e mesh at \e pose projected into \e panel. */
         static std::string meshPath(const ompl_ip::TriangleMesh &mesh, const Eigen::Isometry3d &pose,
                                     const Panel &panel)
         {
-            std::string d;
-            for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-            {
-                const Eigen::Vector2d a = panel.project(pose * mesh.corner(t, 0)),
-                                      b = panel.project(pose * mesh.corner(t, 1)),
-                                      c = panel.project(pose * mesh.corner(t, 2));
-                const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-                if (std::abs(area) < 1e-6)
-                    continue;
-                // Counter-clockwise on screen, so that overlapping triangles do not cancel.
-                const Eigen::Vector2d &second = area > 0 ? b : c, &third = area > 0 ? c : b;
-                d += "M" + num(a.x()) + ',' + num(a.y()) + "L" + num(second.x()) + ',' + num(second.y()) + "L" +
-                     num(third.x()) + ',' + num(third.y()) + "Z";
-            }
-            return d;
+            return ompl_ip::svg::meshPath(
+                mesh, pose, [&](const Eigen::Vector3d &p) { return panel.project(p); }, 2);
         }
 
         /** \brief The path data of an "x" of half size \e size centred at \e c. */
