@@ -178,9 +178,10 @@ struct ompl_ip::FclStateValidityChecker::Impl
             if (insideWorld(pose * corner))
                 return true;
         const ompl_ip::TriangleMesh &robot = *scene->meshes().robot;
+        const Eigen::Isometry3d toBody = pose.inverse();
         for (const WorldPart &part : worldParts)
             if ((part.centre - pose.translation()).norm() <= part.radius + robotReach &&
-                std::abs(ompl_ip::windingNumber(robot, pose.inverse() * part.corner)) > 0.5)
+                std::abs(ompl_ip::windingNumber(robot, toBody * part.corner)) > 0.5)
                 return true;
         return false;
     }
