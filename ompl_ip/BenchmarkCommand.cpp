@@ -5,6 +5,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/PathMetrics.h"
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/robot/RigidBodyState.h"
@@ -73,7 +74,7 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     // clang-format off
     options.add_options()
         ("help,h", "this help")
-        ("motion-checking", po::value<std::string>()->default_value("discrete"), kMotionCheckingHelp)
+        ("motion-checking", po::value<std::string>()->default_value("auto"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
         ("planners", po::value<std::string>(), "planners, comma separated, NAME or NAME[key=value,...] (default: the cfg's [planner] section)")
         ("runs", po::value<unsigned int>(), "runs per planner (default: [benchmark] run_count, else 10)")
@@ -147,6 +148,7 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
         benchmark.addPlanner(planner);
     }
 
+    const PathRepair repairer(si, problem.scene);
     // Progress on the terminal, and our run properties after every run: OMPL's planners get OMPL's simplifier
     // (as OMPL.app does) unless --simplify 0; ours refine themselves. Then the same metrics for every planner.
     const std::size_t total = specs.size() * runs;
@@ -182,7 +184,13 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
                 ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, timeLimit);
                 simplifyTime = ompl::time::seconds(ompl::time::now() - begin);
             }
+            // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: such
+            // stretches get exactly checked detours (as `ompl_ip plan` does), then every metric is measured.
+            const RepairResult repair =
+                repairer.repair(path, ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)));
             const PathMetrics metrics = measurePath(si, problem.scene, path);
+            run["repair time REAL"] = text(repair.time);
+            run["repaired segments INTEGER"] = std::to_string(repair.repairedSegments);
             run["postprocessing time REAL"] = text(simplifyTime);
             run["final length REAL"] = text(metrics.length);
             run["final smoothness REAL"] = text(metrics.smoothness);

@@ -46,17 +46,18 @@ Eigen::Isometry3d ompl_ip::cli::selectedGoal(const Problem &problem, const po::v
 
 ompl::base::SpaceInformationPtr ompl_ip::cli::spaceInformation(const Problem &problem, const po::variables_map &vm)
 {
-    MotionChecking checking = MotionChecking::Discrete;
+    ValiditySettings settings;
+    settings.containment = problem.containment;
     if (vm.count("motion-checking"))
     {
         try
         {
-            checking = parseMotionChecking(vm["motion-checking"].as<std::string>());
+            settings.motionChecking = parseMotionChecking(vm["motion-checking"].as<std::string>());
         }
         catch (const InputError &e)
         {
             throw InputError(std::string("--motion-checking: ") + e.what());
         }
     }
-    return createSpaceInformation(problem.scene, 0.0, checking);
+    return createSpaceInformation(problem.scene, settings);
 }

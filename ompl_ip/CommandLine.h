@@ -26,11 +26,12 @@ namespace ompl_ip
 
         /** \brief The `--motion-checking` option's help line. */
         constexpr const char *kMotionCheckingHelp =
-            "discrete (OMPL's validator at the robot's resolution) or continuous (FCL distances, conservative "
-            "advancement)";
+            "ompl (OMPL.app's: OMPL's default resolution, no margin), certified (exact: a resolution from the "
+            "robot and a safety margin), continuous (exact: conservative advancement on FCL distances), or auto "
+            "(certified for sphere robots, ompl for mesh robots)";
 
         /** \brief The scene's SpaceInformation with the motion checking `--motion-checking` names (InputError for
-            another name). */
+            another name) and the problem's `[meshes] containment`. */
         ompl::base::SpaceInformationPtr spaceInformation(const Problem &problem,
                                                          const boost::program_options::variables_map &vm);
 

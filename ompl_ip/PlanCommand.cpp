@@ -8,6 +8,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/io/SvgWriter.h"
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/robot/RigidBodyState.h"
@@ -61,13 +62,14 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     // clang-format off
     options.add_options()
         ("help,h", "this help")
-        ("motion-checking", po::value<std::string>()->default_value("discrete"), kMotionCheckingHelp)
+        ("motion-checking", po::value<std::string>()->default_value("auto"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
         ("planner", po::value<std::string>()->default_value("RRTConnect"), "planner, NAME or NAME[key=value,...]")
         ("time", po::value<double>()->default_value(10.0), "planning time limit, seconds")
         ("seed", po::value<unsigned long>(), "random seed (default: OMPL picks one)")
         ("goal-index", po::value<int>(), "plan to goal N of the [goal_set] instead of the cfg goal")
         ("simplify-time", po::value<double>()->default_value(1.0), "time for OMPL's path simplifier, 0 to skip it (our planners: only when given)")
+        ("repair-time", po::value<double>()->default_value(1.0), "time to repair a path that fails the independent check (detours with exact motion checking), 0 to skip it")
         ("path-out", po::value<std::string>(), "write the path in OMPL.app's path format")
         ("svg", po::value<std::string>(), "write a picture of the scene and the path")
         ("json", "print a JSON summary on stdout")
@@ -85,6 +87,9 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     const double simplifyTime = vm["simplify-time"].as<double>();
     if (!std::isfinite(simplifyTime) || simplifyTime < 0.0)
         throw InputError("--simplify-time " + std::to_string(simplifyTime) + ": must be a number of seconds >= 0");
+    const double repairTime = vm["repair-time"].as<double>();
+    if (!std::isfinite(repairTime) || repairTime < 0.0)
+        throw InputError("--repair-time " + std::to_string(repairTime) + ": must be a number of seconds >= 0");
 
     // Everything that can be wrong with the input is checked before planning starts.
     const Problem problem = loadProblem(vm["problem"].as<std::string>());
@@ -124,8 +129,14 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             simplifyDuration = ompl::time::seconds(ompl::time::now() - simplifyBegin);
         }
     }
-    const PathVerifier verifier(si, problem.scene);
-    const PathVerification verification = path.getStateCount() > 0 ? verifier.verify(path) : PathVerification{};
+    // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: the
+    // independent check finds it, and the repair replaces such segments by exactly checked detours.
+    const PathRepair repairer(si, problem.scene);
+    const RepairResult repair =
+        path.getStateCount() > 0
+            ? repairer.repair(path, ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0))
+            : RepairResult{};
+    const PathVerification &verification = repair.verification;
     const bool valid = exact && verification.valid;
     if (exact && !verification.valid)
         OMPL_WARN("%s reported an exact solution that fails the independent check: %s", planner->getName().c_str(),
@@ -162,6 +173,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             .add("valid", valid)
             .add("time", solveTime)
             .add("simplify_time", simplifyDuration)
+            .add("repair_time", repair.time)
+            .add("repaired_segments", static_cast<long long>(repair.repairedSegments))
             .add("length", path.getStateCount() ? path.length() : NAN)
             .add("smoothness", path.getStateCount() > 2 ? path.smoothness() : (path.getStateCount() ? 0.0 : NAN))
             .add("clearance_min", verification.minClearance)

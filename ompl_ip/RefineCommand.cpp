@@ -25,7 +25,7 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
     // clang-format off
     options.add_options()
         ("help,h", "this help")
-        ("motion-checking", po::value<std::string>()->default_value("discrete"), kMotionCheckingHelp)
+        ("motion-checking", po::value<std::string>()->default_value("auto"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
         ("path-in", po::value<std::string>(), "the path to refine, in OMPL.app's path format")
         ("time", po::value<double>()->default_value(10.0), "time limit, seconds")

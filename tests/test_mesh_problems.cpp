@@ -89,7 +89,11 @@ TEST(MeshProblem, ReadsTheMeshesRelativeToTheCfgAndCentresTheRobot)
     const Problem p = loadProblem(dir + "/p.cfg");
     ASSERT_EQ(p.scene->dimension(), 3u);
     const SceneMeshes &meshes = p.scene->meshes();
-    ASSERT_TRUE(meshes.robot && meshes.world && meshes.worldDistance);
+    ASSERT_TRUE(meshes.robot && meshes.world);
+    // The world's distance grid is built when first needed, not while loading.
+    EXPECT_FALSE(p.scene->worldDistanceReady());
+    ASSERT_NE(p.scene->worldDistance(), nullptr);
+    EXPECT_TRUE(p.scene->worldDistanceReady());
     // OMPL.app's centring: the robot moved by minus its vertex mean.
     EXPECT_LT(mesh_file::robotCentre(*meshes.robot, 3).norm(), 1e-6);
     // The world keeps assimp's coordinates.
@@ -103,7 +107,7 @@ TEST(MeshProblem, ReadsTheMeshesRelativeToTheCfgAndCentresTheRobot)
             inside = inside || (v - k.position).norm() <= k.radius;
         EXPECT_TRUE(inside) << v.transpose();
     }
-    const auto *grid = dynamic_cast<const MeshDistanceGrid *>(meshes.worldDistance.get());
+    const auto *grid = dynamic_cast<const MeshDistanceGrid *>(p.scene->worldDistance().get());
     ASSERT_NE(grid, nullptr);
     EXPECT_GE(std::max({grid->grid().counts[0], grid->grid().counts[1], grid->grid().counts[2]}), 24);
     EXPECT_LE(std::max({grid->grid().counts[0], grid->grid().counts[1], grid->grid().counts[2]}), 25);
@@ -201,15 +205,21 @@ TEST(MeshProblemBadInput, AMissingMesh)
                        {"p.cfg:4", "[problem] world", "nowhere.dae", "no such mesh file"});
 }
 
-TEST(MeshProblemBadInput, ARobotLargerThanTheBounds)
+TEST(MeshProblem, ARobotLargerThanTheBoundsIsAccepted)
 {
+    // As in OMPL.app (escape.cfg), the volume bounds limit the robot's origin, not its whole body.
     std::string text = meshCfg3D;
     boost::algorithm::replace_first(text, "threshold = 0.02",
                                     "threshold = 0.02\nvolume.min.x = -2\n"
-                                    "volume.min.y = -2\nvolume.min.z = -0.03\n"
+                                    "volume.min.y = -2\nvolume.min.z = -0.01\n"
                                     "volume.max.x = 2\nvolume.max.y = 2\n"
-                                    "volume.max.z = 0.03");
-    expectBadMeshInput(text, {"p.cfg:3", "[problem] robot", "larger than the volume", "z extent"});
+                                    "volume.max.z = 0.26");
+    const std::string dir = meshFolder();
+    writeText(dir + "/p.cfg", text);
+    const Problem p = loadProblem(dir + "/p.cfg");
+    EXPECT_GT(p.scene->meshes().robot->bounds().sizes().y(), 0.27);  // the L's 0.3 arm, turned along z at the goal
+    EXPECT_DOUBLE_EQ(p.scene->upperBound().z(), 0.26);
+    EXPECT_NO_THROW(validateProblem(p));
 }
 
 TEST(MeshProblemBadInput, AStartInsideTheWorldMesh)

@@ -62,6 +62,15 @@ namespace
         return std::make_shared<Scene>(dimension, lower, upper, std::vector<OrientedBox>{}, robot, meshes);
     }
 
+    /** Certified motion checking (a safety margin) with the containment test: the same answers as solid boxes. */
+    ValiditySettings solidMeshes()
+    {
+        ValiditySettings settings;
+        settings.motionChecking = MotionChecking::Certified;
+        settings.containment = true;
+        return settings;
+    }
+
     Eigen::Isometry3d randomPose(std::mt19937 &random, unsigned int dimension)
     {
         std::uniform_real_distribution<double> u(-1.8, 1.8), angle(-M_PI, M_PI);
@@ -88,7 +97,7 @@ TEST(MeshValidity, WorldMeshAgreesWithTheSameBoxes)
         auto boxScene = std::make_shared<Scene>(dimension, Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2),
                                                 wallBoxes(dimension), robot);
         auto meshScene = meshWorldScene(dimension, robot);
-        auto boxSi = createSpaceInformation(boxScene), meshSi = createSpaceInformation(meshScene);
+        auto boxSi = createSpaceInformation(boxScene), meshSi = createSpaceInformation(meshScene, solidMeshes());
         const auto *boxChecker = dynamic_cast<const FclStateValidityChecker *>(boxSi->getStateValidityChecker().get());
         const auto *meshChecker =
             dynamic_cast<const FclStateValidityChecker *>(meshSi->getStateValidityChecker().get());
@@ -124,7 +133,7 @@ TEST(MeshValidity, RobotMeshAgreesWithItsBoxAndIsInsideItsSphereCover)
         auto bar = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(0.8, 0.1, 0.1)));
         const KeypointRobot cover = coverMeshWithSpheres(*bar, dimension, 10);
         auto scene = meshWorldScene(dimension, cover, bar);
-        auto si = createSpaceInformation(scene);
+        auto si = createSpaceInformation(scene, solidMeshes());
         const auto *checker = dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get());
         const double margin = checker->safetyMargin();
         std::mt19937 random(10 + dimension);
@@ -246,12 +255,15 @@ TEST(MeshValidity, ContainmentWithoutSurfaceContactIsACollision)
     meshes.robot = twoParts;
     auto scene = std::make_shared<Scene>(3, lower, upper, std::vector<OrientedBox>{},
                                          coverMeshWithSpheres(*twoParts, 3, 8), meshes);
-    auto si = createSpaceInformation(scene);
+    auto si = createSpaceInformation(scene, solidMeshes());
+    // Without the containment test, OMPL.app's answer: no contact, no collision.
+    auto plainSi = createSpaceInformation(scene);
     const auto *checker = dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get());
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     // The second part (at +0.6) wholly inside the wall (|x| < 0.5), the first (at -0.6) outside it, no contact.
     pose.translation() = Eigen::Vector3d(-0.35, 0, 0);  // parts at -0.95 and +0.25
     EXPECT_TRUE(checker->inCollision(pose));
+    EXPECT_FALSE(dynamic_cast<const FclStateValidityChecker &>(*plainSi->getStateValidityChecker()).inCollision(pose));
     EXPECT_EQ(checker->poseClearance(pose), 0.0);
     pose.translation() = Eigen::Vector3d(-1.5, 0, 0);  // both outside
     EXPECT_FALSE(checker->inCollision(pose));
@@ -261,7 +273,7 @@ TEST(MeshValidity, ContainmentWithoutSurfaceContactIsACollision)
     meshes.robot = big;
     auto bigScene =
         std::make_shared<Scene>(3, lower, upper, std::vector<OrientedBox>{}, coverMeshWithSpheres(*big, 3, 8), meshes);
-    auto bigSi = createSpaceInformation(bigScene);
+    auto bigSi = createSpaceInformation(bigScene, solidMeshes());
     const auto *bigChecker = dynamic_cast<const FclStateValidityChecker *>(bigSi->getStateValidityChecker().get());
     pose.translation() = Eigen::Vector3d(2.1, 0.1, 0.0);
     EXPECT_TRUE(bigChecker->inCollision(pose));

@@ -5,25 +5,27 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <mutex>
 
 namespace
 {
+    using BvhModel = fcl::BVHModel<fcl::OBBRSSd>;
+
     /** \brief FCL's BVH model (OBBRSS bounding volumes) of \e mesh. */
-    std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvhModel(const ompl_ip::TriangleMesh &mesh)
+    std::shared_ptr<BvhModel> bvhModel(const ompl_ip::TriangleMesh &mesh)
     {
-        auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        auto model = std::make_shared<BvhModel>();
         std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
         std::vector<fcl::Triangle> triangles;
         triangles.reserve(mesh.triangles.size());
@@ -36,12 +38,18 @@ namespace
         return model;
     }
 
-    /** \brief The triangles of \e mesh grouped by connected part (triangles sharing a vertex index). */
+    /** \brief The triangles of \e mesh grouped by connected part: triangles sharing a corner position (not only
+        a vertex index: assimp keeps a vertex per face where normals differ, so a box's faces share no index). */
     std::vector<std::vector<std::size_t>> connectedParts(const ompl_ip::TriangleMesh &mesh)
     {
+        // One representative vertex per distinct position.
+        std::map<std::array<double, 3>, std::size_t> byPosition;
         std::vector<std::size_t> parent(mesh.vertices.size());
-        for (std::size_t v = 0; v < parent.size(); ++v)
-            parent[v] = v;
+        for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+        {
+            const Eigen::Vector3d &p = mesh.vertices[v];
+            parent[v] = byPosition.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, v).first->second;
+        }
         auto root = [&](std::size_t v)
         {
             while (parent[v] != v)
@@ -87,18 +95,56 @@ namespace
         tf.translation() = pose.translation();
         return tf;
     }
+
+    fcl::Transform3d translationOf(const Eigen::Vector3d &p)
+    {
+        fcl::Transform3d tf = fcl::Transform3d::Identity();
+        tf.translation() = p;
+        return tf;
+    }
+
+    /** \brief Whether FCL finds a contact between \e a at \e ta and \e b at \e tb. */
+    bool touch(const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta, const fcl::CollisionGeometryd *b,
+               const fcl::Transform3d &tb)
+    {
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        return fcl::collide(a, ta, b, tb, request, result) > 0;
+    }
+
+    /** \brief FCL's distance between \e a at \e ta and \e b at \e tb (signed for shapes when asked). */
+    double separation(const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta, const fcl::CollisionGeometryd *b,
+                      const fcl::Transform3d &tb, bool signedDistance = false)
+    {
+        fcl::DistanceRequestd request;
+        request.enable_signed_distance = signedDistance;
+        fcl::DistanceResultd result;  // a fresh result per query
+        fcl::distance(a, ta, b, tb, request, result);
+        return result.min_distance;
+    }
 }  // namespace
 
 struct ompl_ip::FclStateValidityChecker::Impl
 {
+    /** \brief An obstacle: its geometry, where it is, and its world-frame box. */
+    struct Obstacle
+    {
+        std::shared_ptr<fcl::CollisionGeometryd> geometry;
+        fcl::Transform3d transform;
+        Eigen::AlignedBox3d box;
+
+        /** \brief Whether a ball of \e radius at \e centre reaches the obstacle's box. */
+        bool reachedBy(const Eigen::Vector3d &centre, double radius) const
+        {
+            return box.squaredExteriorDistance(centre) <= radius * radius;
+        }
+    };
+
+    /** \brief The boxes, then the world mesh. */
+    std::vector<Obstacle> obstacles;
+
     /** \brief The robot mesh (null for a sphere robot). */
-    std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> robotMesh;
-
-    /** \brief One collision object per obstacle box and one for the world mesh, in the broad phase. */
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles;
-
-    /** \brief Broad phase over the obstacles. */
-    fcl::DynamicAABBTreeCollisionManagerd manager;
+    std::shared_ptr<BvhModel> robotMesh;
 
     /** \brief One sphere per keypoint, inflated by the safety margin, for validity. */
     std::vector<std::shared_ptr<fcl::Sphered>> inflatedSpheres;
@@ -106,54 +152,68 @@ struct ompl_ip::FclStateValidityChecker::Impl
     /** \brief One sphere per keypoint with its true radius, for clearance. */
     std::vector<std::shared_ptr<fcl::Sphered>> trueSpheres;
 
-    /** \brief Serializes the construction of collision objects: FCL's CollisionObject constructor rewrites
-        its shared geometry's local AABB (computeLocalAABB()), which must not race with another thread's. */
-    mutable std::mutex construction;
-
-    /** \brief A collision object of the shared \e geometry at \e tf. */
-    fcl::CollisionObjectd objectAt(const std::shared_ptr<fcl::CollisionGeometryd> &geometry,
-                                   const fcl::Transform3d &tf) const
-    {
-        std::lock_guard<std::mutex> lock(construction);
-        return fcl::CollisionObjectd(geometry, tf);
-    }
-
-    /** \brief A collision object for keypoint \e k of \e spheres at the robot pose \e pose. */
-    fcl::CollisionObjectd sphereAt(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres,
-                                   const Eigen::Isometry3d &pose, const Keypoint &k, std::size_t index) const
-    {
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.translation() = pose * k.position;
-        return objectAt(spheres[index], tf);
-    }
-
-    /** \brief One triangle corner of every connected part of the robot mesh (body frame). */
-    std::vector<Eigen::Vector3d> robotPartCorners;
-
-    /** \brief A connected part of the world mesh: one of its triangle corners and a sphere around it. */
-    struct WorldPart
-    {
-        Eigen::Vector3d corner, centre;
-        double radius;
-    };
-    std::vector<WorldPart> worldParts;
-
     /** \brief The farthest robot mesh vertex from the body origin. */
     double robotReach{0.0};
+
+    /** \brief The scene. */
+    ompl_ip::ScenePtr scene;
 
     /** \brief Whether the world's distance field describes the world wherever the robot can be: always in 3D;
         in 2D when the world is a prism over the robot's height (every triangle that enters the robot's z range
         is vertical and spans it), so that the slice is the world at every height the robot occupies. */
     bool fieldDescribesTheWorld{true};
 
-    /** \brief The scene. */
-    ompl_ip::ScenePtr scene;
+    // Containment (built only when asked for).
 
-    /** \brief The largest error bound of the scene's distance fields. */
-    double distanceErrorBound{0.0};
+    /** \brief One triangle corner of every connected part of the robot mesh (body frame). */
+    std::vector<Eigen::Vector3d> robotPartCorners;
 
-    /** \brief Whether \e p is inside the world mesh. FCL sees meshes as surfaces, so a robot wholly inside a
-        wall touches no triangle; this closes that gap: the distance grid's sign where it is certain, else the
+    /** \brief One corner of every connected world part small enough to fit inside the robot. */
+    std::vector<Eigen::Vector3d> smallWorldPartCorners;
+
+    /** \brief The bounding spheres of those parts, in a broad phase (their user data is the part's index). */
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> smallWorldPartObjects;
+    fcl::DynamicAABBTreeCollisionManagerd smallWorldParts;
+
+    /** \brief Whether the robot mesh at \e pose touches an obstacle. */
+    bool meshTouches(const Eigen::Isometry3d &pose) const
+    {
+        const fcl::Transform3d tf = transformOf(pose);
+        for (const Obstacle &o : obstacles)
+            if (o.reachedBy(pose.translation(), robotReach) &&
+                touch(robotMesh.get(), tf, o.geometry.get(), o.transform))
+                return true;
+        return false;
+    }
+
+    /** \brief The distance from the robot mesh at \e pose to the nearest obstacle (0 when they touch). */
+    double meshDistance(const Eigen::Isometry3d &pose) const
+    {
+        const fcl::Transform3d tf = transformOf(pose);
+        double best = std::numeric_limits<double>::infinity();
+        for (const Obstacle &o : obstacles)
+            if (std::sqrt(o.box.squaredExteriorDistance(pose.translation())) - robotReach < best)
+                best = std::min(best, separation(robotMesh.get(), tf, o.geometry.get(), o.transform));
+        return std::max(0.0, best);
+    }
+
+    /** \brief Whether any of \e spheres at \e pose touches an obstacle. */
+    bool spheresTouch(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres, const Eigen::Isometry3d &pose) const
+    {
+        const std::vector<Keypoint> &keypoints = scene->robot().keypoints();
+        for (std::size_t i = 0; i < keypoints.size(); ++i)
+        {
+            const Eigen::Vector3d centre = pose * keypoints[i].position;
+            const fcl::Transform3d tf = translationOf(centre);
+            for (const Obstacle &o : obstacles)
+                if (o.reachedBy(centre, spheres[i]->radius) &&
+                    touch(spheres[i].get(), tf, o.geometry.get(), o.transform))
+                    return true;
+        }
+        return false;
+    }
+
+    /** \brief Whether \e p is inside the world mesh: the distance field's sign where it is certain, else the
         exact winding number. */
     bool insideWorld(const Eigen::Vector3d &p) const
     {
@@ -162,8 +222,9 @@ struct ompl_ip::FclStateValidityChecker::Impl
             return false;
         if (fieldDescribesTheWorld)
         {
-            const double value = meshes.worldDistance->compute(p);
-            if (std::abs(value) > meshes.worldDistance->errorBound())
+            const ompl_ip::SignedDistanceFieldPtr field = scene->worldDistance();
+            const double value = field->compute(p);
+            if (std::abs(value) > field->errorBound())
                 return value < 0.0;
         }
         return std::abs(ompl_ip::windingNumber(*meshes.world, p)) > 0.5;
@@ -177,128 +238,109 @@ struct ompl_ip::FclStateValidityChecker::Impl
         for (const Eigen::Vector3d &corner : robotPartCorners)
             if (insideWorld(pose * corner))
                 return true;
+        if (smallWorldPartCorners.empty())
+            return false;
+        // The world parts whose bounding spheres meet the robot's.
+        fcl::CollisionObjectd reach(std::make_shared<fcl::Sphered>(robotReach), translationOf(pose.translation()));
+        std::vector<std::size_t> candidates;
+        smallWorldParts.collide(&reach, &candidates,
+                                [](fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *data)
+                                {
+                                    auto *found = static_cast<std::vector<std::size_t> *>(data);
+                                    for (fcl::CollisionObjectd *o : {a, b})
+                                        if (o->getUserData())
+                                            found->push_back(reinterpret_cast<std::size_t>(o->getUserData()) - 1);
+                                    return false;
+                                });
         const ompl_ip::TriangleMesh &robot = *scene->meshes().robot;
         const Eigen::Isometry3d toBody = pose.inverse();
-        for (const WorldPart &part : worldParts)
-            if ((part.centre - pose.translation()).norm() <= part.radius + robotReach &&
-                std::abs(ompl_ip::windingNumber(robot, toBody * part.corner)) > 0.5)
+        for (std::size_t part : candidates)
+            if (std::abs(ompl_ip::windingNumber(robot, toBody * smallWorldPartCorners[part])) > 0.5)
                 return true;
-        return false;
-    }
-
-    /** \brief Whether the robot mesh at \e pose is closer than \e margin to an obstacle (touching when 0). */
-    bool meshCollides(const Eigen::Isometry3d &pose, double margin)
-    {
-        fcl::CollisionObjectd robot = objectAt(robotMesh, transformOf(pose));
-        fcl::DefaultCollisionData<double> data;
-        manager.collide(&robot, &data, fcl::DefaultCollisionFunction);
-        if (data.result.isCollision() || meshContained(pose))
-            return true;
-        if (margin <= 0.0)
-            return false;
-        // The spheres contain the mesh: where their clearance on the distance fields exceeds the margin by the
-        // fields' error bound, the mesh keeps the margin too, without FCL's (ten times slower) distance query.
-        if (fieldDescribesTheWorld && scene->keypointClearance(pose) > margin + distanceErrorBound)
-            return false;
-        return meshDistance(pose) < margin;
-    }
-
-    /** \brief The distance from the robot mesh at \e pose to the nearest obstacle (0 when they touch or it is
-        inside). */
-    double meshDistance(const Eigen::Isometry3d &pose)
-    {
-        if (meshContained(pose))
-            return 0.0;
-        fcl::CollisionObjectd robot = objectAt(robotMesh, transformOf(pose));
-        fcl::DefaultDistanceData<double> data;
-        manager.distance(&robot, &data, fcl::DefaultDistanceFunction);
-        return std::max(0.0, data.result.min_distance);
-    }
-
-    /** \brief Whether any of \e spheres at \e pose collides with an obstacle. */
-    bool collides(const std::vector<std::shared_ptr<fcl::Sphered>> &spheres, const Eigen::Isometry3d &pose,
-                  const std::vector<Keypoint> &keypoints)
-    {
-        for (std::size_t i = 0; i < keypoints.size(); ++i)
-        {
-            fcl::CollisionObjectd sphere = sphereAt(spheres, pose, keypoints[i], i);
-            fcl::DefaultCollisionData<double> data;
-            manager.collide(&sphere, &data, fcl::DefaultCollisionFunction);
-            if (data.result.isCollision() || insideWorld(pose * keypoints[i].position))
-                return true;
-        }
         return false;
     }
 };
 
 ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene,
-                                                          double safetyMargin)
+                                                          double safetyMargin, bool containment)
     : ompl::base::StateValidityChecker(si),
       scene_(std::move(scene)),
       safetyMargin_(safetyMargin),
+      containment_(containment),
       impl_(std::make_unique<Impl>())
 {
-    impl_->scene = scene_;
-    for (const SignedDistanceFieldPtr &field : scene_->obstacleDistances())
-        impl_->distanceErrorBound = std::max(impl_->distanceErrorBound, field->errorBound());
+    OMPL_IP_REQUIRE(scene_ != nullptr, "An FclStateValidityChecker needs a scene");
     OMPL_IP_REQUIRE(safetyMargin >= 0.0 && std::isfinite(safetyMargin), "The safety margin must be >= 0");
+    impl_->scene = scene_;
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 
     // Planar boxes are extruded along z well beyond anything a sphere at z = 0 can reach.
     const double extrusion =
         2.0 * ((scene_->upperBound() - scene_->lowerBound()).norm() + scene_->robot().boundingRadius() + 1.0);
-    std::vector<fcl::CollisionObjectd *> objects;
     for (const OrientedBox &box : scene_->obstacles())
     {
         Eigen::Vector3d sides = box.extents;
         if (box.dimension == 2)
             sides.z() = extrusion;
-        auto shape = std::make_shared<fcl::Boxd>(sides);
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.linear() = box.rotation;
-        tf.translation() = box.center;
-        impl_->obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(shape, tf));
-        objects.push_back(impl_->obstacles.back().get());
+        Impl::Obstacle o{std::make_shared<fcl::Boxd>(sides), fcl::Transform3d::Identity(), {}};
+        o.transform.linear() = box.rotation;
+        o.transform.translation() = box.center;
+        const Eigen::Vector3d half = 0.5 * (box.rotation.cwiseAbs() * sides);
+        o.box = Eigen::AlignedBox3d(box.center - half, box.center + half);
+        impl_->obstacles.push_back(std::move(o));
     }
-    if (const TriangleMeshPtr &world = scene_->meshes().world)
-    {
-        impl_->obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(bvhModel(*world)));
-        impl_->obstacles.back()->computeAABB();
-        objects.push_back(impl_->obstacles.back().get());
-    }
-    if (const TriangleMeshPtr &robot = scene_->meshes().robot)
+    const TriangleMeshPtr &world = scene_->meshes().world;
+    if (world)
+        impl_->obstacles.push_back({bvhModel(*world), fcl::Transform3d::Identity(), world->bounds()});
+    const TriangleMeshPtr &robot = scene_->meshes().robot;
+    if (robot)
     {
         impl_->robotMesh = bvhModel(*robot);
-        for (const std::vector<std::size_t> &part : connectedParts(*robot))
-            impl_->robotPartCorners.push_back(robot->corner(part.front(), 0));
         impl_->robotReach = scene_->checkedLeverArm();
-        if (const TriangleMeshPtr &world = scene_->meshes().world)
+    }
+    if (scene_->dimension() == 2 && world)
+    {
+        double low = 0.0, high = 0.0;
+        if (robot)
+        {
+            low = robot->bounds().min().z();
+            high = robot->bounds().max().z();
+        }
+        impl_->fieldDescribesTheWorld = isPrismOver(*world, low, high);
+    }
+    for (const Keypoint &k : scene_->robot().keypoints())
+    {
+        impl_->inflatedSpheres.push_back(std::make_shared<fcl::Sphered>(k.radius + safetyMargin_));
+        impl_->trueSpheres.push_back(std::make_shared<fcl::Sphered>(k.radius));
+    }
+
+    if (containment_ && world)
+    {
+        scene_->worldDistance();  // built now, not in the first check
+        if (robot)
+        {
+            for (const std::vector<std::size_t> &part : connectedParts(*robot))
+                impl_->robotPartCorners.push_back(robot->corner(part.front(), 0));
+            std::vector<fcl::CollisionObjectd *> objects;
             for (const std::vector<std::size_t> &part : connectedParts(*world))
             {
                 Eigen::AlignedBox3d box;
                 for (std::size_t t : part)
                     for (int c = 0; c < 3; ++c)
                         box.extend(world->corner(t, c));
-                impl_->worldParts.push_back(
-                    {world->corner(part.front(), 0), box.center(), 0.5 * box.diagonal().norm()});
+                const double radius = 0.5 * box.diagonal().norm();
+                if (radius > impl_->robotReach)
+                    continue;  // too large to fit inside the robot
+                impl_->smallWorldPartCorners.push_back(world->corner(part.front(), 0));
+                impl_->smallWorldPartObjects.push_back(std::make_unique<fcl::CollisionObjectd>(
+                    std::make_shared<fcl::Sphered>(radius), translationOf(box.center())));
+                impl_->smallWorldPartObjects.back()->setUserData(
+                    reinterpret_cast<void *>(impl_->smallWorldPartCorners.size()));  // index + 1, never null
+                objects.push_back(impl_->smallWorldPartObjects.back().get());
             }
-    }
-    if (scene_->dimension() == 2 && scene_->meshes().world)
-    {
-        double low = 0.0, high = 0.0;
-        if (scene_->meshes().robot)
-        {
-            low = scene_->meshes().robot->bounds().min().z();
-            high = scene_->meshes().robot->bounds().max().z();
+            impl_->smallWorldParts.registerObjects(objects);
+            impl_->smallWorldParts.setup();
         }
-        impl_->fieldDescribesTheWorld = isPrismOver(*scene_->meshes().world, low, high);
-    }
-    impl_->manager.registerObjects(objects);
-    impl_->manager.setup();
-    for (const Keypoint &k : scene_->robot().keypoints())
-    {
-        impl_->inflatedSpheres.push_back(std::make_shared<fcl::Sphered>(k.radius + safetyMargin_));
-        impl_->trueSpheres.push_back(std::make_shared<fcl::Sphered>(k.radius));
     }
 }
 
@@ -318,9 +360,31 @@ bool ompl_ip::FclStateValidityChecker::inCollision(const Eigen::Isometry3d &pose
 {
     if (impl_->obstacles.empty())
         return false;
-    if (impl_->robotMesh)
-        return impl_->meshCollides(pose, safetyMargin_);
-    return impl_->collides(impl_->inflatedSpheres, pose, scene_->robot().keypoints());
+    if (!impl_->robotMesh)
+    {
+        if (impl_->spheresTouch(impl_->inflatedSpheres, pose))
+            return true;
+        if (containment_)
+            for (const Keypoint &k : scene_->robot().keypoints())
+                if (impl_->insideWorld(pose * k.position))
+                    return true;
+        return false;
+    }
+    if (impl_->meshTouches(pose) || (containment_ && impl_->meshContained(pose)))
+        return true;
+    if (safetyMargin_ <= 0.0)
+        return false;
+    // The spheres contain the mesh: where their clearance on the distance fields exceeds the margin by the
+    // fields' error bound, the mesh keeps the margin too, without FCL's (ten times slower) distance query.
+    if (impl_->fieldDescribesTheWorld && scene_->worldDistanceReady())
+    {
+        double errorBound = 0.0;
+        for (const SignedDistanceFieldPtr &field : scene_->obstacleDistances())
+            errorBound = std::max(errorBound, field->errorBound());
+        if (scene_->keypointClearance(pose) > safetyMargin_ + errorBound)
+            return false;
+    }
+    return impl_->meshDistance(pose) < safetyMargin_;
 }
 
 double ompl_ip::FclStateValidityChecker::poseClearance(const Eigen::Isometry3d &pose) const
@@ -328,21 +392,21 @@ double ompl_ip::FclStateValidityChecker::poseClearance(const Eigen::Isometry3d &
     if (impl_->obstacles.empty())
         return std::numeric_limits<double>::infinity();
     if (impl_->robotMesh)
-        return impl_->meshDistance(pose);
-    const auto &keypoints = scene_->robot().keypoints();
+        return containment_ && impl_->meshContained(pose) ? 0.0 : impl_->meshDistance(pose);
+    const std::vector<Keypoint> &keypoints = scene_->robot().keypoints();
     // Separated spheres get FCL's exact unsigned distance; only penetration needs its signed distance.
-    const bool colliding = impl_->collides(impl_->trueSpheres, pose, keypoints);
+    const bool colliding = impl_->spheresTouch(impl_->trueSpheres, pose);
     double clearance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < keypoints.size(); ++i)
     {
-        fcl::CollisionObjectd sphere = impl_->sphereAt(impl_->trueSpheres, pose, keypoints[i], i);
-        fcl::DefaultDistanceData<double> data;  // a fresh result per query
-        data.request.enable_signed_distance = colliding;
-        impl_->manager.distance(&sphere, &data, fcl::DefaultDistanceFunction);
-        clearance = std::min(clearance, data.result.min_distance);
         const Eigen::Vector3d centre = pose * keypoints[i].position;
-        if (colliding && impl_->insideWorld(centre))
-            clearance = std::min(clearance, scene_->meshes().worldDistance->compute(centre) - keypoints[i].radius);
+        const fcl::Transform3d tf = translationOf(centre);
+        for (const Impl::Obstacle &o : impl_->obstacles)
+            if (std::sqrt(o.box.squaredExteriorDistance(centre)) - keypoints[i].radius < clearance)
+                clearance = std::min(
+                    clearance, separation(impl_->trueSpheres[i].get(), tf, o.geometry.get(), o.transform, colliding));
+        if (containment_ && colliding && impl_->insideWorld(centre))
+            clearance = std::min(clearance, scene_->worldDistance()->compute(centre) - keypoints[i].radius);
     }
     return clearance;
 }

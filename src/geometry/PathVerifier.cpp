@@ -12,12 +12,22 @@ ompl_ip::PathVerifier::PathVerifier(const ompl::base::SpaceInformationPtr &si, S
     : si_(si),
       checker_(si, scene),
       keypointStep_(keypointStep > 0.0 ? keypointStep : 0.25 * defaultKeypointStep(*scene)),
-      displacementPerDistance_(
-          rigid_body::displacementPerUnitDistance(*si->getStateSpace(), scene->dimension(), scene->checkedLeverArm()))
+      dimension_(scene->dimension()),
+      leverArm_(scene->checkedLeverArm()),
+      stepsPerDistance_(scene->meshes().robot ? 16 : 1)
 {
 }
 
-ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::PathGeometric &path) const
+double ompl_ip::PathVerifier::displacement(const ompl::base::State *a, const ompl::base::State *b) const
+{
+    // OMPL interpolates positions linearly and rotations by slerp.
+    const Eigen::Isometry3d pa = rigid_body::stateToPose(a, dimension_), pb = rigid_body::stateToPose(b, dimension_);
+    return (pb.translation() - pa.translation()).norm() +
+           leverArm_ * Eigen::Quaterniond(pa.linear()).angularDistance(Eigen::Quaterniond(pb.linear()));
+}
+
+ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::PathGeometric &path,
+                                                        std::size_t firstSegment) const
 {
     PathVerification result;
     const std::size_t n = path.getStateCount();
@@ -27,11 +37,12 @@ ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::P
         return result;
     }
     result.certified = true;
-    // Checks one state; returns its clearance, or NaN when it is invalid (result says why).
-    auto check = [&](const ompl::base::State *s, std::size_t segment)
+    // Checks one state (with its clearance when \e measure); returns the clearance (+infinity when not measured),
+    // or NaN when the state is invalid (result says why).
+    auto check = [&](const ompl::base::State *s, std::size_t segment, bool measure)
     {
         ++result.statesChecked;
-        const double clearance = checker_.clearance(s);
+        const double clearance = measure ? checker_.clearance(s) : std::numeric_limits<double>::infinity();
         result.minClearance = std::min(result.minClearance, clearance);
         if (!si_->satisfiesBounds(s))
             result.reason = "a state of segment " + std::to_string(segment) + " is out of bounds";
@@ -45,26 +56,50 @@ ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::P
     };
 
     ompl::base::ScopedState<> state(si_);
-    double clearance = check(path.getState(0), 0);
+    firstSegment = std::min(firstSegment, n - 1);
+    double clearance = check(path.getState(firstSegment), firstSegment, true);
     if (std::isnan(clearance))
         return result;
-    for (std::size_t i = 0; i + 1 < n; ++i)
+    unsigned int unmeasured = 0;  // fine steps left before the next distance query
+    for (std::size_t i = firstSegment; i + 1 < n; ++i)
     {
         const ompl::base::State *a = path.getState(i);
         const ompl::base::State *b = path.getState(i + 1);
-        const double length = si_->distance(a, b);
+        // Steps are measured in how far any point of the robot moves (displacement()).
+        const double length = displacement(a, b);
         double travelled = 0.0;
         while (travelled < length)
         {
-            if (clearance < keypointStep_)
-                result.certified = false;
-            travelled = std::min(length, travelled + std::max(clearance, keypointStep_) / displacementPerDistance_);
+            double advance = keypointStep_;
+            if (unmeasured == 0)
+            {
+                if (clearance < keypointStep_)
+                    result.certified = false;
+                if (clearance >= stepsPerDistance_ * keypointStep_ || stepsPerDistance_ == 1)
+                    advance = std::max(clearance, keypointStep_);
+                else
+                {
+                    result.certified = false;
+                    unmeasured = stepsPerDistance_ - 1;
+                }
+            }
+            else
+                --unmeasured;
+            result.lastValidFraction = length > 0.0 ? travelled / length : 0.0;
+            travelled = std::min(length, travelled + advance);
             if (travelled < length)
                 si_->getStateSpace()->interpolate(a, b, travelled / length, state.get());
-            clearance = check(travelled < length ? state.get() : b, i);
+            const bool vertex = travelled >= length;
+            clearance = check(vertex ? b : state.get(), i, vertex || unmeasured == 0);
             if (std::isnan(clearance))
+            {
+                result.invalidFraction = length > 0.0 ? travelled / length : 1.0;
                 return result;
+            }
+            if (vertex)
+                unmeasured = 0;
         }
+        result.lastValidFraction = 0.0;
     }
     result.valid = true;
     return result;

@@ -2,6 +2,7 @@
 #include "ompl_ip/util/Exception.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
 ompl_ip::Scene::Scene(unsigned int dimension, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
@@ -31,18 +32,56 @@ ompl_ip::Scene::Scene(unsigned int dimension, const Eigen::Vector3d &lower, cons
     if (meshes_.world)
     {
         OMPL_IP_REQUIRE(!meshes_.world->empty(), "The world mesh has no triangles");
-        OMPL_IP_REQUIRE(meshes_.worldDistance != nullptr, "A world mesh needs its signed distance field");
-        OMPL_IP_REQUIRE(meshes_.worldDistance->inputDimension() == dimension,
-                        "The world mesh's distance field has another dimension than the scene");
-        distances_.push_back(meshes_.worldDistance);
+        OMPL_IP_REQUIRE(meshes_.worldDistance != nullptr || meshes_.worldDistanceFactory,
+                        "A world mesh needs its signed distance field or a factory of it");
+        if (meshes_.worldDistance)
+        {
+            OMPL_IP_REQUIRE(meshes_.worldDistance->inputDimension() == dimension,
+                            "The world mesh's distance field has another dimension than the scene");
+            distances_.push_back(meshes_.worldDistance);
+        }
     }
     OMPL_IP_REQUIRE(!meshes_.robot || !meshes_.robot->empty(), "The robot mesh has no triangles");
+}
+
+const std::vector<ompl_ip::SignedDistanceFieldPtr> &ompl_ip::Scene::obstacleDistances() const
+{
+    if (meshes_.world && !meshes_.worldDistance)
+        std::call_once(worldDistanceOnce_,
+                       [this]
+                       {
+                           const auto begin = std::chrono::steady_clock::now();
+                           SignedDistanceFieldPtr field = meshes_.worldDistanceFactory();
+                           OMPL_IP_REQUIRE(field && field->inputDimension() == dimension_,
+                                           "The world mesh's distance field factory gave no field of the scene's "
+                                           "dimension");
+                           distances_.push_back(std::move(field));
+                           worldDistanceSeconds_ =
+                               std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                           worldDistanceReady_ = true;
+                       });
+    return distances_;
+}
+
+ompl_ip::SignedDistanceFieldPtr ompl_ip::Scene::worldDistance() const
+{
+    return meshes_.world ? obstacleDistances().back() : nullptr;
+}
+
+bool ompl_ip::Scene::worldDistanceReady() const
+{
+    return !meshes_.world || meshes_.worldDistance != nullptr || worldDistanceReady_;
+}
+
+double ompl_ip::Scene::worldDistanceSeconds() const
+{
+    return worldDistanceSeconds_;
 }
 
 double ompl_ip::Scene::signedDistance(const Eigen::Vector3d &p) const
 {
     double distance = std::numeric_limits<double>::infinity();
-    for (const SignedDistanceFieldPtr &sdf : distances_)
+    for (const SignedDistanceFieldPtr &sdf : obstacleDistances())
         distance = std::min(distance, sdf->compute(p));
     return distance;
 }

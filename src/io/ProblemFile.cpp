@@ -511,15 +511,6 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
                                              ? meshSection.count("sphere_count", meshSection.number("sphere_count"))
                                              : kDefaultSphereCount)
                   : readRobot(robotSection, dimension);
-    if (robotMesh)
-    {
-        const Eigen::Vector3d extent = robotMesh->bounds().sizes(), room = upper - lower;
-        for (unsigned int i = 0; i < dimension; ++i)
-            if (extent[i] > room[i])
-                throw InputError(problemSection.where("robot") + " = " + problemSection.text("robot") +
-                                 ": the robot is larger than the volume.* bounds (" + axes[i] + " extent " +
-                                 std::to_string(extent[i]) + " > " + std::to_string(room[i]) + ")");
-    }
     SceneMeshes meshes;
     meshes.robot = robotMesh;
     if (worldMesh)
@@ -540,10 +531,19 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
         }
         const double slice = robotMesh ? robotMesh->bounds().center().z() : 0.0;
         meshes.world = worldMesh;
-        meshes.worldDistance =
-            std::make_shared<MeshDistanceGrid>(*worldMesh, dimension, gridLower, gridUpper, resolution, slice, 3);
+        // Built when the optimizer first needs it, not for planners that never ask.
+        meshes.worldDistanceFactory = [worldMesh, dimension, gridLower, gridUpper, resolution, slice, file]
+        {
+            auto grid =
+                std::make_shared<MeshDistanceGrid>(*worldMesh, dimension, gridLower, gridUpper, resolution, slice, 3);
+            OMPL_INFORM("%s: the world mesh's distance grid (%zu nodes, spacing %g) took %.3f s", file.c_str(),
+                        grid->grid().size(), grid->grid().spacing, grid->buildSeconds());
+            return grid;
+        };
     }
     problem.scene = std::make_shared<Scene>(dimension, lower, upper, boxes, robot, meshes);
+    if (meshSection.has("containment"))
+        problem.containment = meshSection.boolean("containment");
 
     if (const auto *goals = sectionTree("goal_set"))
     {
@@ -601,20 +601,21 @@ void ompl_ip::validateProblem(const Problem &problem)
                              " is outside the [problem] volume.* bounds");
         if (!si->isValid(state.get()))
         {
-            // Name the obstacle the robot hits.
+            // Name the obstacle the robot hits: the box deepest in a keypoint, else the world mesh.
             std::string hit;
             double worst = 0.0;
-            for (std::size_t i = 0; i < scene.obstacleDistances().size(); ++i)
+            for (std::size_t i = 0; i < scene.obstacles().size(); ++i)
                 for (const Keypoint &k : scene.robot().keypoints())
                 {
                     const double c = scene.obstacleDistances()[i]->compute(pose * k.position) - k.radius;
                     if (c < worst)
                     {
                         worst = c;
-                        hit = i < problem.obstacleKeys.size() ? "[obstacles] " + problem.obstacleKeys[i]
-                                                              : "the world mesh";
+                        hit = "[obstacles] " + problem.obstacleKeys[i];
                     }
                 }
+            if (hit.empty() && scene.meshes().world)
+                hit = "the world mesh";
             throw InputError(problem.file + ": " + what + " " + describe(pose) + " is in collision" +
                              (hit.empty() ? std::string() : " with " + hit));
         }

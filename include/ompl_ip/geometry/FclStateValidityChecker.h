@@ -9,37 +9,41 @@
 
 namespace ompl_ip
 {
-    /** \brief State validity for a rigid body in a Scene, decided by FCL on the real geometry: the state is in
-        the space's bounds and the robot (its mesh as a BVH of OBBRSS volumes when it has one, else its spheres)
-        intersects no obstacle (the boxes, and the world mesh as a BVH of OBBRSS volumes; fcl::collide through a
-        dynamic AABB tree broad phase). Planar scenes are checked in 3D with boxes extruded far along z, which
-        gives exactly the planar disc–rectangle answer; a planar robot mesh is placed at z = 0 and meets the world
-        mesh in 3D, as OMPL.app checks it. FCL sees meshes as surfaces, so containment without contact (a robot
-        part wholly inside a wall, a small obstacle wholly inside the robot) is tested too: one corner of every
-        connected robot part against the world (distance grid sign where certain, else the winding number) and
-        one corner of every world part within reach against the robot's winding number.
+    /** \brief State validity for a rigid body in a Scene, decided by FCL on the real geometry, as OMPL.app decides
+        it: a state is valid when it is in the space's bounds (which bound the robot's origin) and fcl::collide finds
+        no contact between the robot (its mesh as a BVH of OBBRSS volumes when it has one, else its keypoint spheres)
+        and any obstacle (the boxes, and the world mesh as a BVH of OBBRSS volumes). Each check is one narrow-phase
+        fcl::collide per obstacle whose box the robot's bounding sphere reaches, on the shared geometries directly
+        (no collision objects, no broad-phase manager, no lock): for an OMPL.app problem, exactly OMPL.app's one
+        BVH–BVH query. Planar scenes are checked in 3D: boxes are extruded far along z, which gives exactly the
+        planar disc–rectangle answer; a planar robot mesh is placed at z = 0 and meets the world mesh in 3D.
 
-        clearance() is implemented with fcl::distance: the smallest distance between the robot and an obstacle;
-        for an invalid state of a sphere robot the negated largest penetration depth (FCL's signed distance), for
-        a mesh robot 0 (FCL computes no depth between meshes), so OMPL's Benchmark records a meaningful "solution
-        clearance".
+        Two optional guarantees beyond OMPL.app's, both off by default:
+        - a safety margin m: a valid state keeps clearance >= m. With a motion-check resolution such that no point
+          of the robot moves more than 2 m between checked states (createSpaceInformation() with
+          MotionChecking::Certified sets both), OMPL's discrete motion checking becomes exact: distances are
+          1-Lipschitz, so the clearance stays >= 0 between the checks too. A mesh robot keeps m by FCL's distance
+          query, skipped where its sphere cover (which contains it) is clear of m by more than the world field's
+          error bound (when that field exists already).
+        - containment: FCL sees meshes as surfaces, so a robot part wholly inside a closed wall, or a small closed
+          world part wholly inside the robot, touches no triangle. With containment on, one corner of each
+          connected robot part (triangles welded by vertex position) is tested against the world (the world field's
+          sign where it is certain, else the winding number), and one corner of each world part small enough to fit
+          inside the robot and within its reach (found by a nearest-neighbour range query) against the robot's
+          winding number. OMPL.app has no such test; on open meshes (most of OMPL.app's) "inside" means little.
 
-        A safety margin m inflates every sphere for isValid(): a state is valid when its clearance is at least m.
-        A mesh robot keeps m by FCL's distance query, skipped where the sphere cover (which contains the mesh) is
-        clear of the margin by more than the distance fields' error bound (SignedDistanceField::errorBound()).
-        Together with a motion-check resolution such that no keypoint moves more than 2 m between checked states
-        (createSpaceInformation() sets both), this makes OMPL's discrete motion checking exact: a point of a
-        keypoint's path is never more than m (by arc length) from a checked state, and distances are 1-Lipschitz,
-        so the true clearance stays >= 0 along the whole motion. clearance() always reports the true clearance.
+        clearance() is fcl::distance: the smallest distance between the robot and an obstacle; for an invalid state
+        of a sphere robot the negated largest penetration depth (FCL's signed distance), for a mesh robot 0 (FCL
+        computes no depth between meshes), so OMPL's Benchmark records a meaningful "solution clearance".
 
-        Thread-safe: every query uses its own FCL objects, built under a mutex (FCL's CollisionObject constructor
-        rewrites the shared geometry's local AABB). FCL types do not appear in this header. */
+        Thread-safe: queries only read the shared FCL geometries. FCL types do not appear in this header. */
     class FclStateValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
         /** \brief A checker of states of \e si for the robot and obstacles of \e scene, valid states keeping
-            \e safetyMargin (>= 0) of clearance. */
-        FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene, double safetyMargin = 0.0);
+            \e safetyMargin (>= 0) of clearance, and with \e containment the containment test above. */
+        FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, ScenePtr scene, double safetyMargin = 0.0,
+                                bool containment = false);
         ~FclStateValidityChecker() override;
 
         /** \brief In bounds and at least safetyMargin() away from every obstacle. */
@@ -69,6 +73,9 @@ namespace ompl_ip
         /** \brief The clearance every valid state keeps. */
         double safetyMargin() const { return safetyMargin_; }
 
+        /** \brief Whether containment without contact counts as a collision. */
+        bool containment() const { return containment_; }
+
         /** \brief The scene. */
         const ScenePtr &scene() const { return scene_; }
 
@@ -79,7 +86,10 @@ namespace ompl_ip
         /** \brief Clearance required of valid states. */
         double safetyMargin_;
 
-        /** \brief FCL geometry and broad phase. */
+        /** \brief Whether the containment test runs. */
+        bool containment_;
+
+        /** \brief FCL geometry and the containment data. */
         struct Impl;
 
         /** \brief The FCL data, built once in the constructor. */

@@ -22,11 +22,19 @@ namespace ompl_ip
         /** \brief Index of the first segment with an invalid state (or of the invalid vertex). */
         std::size_t firstInvalidSegment{0};
 
+        /** \brief Where along that segment (0 at its first state, 1 at its last) the last valid checked state
+            before the invalid one is. */
+        double lastValidFraction{0.0};
+
+        /** \brief Where along that segment the invalid state is. */
+        double invalidFraction{0.0};
+
         /** \brief Every step between checked states was no longer than the clearance at its start, so the
             path is proven collision-free between the checks too (conservative advancement), not only at them. */
         bool certified{false};
 
-        /** \brief The smallest FCL clearance over the checked states (negative when colliding). */
+        /** \brief The smallest FCL clearance over the states whose clearance was computed (every vertex, and the
+            states of the advancement; negative when colliding). */
         double minClearance{std::numeric_limits<double>::infinity()};
 
         /** \brief Why the path is invalid, empty when valid. */
@@ -41,7 +49,9 @@ namespace ompl_ip
         1-Lipschitz), so the next checked state is the one where the keypoints have moved by at most
         max(c, step). Where c >= step everywhere the path is thereby proven collision-free in continuous time
         (PathVerification::certified); elsewhere it is checked at the fine step (default: a quarter of the
-        planner's). Only a path that passes is reported as an exact, valid solution. */
+        planner's). For a mesh robot, whose FCL distance costs 15 to 300 times a collision query, a clearance
+        below 16 fine steps is followed by 16 fine steps of collision queries before the next distance. Only a
+        path that passes is reported as an exact, valid solution. */
     class PathVerifier
     {
     public:
@@ -49,8 +59,12 @@ namespace ompl_ip
             defaultKeypointStep(). */
         PathVerifier(const ompl::base::SpaceInformationPtr &si, ScenePtr scene, double keypointStep = 0.0);
 
-        /** \brief Check \e path. */
-        PathVerification verify(const ompl::geometric::PathGeometric &path) const;
+        /** \brief Check \e path from its segment \e firstSegment on (the states before it are taken as checked). */
+        PathVerification verify(const ompl::geometric::PathGeometric &path, std::size_t firstSegment = 0) const;
+
+        /** \brief A bound on how far any point of the checked geometry moves along OMPL's interpolation from \e a
+            to \e b: the origin's displacement plus the lever arm times the rotation angle. */
+        double displacement(const ompl::base::State *a, const ompl::base::State *b) const;
 
         /** \brief The largest keypoint displacement between checked states. */
         double keypointStep() const { return keypointStep_; }
@@ -65,8 +79,14 @@ namespace ompl_ip
         /** \brief Keypoint displacement between checked states. */
         double keypointStep_;
 
-        /** \brief Keypoint displacement per unit of state-space distance. */
-        double displacementPerDistance_;
+        /** \brief 2 or 3. */
+        unsigned int dimension_;
+
+        /** \brief How far the checked geometry reaches from the body origin (Scene::checkedLeverArm()). */
+        double leverArm_;
+
+        /** \brief Fine steps checked by collision queries alone after a small clearance (1 for sphere robots). */
+        unsigned int stepsPerDistance_;
     };
 }  // namespace ompl_ip
 

@@ -6,7 +6,10 @@
 #include "ompl_ip/geometry/TriangleMesh.h"
 #include "ompl_ip/robot/KeypointRobot.h"
 
+#include <atomic>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace ompl_ip
@@ -18,8 +21,13 @@ namespace ompl_ip
         /** \brief The world mesh in world coordinates (null: boxes only). */
         TriangleMeshPtr world;
 
-        /** \brief The signed distance to the world mesh (required with a world mesh), e.g. a MeshDistanceGrid. */
+        /** \brief The signed distance to the world mesh, e.g. a MeshDistanceGrid; with a world mesh either this or
+            worldDistanceFactory is required. */
         SignedDistanceFieldPtr worldDistance;
+
+        /** \brief Builds worldDistance when it is first needed (Scene::obstacleDistances()), so that what only the
+            optimizer needs costs nothing to planners that never ask for it. */
+        std::function<SignedDistanceFieldPtr()> worldDistanceFactory;
 
         /** \brief The robot mesh in the body frame, centred as OMPL.app centres it (null: the robot is its
             keypoint spheres). The keypoints must contain it. */
@@ -53,11 +61,22 @@ namespace ompl_ip
         const std::vector<OrientedBox> &obstacles() const { return obstacles_; }
 
         /** \brief The signed distance field of every obstacle: one per box, in the order of obstacles(), then the
-            world mesh's when there is one. */
-        const std::vector<SignedDistanceFieldPtr> &obstacleDistances() const { return distances_; }
+            world mesh's when there is one (built by SceneMeshes::worldDistanceFactory on the first call; thread-safe).
+         */
+        const std::vector<SignedDistanceFieldPtr> &obstacleDistances() const;
+
+        /** \brief The world mesh's signed distance field (built on the first call, as obstacleDistances()); null
+            without a world mesh. */
+        SignedDistanceFieldPtr worldDistance() const;
+
+        /** \brief Whether the world mesh's field exists already (always true without a world mesh). */
+        bool worldDistanceReady() const;
+
+        /** \brief Wall-clock seconds the world mesh's field took to build (0 when it was given or not built yet). */
+        double worldDistanceSeconds() const;
 
         /** \brief Whether there is anything to collide with (boxes or a world mesh). */
-        bool hasObstacles() const { return !distances_.empty(); }
+        bool hasObstacles() const { return !obstacles_.empty() || meshes_.world != nullptr; }
 
         /** \brief The meshes (members null when absent). */
         const SceneMeshes &meshes() const { return meshes_; }
@@ -88,8 +107,17 @@ namespace ompl_ip
         /** \brief Obstacles. */
         std::vector<OrientedBox> obstacles_;
 
-        /** \brief One exact signed distance per obstacle. */
-        std::vector<SignedDistanceFieldPtr> distances_;
+        /** \brief One signed distance per obstacle (the world mesh's appended once it is built). */
+        mutable std::vector<SignedDistanceFieldPtr> distances_;
+
+        /** \brief Guards the one build of the world mesh's field. */
+        mutable std::once_flag worldDistanceOnce_;
+
+        /** \brief Set once the world mesh's field is in distances_. */
+        mutable std::atomic<bool> worldDistanceReady_{false};
+
+        /** \brief Seconds the world mesh's field took to build. */
+        mutable double worldDistanceSeconds_{0.0};
 
         /** \brief The moving body. */
         KeypointRobot robot_;

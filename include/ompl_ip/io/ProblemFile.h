@@ -53,6 +53,7 @@ namespace ompl_ip
         Eigen::Isometry3d goal;                      //!< `goal.*`
         std::vector<Eigen::Isometry3d> goalSet;      //!< the `[goal_set]` grid (empty when absent)
         std::optional<double> threshold;             //!< `threshold`: goal tolerance in the state space's metric
+        bool containment{false};                     //!< `[meshes] containment`: see ValiditySettings::containment
         BenchmarkSettings benchmark;                 //!< `[benchmark]`
         std::vector<PlannerConfiguration> planners;  //!< `[planner]`, in file order
     };

@@ -1,0 +1,60 @@
+#ifndef OMPL_IP_PLANNERS_PATH_REPAIR_
+#define OMPL_IP_PLANNERS_PATH_REPAIR_
+
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/Scene.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace ompl_ip
+{
+    /** \brief What PathRepair::repair() did. */
+    struct RepairResult
+    {
+        bool valid{false};                 //!< the path passes the independent check now
+        unsigned int repairedSegments{0};  //!< segments replaced by a detour
+        double time{0.0};                  //!< wall time of the call, seconds
+        std::string reason;                //!< why the path is still invalid (empty when valid)
+        PathVerification verification;     //!< the independent check of the path as it is now
+    };
+
+    /** \brief Makes a path that OMPL's discrete motion checking accepted pass the independent check
+        (PathVerifier), by replacing the stretch of each segment that clips an obstacle between its checked states
+        with a detour found by RRTConnect under exact motion checking (ContinuousMotionValidator, conservative
+        advancement on FCL's distances, no margin): from the segment's last valid state before the clip to its
+        first valid one after it (a few fine steps beyond, for room), or between the segment's ends when that
+        fails.
+
+        This is what lets OMPL's planners search at OMPL's default motion-check resolution, as fast as OMPL.app,
+        while every path ompl_ip reports as valid is checked at the fine resolution: a clipped corner is a
+        small, local defect, and a local search with exact checking fixes it in milliseconds. A path whose states
+        themselves are invalid is not repaired. */
+    class PathRepair
+    {
+    public:
+        /** \brief A repairer of paths of \e si in \e scene (whose checker's containment setting the detours keep). */
+        PathRepair(const ompl::base::SpaceInformationPtr &si, ScenePtr scene);
+
+        /** \brief Repairs \e path in place while \e ptc allows, each detour search limited to \e segmentTime
+            seconds; returns what it did. */
+        RepairResult repair(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc,
+                            double segmentTime = 1.0) const;
+
+        /** \brief The independent check this repair satisfies. */
+        const PathVerifier &verifier() const { return verifier_; }
+
+    private:
+        /** \brief The space the paths live in. */
+        ompl::base::SpaceInformationPtr si_;
+
+        /** \brief The same state space with exact (continuous) motion checking, for the detours. */
+        ompl::base::SpaceInformationPtr exactSi_;
+
+        /** \brief The independent check. */
+        PathVerifier verifier_;
+    };
+}  // namespace ompl_ip
+
+#endif
