@@ -31,7 +31,7 @@ target_include_directories(ompl_ip PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_ip
     PUBLIC ompl_ip::ompl Eigen3::Eigen Boost::boost
-    PRIVATE fcl PkgConfig::IPOPT assimp::assimp)
+    PRIVATE fcl PkgConfig::IPOPT assimp::assimp Boost::program_options)
 target_compile_options(ompl_ip PRIVATE ${OMPL_IP_WARNING_FLAGS})
 set_target_properties(ompl_ip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
     POSITION_INDEPENDENT_CODE ON)

@@ -123,8 +123,15 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     else
         for (const PlannerConfiguration &configuration : problem.planners)
         {
+            // As OMPL.app's benchmark, a [planner] entry it cannot make is skipped (with a warning here).
+            if (!PlannerRegistry::instance().has(configuration.planner))
+            {
+                OMPL_WARN("%s:%d: [planner] %s: not a geometric planner ompl_ip knows, skipped", problem.file.c_str(),
+                          configuration.line, configuration.planner.c_str());
+                continue;
+            }
             PlannerSpec spec;
-            spec.name = configuration.planner;
+            spec.name = PlannerRegistry::instance().canonicalName(configuration.planner);
             spec.parameters = configuration.parameters;
             spec.label = configuration.label;
             specs.push_back(spec);
@@ -139,6 +146,8 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     rigid_body::poseToState(problem.start, start.get(), dim);
     rigid_body::poseToState(problem.goal, goal.get(), dim);
     setup.setStartAndGoalStates(start, goal, problem.threshold.value_or(std::numeric_limits<double>::epsilon()));
+    if (const ompl::base::OptimizationObjectivePtr objective = problemObjective(problem, si))
+        setup.setOptimizationObjective(objective);
 
     ompl::tools::Benchmark benchmark(setup, problem.name);
     for (const PlannerSpec &spec : specs)

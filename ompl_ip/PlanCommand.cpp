@@ -105,6 +105,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     rigid_body::poseToState(problem.start, start.get(), dim);
     rigid_body::poseToState(goalPose, goal.get(), dim);
     pdef->setStartAndGoalStates(start, goal, problem.threshold.value_or(std::numeric_limits<double>::epsilon()));
+    if (const ompl::base::OptimizationObjectivePtr objective = problemObjective(problem, si))
+        pdef->setOptimizationObjective(objective);
     planner->setProblemDefinition(pdef);
     planner->setup();
 

@@ -111,3 +111,23 @@ TEST(CliRefine, RefinesAPlannedPathAndRefusesAnInvalidOne)
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--path-in"), std::string::npos) << r.err;
 }
+
+TEST(CliBenchmark, RunsTheCfgPlannerListAsOmplAppDoes)
+{
+    // OMPL.app's [planner] section: short names, repeated keys, and a planner it cannot make (skipped, as
+    // OMPL.app's benchmark skips it).
+    const std::string dir = temporaryDirectory();
+    std::string cfg = readText(problems + "planar_easy.cfg");
+    cfg = cfg.substr(0, cfg.find("[planner]")) +
+          "[planner]\nrrtconnect=\nrrtconnect.name=near\nrrtconnect.range=0.5\nrrtconnect=\nrrtconnect.name=far\n"
+          "aps=\naps.num_planners=4\nkpiece=\n";
+    writeText(dir + "/easy.cfg", cfg);
+    const CliResult r = runCli("benchmark '" + dir + "/easy.cfg' --runs 1 --time 1 --log '" + dir + "/easy.log'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("[planner] aps: not a geometric planner ompl_ip knows, skipped"), std::string::npos) << r.err;
+    const std::string log = readText(dir + "/easy.log");
+    for (const char *name : {"geometric_near", "geometric_far", "geometric_KPIECE1"})
+        EXPECT_NE(log.find(name), std::string::npos) << name;
+    EXPECT_EQ(log.find("aps"), std::string::npos);
+    EXPECT_NE(log.find("3 planners"), std::string::npos) << log.substr(0, 600);
+}

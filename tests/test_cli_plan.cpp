@@ -104,7 +104,7 @@ TEST(CliPlan, PlannerParametersAreApplied)
 
 TEST(CliPlanBadInput, MalformedSectionSyntax)
 {
-    expectBadInput(variant("[robot]", "[robot"), {"p.cfg:14", "unmatched"});
+    expectBadInput(variant("[robot]", "[robot"), {"p.cfg:14", "[robot", "not a [section] header"});
 }
 
 TEST(CliPlanBadInput, NotANumber)

@@ -254,7 +254,8 @@ TEST(MeshProblemCli, BenchmarkRunsOnAMeshProblemAndContinuousMotionChecking)
                                "/bug.log' --motion-checking continuous");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string log = readText(dir + "/bug.log");
-    for (const char *planner : {"rrtconnect", "interiorpoint", "seededinteriorpoint"})  // the cfg's [planner] keys
+    // The cfg's [planner] keys (rrtconnect, ...), under the planners' own names as OMPL.app names them.
+    for (const char *planner : {"RRTConnect", "InteriorPoint", "SeededInteriorPoint"})
         EXPECT_NE(log.find(std::string("geometric_") + planner), std::string::npos) << planner;
     const CliResult bad = runCli("plan '" + meshProblems + "bugtrap_planar.cfg' --motion-checking sometimes");
     EXPECT_EQ(bad.exitCode, 2);

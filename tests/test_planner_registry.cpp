@@ -52,6 +52,17 @@ TEST(PlannerRegistry, NamesAreCaseInsensitiveWithOmplAppAliases)
         std::dynamic_pointer_cast<ompl::geometric::BITstar>(registry.create(PlannerSpec::parse("kBITstar"), si)));
     auto rrt = registry.create(PlannerSpec::parse("RRT[range=0.25]"), si);
     EXPECT_EQ(rrt->params().getParams().at("range")->getValue(), "0.25");
+    // Every geometric planner key of OMPL.app's benchmark configuration files.
+    for (const char *key : {"rrtconnect", "lazyrrt",    "lazyprm",     "kpiece",  "bkpiece", "lbkpiece",
+                            "est",        "biest",      "projest",     "sbl",     "prm",     "rrt",
+                            "rrtxstatic", "bitstar",    "abitstar",    "aitstar", "stride",  "pdst",
+                            "rrtstar",    "prmstar",    "lazyprmstar", "spars",   "spars2",  "sst",
+                            "lbtrrt",     "lazylbtrrt", "trrt",        "fmt",     "bfmt",    "anytimepathshortening",
+                            "cforest"})
+        EXPECT_TRUE(registry.has(key)) << key;
+    EXPECT_EQ(registry.canonicalName("spars2"), "SPARStwo");
+    EXPECT_EQ(registry.canonicalName("lbkpiece"), "LBKPIECE1");
+    EXPECT_EQ(registry.canonicalName("aps"), "aps");  // not a planner: left as written
 }
 
 TEST(PlannerRegistry, RejectsUnknownPlannersAndParametersClearly)

@@ -213,3 +213,88 @@ TEST(ProblemFile, ValidateNamesTheObstacleHit)
         EXPECT_NE(std::string(e.what()).find("box.1"), std::string::npos) << e.what();
     }
 }
+
+namespace
+{
+    /** A planar sphere-robot problem with \e extra appended to its [problem] section and \e planners as its
+        [planner] section. */
+    std::string planarCfg(const std::string &extra, const std::string &planners = "")
+    {
+        return "[problem]\nstart.x = -1\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\ngoal.y = 0\ngoal.theta = 0\n"
+               "volume.min.x = -2\nvolume.min.y = -2\nvolume.max.x = 2\nvolume.max.y = 2\n" +
+               extra + "\n[robot]\nsphere.0 = 0 0 0.1\n\n[planner]\n" + planners;
+    }
+
+    /** The message of the InputError parsing \e text throws (empty when it throws none). */
+    std::string inputError(const std::string &text)
+    {
+        try
+        {
+            parseProblem(text, "p.cfg");
+        }
+        catch (const InputError &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(ProblemFile, RepeatedPlannerKeysAreConfigurationsAsInOmplApp)
+{
+    // OMPL.app's Home.cfg and Barriers.cfg: each bare `planner =` line is one more configuration, and the keys
+    // after it set the latest one.
+    const Problem p = parseProblem(planarCfg("",
+                                             "prm=\nAPS=\naps.name=APS1\naps.num_planners=1\naps=\n"
+                                             "aps.name=APS4\naps.num_planners=4\nrrtstar.name=RRT*\n"),
+                                   "p.cfg");
+    ASSERT_EQ(p.planners.size(), 4u);
+    EXPECT_EQ(p.planners[0].planner, "prm");
+    EXPECT_TRUE(p.planners[0].parameters.empty());
+    EXPECT_EQ(p.planners[1].planner, "aps");  // keys in lower case, as OMPL.app reads them
+    EXPECT_EQ(p.planners[1].label, "APS1");
+    EXPECT_EQ(p.planners[1].parameters.at("num_planners"), "1");
+    EXPECT_EQ(p.planners[2].label, "APS4");
+    EXPECT_EQ(p.planners[2].parameters.at("num_planners"), "4");
+    EXPECT_EQ(p.planners[2].line, 21);
+    EXPECT_EQ(p.planners[3].planner, "rrtstar");  // a parameter before any bare line starts one
+    EXPECT_EQ(p.planners[3].label, "RRT*");
+}
+
+TEST(ProblemFile, ReadsEveryProblemKeyOmplAppKnows)
+{
+    const Problem p =
+        parseProblem(planarCfg("objective = length\nobjective.threshold = 0\nsampler = obstacle_based\n"
+                               "control = kinematic_car\nstatespace = SE2\nturningradius = 2\nsolution_length = 9"),
+                     "p.cfg");
+    EXPECT_EQ(p.objective, "length");
+    ASSERT_TRUE(p.objectiveThreshold.has_value());
+    EXPECT_EQ(*p.objectiveThreshold, 0.0);
+    const Problem unknown = parseProblem(planarCfg("objective = happiness"), "p.cfg");
+    EXPECT_EQ(unknown.objective, "");  // warned about and ignored, as an unknown key
+}
+
+TEST(ProblemFile, CommentsAsOmplAppsParserReadsThem)
+{
+    // '#' starts a comment anywhere on a line (Program_options), ';' at its start (INI).
+    const Problem p = parseProblem(planarCfg("; an INI comment\nthreshold = 0.25 # the goal tolerance"), "p.cfg");
+    ASSERT_TRUE(p.threshold.has_value());
+    EXPECT_EQ(*p.threshold, 0.25);
+}
+
+TEST(ProblemFileBadInput, RepeatedProblemKeyNamesBothLines)
+{
+    const std::string message = inputError(planarCfg("start.x = 0.5"));
+    EXPECT_NE(message.find("p.cfg:12: [problem] start.x"), std::string::npos) << message;
+    EXPECT_NE(message.find("given twice (first on line 2)"), std::string::npos) << message;
+}
+
+TEST(ProblemFileBadInput, MalformedLinesNameTheirLine)
+{
+    EXPECT_NE(inputError(planarCfg("just some words")).find("p.cfg:12: \"just some words\" is neither"),
+              std::string::npos);
+    EXPECT_NE(inputError("x = 1\n" + planarCfg("")).find("p.cfg:1: \"x = 1\" stands outside any [section]"),
+              std::string::npos);
+    EXPECT_NE(inputError(planarCfg("[meshes")).find("p.cfg:12: \"[meshes\" is not a [section] header"),
+              std::string::npos);
+}

@@ -7,11 +7,14 @@
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Console.h>
 
+#include "CfgSections.h"
+
 #include <boost/algorithm/string.hpp>
-#include <boost/property_tree/ini_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -23,169 +26,7 @@ namespace
 {
     using ompl_ip::InputError;
 
-    /** The file name shown in messages: as given. */
-    struct Source
-    {
-        std::string file;
-        std::map<std::pair<std::string, std::string>, int> lines;  //!< (section, key) -> line number
-
-        std::string where(const std::string &section, const std::string &key) const
-        {
-            auto it = lines.find({section, key});
-            return file + (it == lines.end() ? "" : ":" + std::to_string(it->second)) + ": [" + section + "] " + key;
-        }
-    };
-
-    /** Line numbers of every key; the text is already known to be valid INI. */
-    std::map<std::pair<std::string, std::string>, int> keyLines(const std::string &text)
-    {
-        std::map<std::pair<std::string, std::string>, int> lines;
-        std::istringstream in(text);
-        std::string line, section;
-        for (int number = 1; std::getline(in, line); ++number)
-        {
-            boost::algorithm::trim(line);
-            if (line.empty() || line[0] == ';' || line[0] == '#')
-                continue;
-            if (line[0] == '[')
-                section = boost::algorithm::trim_copy(line.substr(1, line.find(']') - 1));
-            else if (line.find('=') != std::string::npos)
-                lines[{section, boost::algorithm::trim_copy(line.substr(0, line.find('=')))}] = number;
-        }
-        return lines;
-    }
-
-    /** One section of the file, with typed accessors that report errors with file, line, key and value. */
-    class Section
-    {
-    public:
-        Section(const Source &source, std::string name, const boost::property_tree::ptree *tree)
-            : source_(source), name_(std::move(name))
-        {
-            if (tree)
-                for (const auto &child : *tree)
-                    values_.emplace_back(child.first, child.second.data());
-        }
-
-        bool has(const std::string &key) const { return find(key) != nullptr; }
-
-        const std::string *find(const std::string &key) const
-        {
-            for (const auto &kv : values_)
-                if (kv.first == key)
-                    return &kv.second;
-            return nullptr;
-        }
-
-        std::string text(const std::string &key) const
-        {
-            use(key);
-            const std::string *value = find(key);
-            if (!value)
-                throw InputError(source_.file + ": [" + name_ + "] " + key + " is missing");
-            return boost::algorithm::trim_copy(*value);
-        }
-
-        std::vector<double> numbers(const std::string &key, std::initializer_list<std::size_t> counts) const
-        {
-            const std::string value = text(key);
-            std::vector<std::string> tokens;
-            boost::algorithm::split(tokens, value, boost::algorithm::is_space(), boost::algorithm::token_compress_on);
-            if (value.empty())
-                tokens.clear();
-            std::vector<double> result;
-            for (const std::string &token : tokens)
-                result.push_back(parseNumber(key, value, token));
-            if (std::find(counts.begin(), counts.end(), result.size()) == counts.end())
-            {
-                std::string expected;
-                for (std::size_t c : counts)
-                    expected += (expected.empty() ? "" : " or ") + std::to_string(c);
-                throw InputError(source_.where(name_, key) + " = \"" + value + "\": expected " + expected +
-                                 " numbers, found " + std::to_string(result.size()));
-            }
-            return result;
-        }
-
-        double number(const std::string &key) const { return numbers(key, {1})[0]; }
-
-        std::optional<double> optionalNumber(const std::string &key) const
-        {
-            if (!has(key))
-                return std::nullopt;
-            return number(key);
-        }
-
-        double positive(const std::string &key) const
-        {
-            const double value = number(key);
-            if (!(value > 0.0))
-                throw InputError(source_.where(name_, key) + " = " + text(key) + ": must be positive");
-            return value;
-        }
-
-        unsigned int count(const std::string &key, double value) const
-        {
-            if (value < 1.0 || value != std::floor(value) || value > 1e6)
-                throw InputError(source_.where(name_, key) + " = \"" + text(key) + "\": must be a whole number >= 1");
-            return static_cast<unsigned int>(value);
-        }
-
-        bool boolean(const std::string &key) const
-        {
-            const std::string value = boost::algorithm::to_lower_copy(text(key));
-            if (value == "1" || value == "true" || value == "yes" || value == "on")
-                return true;
-            if (value == "0" || value == "false" || value == "no" || value == "off")
-                return false;
-            throw InputError(source_.where(name_, key) + " = \"" + value + "\": expected 0 or 1");
-        }
-
-        /** Keys starting with \e prefix, in file order. */
-        std::vector<std::string> keysWithPrefix(const std::string &prefix) const
-        {
-            std::vector<std::string> keys;
-            for (const auto &kv : values_)
-                if (boost::algorithm::starts_with(kv.first, prefix))
-                    keys.push_back(kv.first);
-            return keys;
-        }
-
-        const std::vector<std::pair<std::string, std::string>> &entries() const { return values_; }
-
-        void use(const std::string &key) const { used_.insert(key); }
-
-        /** One warning per key nobody asked for, as OMPL.app ignores unknown keys. */
-        void warnUnused() const
-        {
-            for (const auto &kv : values_)
-                if (used_.count(kv.first) == 0)
-                    OMPL_WARN("%s: unknown key, ignored", source_.where(name_, kv.first).c_str());
-        }
-
-        const std::string &name() const { return name_; }
-
-        std::string where(const std::string &key) const { return source_.where(name_, key); }
-
-    private:
-        double parseNumber(const std::string &key, const std::string &value, const std::string &token) const
-        {
-            const char *begin = token.c_str();
-            char *end = nullptr;
-            const double x = std::strtod(begin, &end);
-            if (end == begin || *end != '\0')
-                throw InputError(source_.where(name_, key) + " = \"" + value + "\": \"" + token + "\" is not a number");
-            if (!std::isfinite(x))
-                throw InputError(source_.where(name_, key) + " = \"" + value + "\": \"" + token +
-                                 "\" is not a finite number");
-            return x;
-        }
-
-        const Source &source_;
-        std::string name_;
-        std::vector<std::pair<std::string, std::string>> values_;
-        mutable std::set<std::string> used_;
-    };
+    using ompl_ip::cfg::Section;
 
     /** The pose given by prefix.x, prefix.y, prefix.theta (2D) or prefix.x/y/z, prefix.axis.x/y/z, prefix.theta. */
     Eigen::Isometry3d readPose(const Section &problem, const std::string &prefix, unsigned int dimension)
@@ -325,33 +166,41 @@ namespace
         return set;
     }
 
+    /** The [planner] section as OMPL.app's benchmark reads it: keys in lower case; each bare `planner =` line is
+        one more configuration of that planner, and `planner.parameter = value` sets a parameter of its latest one
+        (`.name` labels it); `planner.problem.*` settings are not supported and say so. */
     std::vector<ompl_ip::PlannerConfiguration> readPlanners(const Section &planners)
     {
         std::vector<ompl_ip::PlannerConfiguration> result;
-        auto configuration = [&](const std::string &name) -> ompl_ip::PlannerConfiguration &
+        std::map<std::string, std::size_t> latest;  // planner key -> index of its latest configuration
+        for (const ompl_ip::cfg::Entry &entry : planners.entries())
         {
-            for (auto &c : result)
-                if (c.planner == name)
-                    return c;
-            result.push_back({name, "", {}});
-            return result.back();
-        };
-        for (const auto &[key, value] : planners.entries())
-        {
-            planners.use(key);
+            planners.use(entry.key);
+            const std::string key = boost::algorithm::to_lower_copy(entry.key);
             const std::size_t dot = key.find('.');
-            if (dot == std::string::npos)
+            const std::string name = key.substr(0, dot);
+            if (name.empty() || (dot != std::string::npos && dot + 1 == key.size()))
+                throw InputError(planners.where(entry) + ": expected `planner =` or `planner.parameter = value`");
+            if (name == "problem")
             {
-                configuration(key);
+                OMPL_WARN("%s: per-planner problem settings are not supported, ignored", planners.where(entry).c_str());
                 continue;
             }
-            const std::string name = key.substr(0, dot), parameter = key.substr(dot + 1);
-            if (name.empty() || parameter.empty())
-                throw InputError(planners.where(key) + ": expected `planner=` or `planner.parameter=value`");
-            if (parameter == "name")
-                configuration(name).label = boost::algorithm::trim_copy(value);
+            auto it = latest.find(name);
+            if (dot == std::string::npos || it == latest.end())
+            {
+                result.push_back({name, "", {}, entry.line});
+                it = latest.insert_or_assign(name, result.size() - 1).first;
+                if (dot == std::string::npos)
+                    continue;
+            }
+            const std::string parameter = entry.key.substr(dot + 1);
+            if (boost::algorithm::starts_with(boost::algorithm::to_lower_copy(parameter), "problem."))
+                OMPL_WARN("%s: per-planner problem settings are not supported, ignored", planners.where(entry).c_str());
+            else if (boost::algorithm::to_lower_copy(parameter) == "name")
+                result[it->second].label = entry.value;
             else
-                configuration(name).parameters[parameter] = boost::algorithm::trim_copy(value);
+                result[it->second].parameters[parameter] = entry.value;
         }
         return result;
     }
@@ -375,38 +224,20 @@ namespace
 
 ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::string &file)
 {
-    boost::property_tree::ptree tree;
-    try
-    {
-        std::istringstream in(text);
-        boost::property_tree::read_ini(in, tree);
-    }
-    catch (const boost::property_tree::ini_parser_error &e)
-    {
-        throw InputError(file + ":" + std::to_string(e.line()) + ": " + e.message());
-    }
-    Source source{file, keyLines(text)};
-
+    const cfg::CfgSections sections(text, file);
     static const std::set<std::string> known{"problem", "benchmark", "planner", "obstacles",
                                              "robot",   "goal_set",  "meshes"};
-    for (const auto &section : tree)
-    {
-        if (section.second.empty() && !section.second.data().empty())
-            throw InputError(file + ": \"" + section.first + " = " + section.second.data() +
-                             "\" stands outside any [section]");
-        if (known.count(section.first) == 0)
-            OMPL_WARN("%s: unknown section [%s], ignored", file.c_str(), section.first.c_str());
-    }
-    auto sectionTree = [&](const std::string &name) -> const boost::property_tree::ptree *
-    {
-        auto it = tree.find(name);
-        return it == tree.not_found() ? nullptr : &it->second;
-    };
-    if (!sectionTree("problem"))
+    for (const std::string &name : sections.names())
+        if (known.count(name) == 0)
+            OMPL_WARN("%s: unknown section [%s], ignored", file.c_str(), name.c_str());
+    const Section problemSection = sections.section("problem");
+    if (!problemSection.present())
         throw InputError(file + ": the [problem] section is missing");
-    const Section problemSection(source, "problem", sectionTree("problem"));
-    const Section robotSection(source, "robot", sectionTree("robot"));
-    const Section obstacleSection(source, "obstacles", sectionTree("obstacles"));
+    const Section robotSection = sections.section("robot");
+    const Section obstacleSection = sections.section("obstacles");
+    const Section meshSection = sections.section("meshes");
+    for (const Section *section : {&problemSection, &robotSection, &obstacleSection, &meshSection})
+        section->rejectRepeatedKeys();
 
     Problem problem;
     problem.file = file;
@@ -415,15 +246,15 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
 
     // SE(3) when any z or axis key is present (OMPL.app's rule).
     bool spatial = false;
-    for (const auto &kv : problemSection.entries())
+    for (const cfg::Entry &entry : problemSection.entries())
         for (const char *marker : {".z", ".axis."})
-            if ((boost::algorithm::starts_with(kv.first, "start") || boost::algorithm::starts_with(kv.first, "goal")) &&
-                kv.first.find(marker) != std::string::npos)
+            if ((boost::algorithm::starts_with(entry.key, "start") ||
+                 boost::algorithm::starts_with(entry.key, "goal")) &&
+                entry.key.find(marker) != std::string::npos)
                 spatial = true;
     const unsigned int dimension = spatial ? 3 : 2;
 
-    const Section meshSection(source, "meshes", sectionTree("meshes"));
-    if (!sectionTree("robot") && !problemSection.has("robot"))
+    if (!robotSection.present() && !problemSection.has("robot"))
         throw InputError(file + ": the robot is missing: give `[problem] robot = MESH` or a [robot] section " +
                          "(`bar = ...` or `sphere.N = ...`)");
     // Mesh files, relative to the cfg's folder.
@@ -446,7 +277,7 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
         worldMesh = meshFile("world");
     if (problemSection.has("robot"))
     {
-        if (sectionTree("robot"))
+        if (robotSection.present())
         {
             problemSection.use("robot");
             OMPL_WARN("%s: the [robot] section's spheres are the robot; the robot mesh is not used",
@@ -473,8 +304,8 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
     Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();
     const char *axes[] = {"x", "y", "z"};
     bool anyVolume = false;
-    for (const auto &kv : problemSection.entries())
-        anyVolume = anyVolume || boost::algorithm::starts_with(kv.first, "volume.");
+    for (const cfg::Entry &entry : problemSection.entries())
+        anyVolume = anyVolume || boost::algorithm::starts_with(entry.key, "volume.");
     if (!anyVolume && worldMesh)
     {
         // OMPL.app: the world mesh's bounding box, widened to include the start and the goal.
@@ -545,21 +376,42 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
     if (meshSection.has("containment"))
         problem.containment = meshSection.boolean("containment");
 
-    if (const auto *goals = sectionTree("goal_set"))
+    if (const Section goalSection = sections.section("goal_set"); goalSection.present())
     {
-        const Section goalSection(source, "goal_set", goals);
+        goalSection.rejectRepeatedKeys();
         problem.goalSet = readGoalSet(goalSection, dimension, problem.goal);
         goalSection.warnUnused();
     }
-    if (const auto *benchmark = sectionTree("benchmark"))
+    if (const Section benchmarkSection = sections.section("benchmark"); benchmarkSection.present())
     {
-        const Section benchmarkSection(source, "benchmark", benchmark);
+        benchmarkSection.rejectRepeatedKeys();
         problem.benchmark = readBenchmark(benchmarkSection);
         benchmarkSection.warnUnused();
     }
-    if (const auto *planners = sectionTree("planner"))
-        problem.planners = readPlanners(Section(source, "planner", planners));
+    problem.planners = readPlanners(sections.section("planner"));
 
+    // The other keys OMPL.app knows: the optimization objective is used, the rest said once.
+    if (problemSection.has("objective"))
+    {
+        problem.objective = boost::algorithm::to_lower_copy(problemSection.text("objective"));
+        if (problem.objective != "length" && problem.objective != "max min clearance" &&
+            problem.objective != "mechanical work")
+        {
+            OMPL_WARN("%s = %s: unknown objective (length, max min clearance or mechanical work), ignored",
+                      problemSection.where("objective").c_str(), problem.objective.c_str());
+            problem.objective.clear();
+        }
+        if (problemSection.has("objective.threshold"))
+            problem.objectiveThreshold = problemSection.number("objective.threshold");
+    }
+    problemSection.ignore("control",
+                          "control-based planning (OMPL.app's cars, blimp, quadrotor) is not supported: "
+                          "the rigid body's geometric problem is planned");
+    problemSection.ignore("statespace", "the state space is SE(2) or SE(3), by the start and goal keys");
+    problemSection.ignore("turningradius", "a car's turning radius does not apply to a free rigid body");
+    problemSection.ignore("sampler", "OMPL's default (uniform) state sampler is used");
+    problemSection.ignore("solution_length", "not used");
+    problemSection.ignore("objective.threshold", "used only with an objective");
     problemSection.use("name");
     problemSection.warnUnused();
     robotSection.warnUnused();
@@ -576,6 +428,21 @@ ompl_ip::Problem ompl_ip::loadProblem(const std::string &file)
     std::stringstream text;
     text << in.rdbuf();
     return parseProblem(text.str(), file);
+}
+
+ompl::base::OptimizationObjectivePtr ompl_ip::problemObjective(const Problem &problem,
+                                                               const ompl::base::SpaceInformationPtr &si)
+{
+    ompl::base::OptimizationObjectivePtr objective;
+    if (problem.objective == "length")
+        objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
+    else if (problem.objective == "max min clearance")
+        objective = std::make_shared<ompl::base::MaximizeMinClearanceObjective>(si);
+    else if (problem.objective == "mechanical work")
+        objective = std::make_shared<ompl::base::MechanicalWorkOptimizationObjective>(si);
+    if (objective && problem.objectiveThreshold)
+        objective->setCostThreshold(ompl::base::Cost(*problem.objectiveThreshold));
+    return objective;
 }
 
 void ompl_ip::validateProblem(const Problem &problem)

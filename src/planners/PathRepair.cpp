@@ -1,6 +1,7 @@
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/geometry/ContinuousMotionValidator.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/robot/RigidBodyState.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -16,7 +17,12 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 ompl_ip::PathRepair::PathRepair(const ob::SpaceInformationPtr &si, ScenePtr scene)
-    : si_(si), exactSi_(std::make_shared<ob::SpaceInformation>(si->getStateSpace())), verifier_(si, scene)
+    // A state space of its own, like si's (sharing si's would set it up twice, which re-registers its projections
+    // under the parameters si already holds).
+    : si_(si),
+      exactSi_(std::make_shared<ob::SpaceInformation>(
+          rigid_body::createStateSpace(scene->dimension(), scene->lowerBound(), scene->upperBound()))),
+      verifier_(si, scene)
 {
     const auto *checker = dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get());
     exactSi_->setStateValidityChecker(

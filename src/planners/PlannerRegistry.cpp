@@ -3,6 +3,8 @@
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <ompl/geometric/planners/AnytimePathShortening.h>
+#include <ompl/geometric/planners/cforest/CForest.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/est/ProjEST.h>
@@ -24,9 +26,11 @@
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
@@ -120,6 +124,8 @@ ompl_ip::PlannerRegistry::PlannerRegistry()
     add("RRTsharp", allocator<og::RRTsharp>());
     add("LazyRRT", allocator<og::LazyRRT>());
     add("LBTRRT", allocator<og::LBTRRT>());
+    add("LazyLBTRRT", allocator<og::LazyLBTRRT>());
+    add("RRTXstatic", allocator<og::RRTXstatic>());
     add("TRRT", allocator<og::TRRT>());
     add("BiTRRT", allocator<og::BiTRRT>());
     add("PRM", allocator<og::PRM>());
@@ -143,11 +149,15 @@ ompl_ip::PlannerRegistry::PlannerRegistry()
     add("STRIDE", allocator<og::STRIDE>());
     add("PDST", allocator<og::PDST>());
     add("SST", allocator<og::SST>());
-    // BIT* calls itself kBITstar in OMPL 1.5.2; OMPL.app's [planner] keys drop the version digit.
+    add("CForest", allocator<og::CForest>());
+    add("AnytimePathShortening", allocator<og::AnytimePathShortening>());
+    // BIT* calls itself kBITstar in OMPL 1.5.2; OMPL.app's [planner] keys drop the version digit and say spars2
+    // (the others are the planners' names in lower case).
     alias("kBITstar", "BITstar");
     alias("kpiece", "KPIECE1");
     alias("bkpiece", "BKPIECE1");
     alias("lbkpiece", "LBKPIECE1");
+    alias("spars2", "SPARStwo");
 }
 
 void ompl_ip::PlannerRegistry::add(const std::string &name, Allocator allocator)
@@ -165,6 +175,15 @@ void ompl_ip::PlannerRegistry::alias(const std::string &alias, const std::string
 bool ompl_ip::PlannerRegistry::has(const std::string &name) const
 {
     return planners_.count(lower(name)) > 0 || aliases_.count(lower(name)) > 0;
+}
+
+std::string ompl_ip::PlannerRegistry::canonicalName(const std::string &name) const
+{
+    std::string key = lower(name);
+    if (auto a = aliases_.find(key); a != aliases_.end())
+        key = a->second;
+    auto it = planners_.find(key);
+    return it == planners_.end() ? name : it->second.first;
 }
 
 std::vector<std::string> ompl_ip::PlannerRegistry::names() const

@@ -3,6 +3,8 @@
 
 #include "ompl_ip/geometry/Scene.h"
 
+#include <ompl/base/OptimizationObjective.h>
+
 #include <Eigen/Geometry>
 
 #include <map>
@@ -22,13 +24,15 @@ namespace ompl_ip
         std::optional<bool> simplify;          //!< `simplify`, whether OMPL's simplifier post-processes paths
     };
 
-    /** \brief A planner configuration of the `[planner]` section: `rrtconnect=` enables one, `rrtconnect.range=0.5`
-        sets a parameter, `rrtconnect.name=...` names the configuration in benchmark logs. */
+    /** \brief A planner configuration of the `[planner]` section, as OMPL.app reads it: each bare `rrtconnect=`
+        line is one more configuration, `rrtconnect.range=0.5` sets a parameter of the latest one, and
+        `rrtconnect.name=...` names it in benchmark logs. */
     struct PlannerConfiguration
     {
-        std::string planner;                            //!< the key as written (`rrtconnect`)
+        std::string planner;                            //!< the key, in lower case (`rrtconnect`)
         std::string label;                              //!< `.name`, empty when not given
         std::map<std::string, std::string> parameters;  //!< parameter name to value, as written
+        int line{0};                                    //!< the line that started it, for messages
     };
 
     /** \brief A motion planning problem read from an OMPL.app `.cfg` file (DESIGN.md §6), with our extension
@@ -45,15 +49,17 @@ namespace ompl_ip
         mesh's box widened to include the start and goal, as in OMPL.app. */
     struct Problem
     {
-        std::string file;                            //!< the file it was read from
-        std::string name;                            //!< `[problem] name` (default: the file's stem)
-        ScenePtr scene;                              //!< bounds, obstacles, robot
-        std::vector<std::string> obstacleKeys;       //!< the `[obstacles]` key of each obstacle, for messages
-        Eigen::Isometry3d start;                     //!< `start.*`
-        Eigen::Isometry3d goal;                      //!< `goal.*`
-        std::vector<Eigen::Isometry3d> goalSet;      //!< the `[goal_set]` grid (empty when absent)
-        std::optional<double> threshold;             //!< `threshold`: goal tolerance in the state space's metric
-        bool containment{false};                     //!< `[meshes] containment`: see ValiditySettings::containment
+        std::string file;                        //!< the file it was read from
+        std::string name;                        //!< `[problem] name` (default: the file's stem)
+        ScenePtr scene;                          //!< bounds, obstacles, robot
+        std::vector<std::string> obstacleKeys;   //!< the `[obstacles]` key of each obstacle, for messages
+        Eigen::Isometry3d start;                 //!< `start.*`
+        Eigen::Isometry3d goal;                  //!< `goal.*`
+        std::vector<Eigen::Isometry3d> goalSet;  //!< the `[goal_set]` grid (empty when absent)
+        std::optional<double> threshold;         //!< `threshold`: goal tolerance in the state space's metric
+        bool containment{false};                 //!< `[meshes] containment`: see ValiditySettings::containment
+        std::string objective;  //!< `objective`: "length", "max min clearance", "mechanical work" or ""
+        std::optional<double> objectiveThreshold;    //!< `objective.threshold`: the cost that satisfies it
         BenchmarkSettings benchmark;                 //!< `[benchmark]`
         std::vector<PlannerConfiguration> planners;  //!< `[planner]`, in file order
     };
@@ -69,6 +75,12 @@ namespace ompl_ip
 
     /** \brief Parse problem text; \e file is used in messages and to resolve relative paths. */
     Problem parseProblem(const std::string &text, const std::string &file);
+
+    /** \brief The problem's optimization objective for \e si, as OMPL.app makes it (PathLengthOptimizationObjective,
+        MaximizeMinClearanceObjective or MechanicalWorkOptimizationObjective, with its cost threshold), or null
+        without an `objective` key. */
+    ompl::base::OptimizationObjectivePtr problemObjective(const Problem &problem,
+                                                          const ompl::base::SpaceInformationPtr &si);
 
     /** \brief Check what needs the scene: the start, the goal and every goal of the goal set must be in bounds
         and collision-free. Throws ompl_ip::InputError naming the key (`start`, `goal`, `goal_set` entry) and

@@ -49,7 +49,8 @@ namespace ompl_ip
         /** \brief The space the paths live in. */
         ompl::base::SpaceInformationPtr si_;
 
-        /** \brief The same state space with exact (continuous) motion checking, for the detours. */
+        /** \brief A state space like si_'s (the same type and bounds) with exact (continuous) motion checking, for
+            the detours. */
         ompl::base::SpaceInformationPtr exactSi_;
 
         /** \brief The independent check. */

@@ -49,6 +49,10 @@ namespace ompl_ip
         /** \brief Whether \e name (any case) is registered. */
         bool has(const std::string &name) const;
 
+        /** \brief The canonical spelling of \e name (any case, or an alias such as OMPL.app's `kpiece`); \e name
+            itself when it is not registered. */
+        std::string canonicalName(const std::string &name) const;
+
         /** \brief A new planner for \e spec with its parameters set. Throws InputError for an unknown planner
             (listing the known ones), an unknown parameter (listing the planner's parameters) or a rejected
             value. */
