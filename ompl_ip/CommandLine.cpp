@@ -44,20 +44,24 @@ Eigen::Isometry3d ompl_ip::cli::selectedGoal(const Problem &problem, const po::v
     return problem.goalSet[index];
 }
 
+ompl_ip::MotionChecking ompl_ip::cli::checking(const po::variables_map &vm)
+{
+    if (!vm.count("motion-checking"))
+        return MotionChecking::Automatic;
+    try
+    {
+        return parseMotionChecking(vm["motion-checking"].as<std::string>());
+    }
+    catch (const InputError &e)
+    {
+        throw InputError(std::string("--motion-checking: ") + e.what());
+    }
+}
+
 ompl::base::SpaceInformationPtr ompl_ip::cli::spaceInformation(const Problem &problem, const po::variables_map &vm)
 {
     ValiditySettings settings;
     settings.containment = problem.containment;
-    if (vm.count("motion-checking"))
-    {
-        try
-        {
-            settings.motionChecking = parseMotionChecking(vm["motion-checking"].as<std::string>());
-        }
-        catch (const InputError &e)
-        {
-            throw InputError(std::string("--motion-checking: ") + e.what());
-        }
-    }
+    settings.motionChecking = checking(vm);
     return createSpaceInformation(problem.scene, settings);
 }

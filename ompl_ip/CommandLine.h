@@ -35,6 +35,9 @@ namespace ompl_ip
         ompl::base::SpaceInformationPtr spaceInformation(const Problem &problem,
                                                          const boost::program_options::variables_map &vm);
 
+        /** \brief The motion checking `--motion-checking` names (InputError for another name). */
+        MotionChecking checking(const boost::program_options::variables_map &vm);
+
         /** \brief The problem's goal pose, or goal K of its [goal_set] when `--goal-index K` was given (InputError
             when there is no such goal). */
         Eigen::Isometry3d selectedGoal(const Problem &problem, const boost::program_options::variables_map &vm);

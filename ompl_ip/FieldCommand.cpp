@@ -46,7 +46,7 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
         ("svg", po::value<std::string>(), "write the picture here (required)")
         ("diffusion", "draw the heat diffusion from the goal at t = 1, 10, 100, 1000 h^2 instead of the distance field")
         ("goal-index", po::value<int>(), "the field of goal N of the [goal_set] instead of the cfg goal")
-        ("resolution", po::value<int>()->default_value(HeatMethodSettings().resolution), "grid nodes along the longest side of the bounds (>= 2)")
+        ("resolution", po::value<int>()->default_value(0), "grid nodes along the longest side of the bounds (>= 2; 0: InteriorPoint's automatic choice, from the narrowest passage the robot fits)")
         ("time-factor", po::value<double>()->default_value(HeatMethodSettings().timeFactor), "heat method time t = T h^2 (> 0)")
         ("inflation", po::value<double>()->default_value(0.5), "obstacles grown by this fraction of the robot's smallest keypoint radius (>= 0; 0.5 is what InteriorPoint's heat_inflation uses)");
     // clang-format on
@@ -68,9 +68,9 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
         throw InputError("--svg: the file name is empty");
     HeatMethodSettings settings;
     settings.resolution = vm["resolution"].as<int>();
-    if (settings.resolution < 2)
+    if (settings.resolution < 2 && settings.resolution != 0)
         throw InputError("--resolution " + std::to_string(settings.resolution) +
-                         ": must be an integer >= 2 (grid nodes along the longest side)");
+                         ": must be 0 (automatic) or an integer >= 2 (grid nodes along the longest side)");
     settings.timeFactor = vm["time-factor"].as<double>();
     if (!std::isfinite(settings.timeFactor) || settings.timeFactor <= 0.0)
         throw InputError("--time-factor " + std::to_string(settings.timeFactor) + ": must be a positive number");
@@ -84,6 +84,9 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
     const Scene &scene = *problem.scene;
     const unsigned int dimension = scene.dimension();
     settings.inflation = inflation * scene.robot().minRadius();
+    if (settings.resolution == 0)
+        settings.resolution = HeatMethodDistance::passageResolution(
+            scene, settings.inflation, dimension == 2 ? 100 : 64, dimension == 2 ? 400 : 64);
     const Eigen::Isometry3d goalPose = selectedGoal(problem, vm);
     const std::string goalName =
         vm.count("goal-index") ? "goal_set[" + std::to_string(vm["goal-index"].as<int>()) + "]" : "goal";

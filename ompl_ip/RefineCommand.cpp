@@ -7,10 +7,12 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/PathMetrics.h"
 #include "ompl_ip/planners/InteriorPointSimplifier.h"
+#include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
 
 #include <boost/program_options.hpp>
 
@@ -60,13 +62,32 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
         PlannerRegistry::setParameters(
             refiner.optimizer(),
             PlannerSpec::parse("InteriorPoint[" + vm["params"].as<std::string>() + "]").parameters);
+    const ompl::time::point begin = ompl::time::now();
+    // The input must be valid by the rules the planners plan by (OMPL.app's for a mesh robot: every state free
+    // and every motion accepted by OMPL's discrete motion validator at its resolution).
+    const std::string &pathFile = vm["path-in"].as<std::string>();
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        if (!si->isValid(path.getState(i)))
+            throw InputError(pathFile + ": state " + std::to_string(i) + " is " +
+                             (si->satisfiesBounds(path.getState(i)) ? "in collision" : "out of bounds") + " in " +
+                             problem.file);
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+            throw InputError(pathFile + ": the motion from state " + std::to_string(i) + " to " +
+                             std::to_string(i + 1) + " collides in " + problem.file + " (" +
+                             motionCheckingName(resolveMotionChecking(*problem.scene, checking(vm))) +
+                             " motion checking)");
     const PathMetrics before = measurePath(si, problem.scene, path);
+    // A clip between the states OMPL's motion checking looked at is repaired first, so that whatever comes out,
+    // refined or not, passes the independent check.
+    const ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(timeLimit);
+    RepairResult repair;
     if (!before.valid)
-        throw InputError(vm["path-in"].as<std::string>() + ": the path is not valid in " + problem.file + " (" +
-                         before.reason + ")");
-    const bool refined = refiner.refine(path, timeLimit);
+        repair = PathRepair(si, problem.scene).repair(path, ptc);
+    const bool refined = repair.verification.valid || before.valid ? refiner.refine(path, ptc) : false;
     const PathMetrics after = measurePath(si, problem.scene, path);
     const RefinementResult &result = refiner.lastResult();
+    const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
 
     if (vm.count("path-out"))
         path_file::write(vm["path-out"].as<std::string>(), path, dim);
@@ -76,7 +97,9 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
         json.add("problem", problem.name)
             .add("refined", refined)
             .add("reason", result.reason)
-            .add("time", result.time)
+            .add("time", elapsed)
+            .add("refine_time", result.time)
+            .add("repaired_segments", static_cast<long long>(repair.repairedSegments))
             .add("iterations", static_cast<long long>(result.iterations))
             .add("steps", static_cast<long long>(result.steps));
         for (const auto &[prefix, m] : {std::pair<const char *, const PathMetrics &>{"before_", before},

@@ -58,8 +58,10 @@ namespace
 TEST(CliField, PlanarNarrowFieldAtTheDefaultResolution)
 {
     const std::string svg = picture("'" + problems + "planar_narrow.cfg'");
-    // [-2, 2]^2 at 100 nodes along the longest side: 100 x 100 cells, one panel.
-    EXPECT_EQ(count(svg, "<rect class=\"cell\""), 100u * 100u);
+    // [-2, 2]^2 at the automatic resolution: a passage as narrow as the bar (0.1) keeps free nodes at a spacing
+    // of half of it minus the inflation (half the 0.05 keypoint radius): ceil(4 / 0.025) + 1 = 161 nodes a side,
+    // one panel.
+    EXPECT_EQ(count(svg, "<rect class=\"cell\""), 161u * 161u);
     EXPECT_EQ(count(svg, "<g class=\"panel\">"), 1u);
     EXPECT_GT(count(svg, "class=\"arrow\""), 100u);
     EXPECT_EQ(count(svg, "class=\"goal\""), 1u);
@@ -138,7 +140,7 @@ TEST(CliFieldBadInput, GoalIndexOutOfRange)
 
 TEST(CliFieldBadInput, NonPositiveResolution)
 {
-    expectBadInput("'" + problems + "planar_narrow.cfg' --resolution 0", {"--resolution 0"});
+    expectBadInput("'" + problems + "planar_narrow.cfg' --resolution 1", {"--resolution 1"});
     expectBadInput("'" + problems + "planar_narrow.cfg' --resolution -3", {"--resolution -3"});
     expectBadInput("'" + problems + "planar_narrow.cfg' --resolution 100000", {"--resolution 100000", "nodes"});
 }

@@ -86,6 +86,19 @@ TEST(RigidBodyState, PoseRoundTrip)
     }
 }
 
+TEST(RigidBodyState, AHalfTurnIsWithinOmplsAngleBounds)
+{
+    // OMPL's SO(2) bounds are [-pi, pi): a yaw of pi (OMPL.app's Barriers.path ends with one) is stored as -pi.
+    auto space = rigid_body::createStateSpace(2, Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1));
+    ompl::base::ScopedState<> state(space);
+    for (double theta : {M_PI, -M_PI, 3 * M_PI})
+    {
+        rigid_body::poseToState(rigid_body::planarPose(0.0, 0.0, theta), state.get(), 2);
+        EXPECT_TRUE(space->satisfiesBounds(state.get())) << theta;
+        EXPECT_NEAR(std::abs(state[2]), M_PI, 1e-12) << theta;
+    }
+}
+
 TEST(RigidBodyState, DisplacementBoundHoldsAlongInterpolation)
 {
     // No keypoint may move farther than displacementPerUnitDistance * distance along OMPL's interpolation.

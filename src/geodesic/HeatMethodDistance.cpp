@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <array>
 #include <utility>
 #include <vector>
@@ -327,7 +328,14 @@ ompl_ip::HeatMethodDistance::HeatMethodDistance(const Scene &scene, const HeatMe
     const Eigen::Vector3d margin = Eigen::Vector3d::Constant(settings.margin);
     grid_ = RegularGrid::covering(scene.dimension(), scene.lowerBound() - margin, scene.upperBound() + margin,
                                   settings.resolution);
-    free_ = freeMask(grid_, scene, settings.inflation < 0.0 ? scene.robot().minRadius() : settings.inflation);
+    // Conservatively: a node is free only when no obstacle is within half a spacing of it (plus the distance
+    // field's error), so that no wall, however thin, can pass between two neighbouring free nodes (the stencils
+    // link axis neighbours only): the field never leaks through a wall thinner than a cell.
+    double errorBound = 0.0;
+    for (const SignedDistanceFieldPtr &field : scene.obstacleDistances())
+        errorBound = std::max(errorBound, field->errorBound());
+    const double inflation = settings.inflation < 0.0 ? scene.robot().minRadius() : settings.inflation;
+    free_ = freeMask(grid_, scene, inflation + 0.5 * grid_.spacing + errorBound);
     setup();
 }
 
@@ -339,6 +347,32 @@ ompl_ip::HeatMethodDistance::HeatMethodDistance(const RegularGrid &grid, std::ve
 }
 
 ompl_ip::HeatMethodDistance::~HeatMethodDistance() = default;
+
+int ompl_ip::HeatMethodDistance::passageResolution(const Scene &scene, double inflation, int minimum, int maximum)
+{
+    if (!scene.hasObstacles())
+        return minimum;
+    const unsigned int d = scene.dimension();
+    double width = 2.0 * scene.robot().minRadius();
+    if (const TriangleMeshPtr &robot = scene.meshes().robot)
+    {
+        const Eigen::AlignedBox3d box = robot->bounds();
+        width = std::numeric_limits<double>::infinity();
+        for (unsigned int a = 0; a < d; ++a)
+            width = std::min(width, box.max()[a] - box.min()[a]);
+    }
+    double errorBound = 0.0;
+    for (const SignedDistanceFieldPtr &field : scene.obstacleDistances())
+        errorBound = std::max(errorBound, field->errorBound());
+    const double spacing = 0.5 * width - inflation - errorBound;
+    double longest = 0.0;
+    for (unsigned int a = 0; a < d; ++a)
+        longest = std::max(longest, scene.upperBound()[a] - scene.lowerBound()[a]);
+    if (!(spacing > 0.0))
+        return maximum;
+    const double nodes = std::ceil(longest / spacing) + 1.0;
+    return static_cast<int>(std::clamp(nodes, static_cast<double>(minimum), static_cast<double>(maximum)));
+}
 
 std::vector<std::uint8_t> ompl_ip::HeatMethodDistance::freeMask(const RegularGrid &grid, const Scene &scene,
                                                                 double inflation)

@@ -232,6 +232,24 @@ void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
     settings_.geometryLengthScale = rho;
 }
 
+double ompl_ip::InteriorPoint::lengthUnit() const
+{
+    return scene_ ? std::max(2.0 * scene_->robot().boundingRadius(), 1e-9) : 1.0;
+}
+
+ompl_ip::MotionProblemSettings ompl_ip::InteriorPoint::scaledSettings() const
+{
+    MotionProblemSettings settings = settings_;
+    const double unit = lengthUnit();
+    settings.margin *= unit;
+    settings.trustRadius *= unit;
+    if (settings.maxStep > 0.0)
+        settings.maxStep *= unit;
+    settings.geometryLengthScale *= unit;
+    settings.softminTemperature /= unit;
+    return settings;
+}
+
 bool ompl_ip::InteriorPoint::needsGeodesicField() const
 {
     return settings_.attractor == Attractor::GEODESIC || settings_.flowWeight > 0.0 ||
@@ -244,9 +262,11 @@ void ompl_ip::InteriorPoint::buildHeatMethod()
     {
         HeatMethodSettings settings = heatSettings_;
         settings.inflation = heatInflation_ * scene_->robot().minRadius();
-        settings.resolution = heatResolution_ > 0        ? static_cast<int>(heatResolution_)
-                              : scene_->dimension() == 2 ? 100
-                                                         : 64;
+        settings.resolution = heatResolution_ > 0
+                                  ? static_cast<int>(heatResolution_)
+                                  : HeatMethodDistance::passageResolution(*scene_, settings.inflation,
+                                                                          scene_->dimension() == 2 ? 100 : 64,
+                                                                          scene_->dimension() == 2 ? 400 : 64);
         heat_ = std::make_shared<HeatMethodDistance>(*scene_, settings);
     }
 }
@@ -463,7 +483,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     };
 
     // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
-    MotionProblemSettings settings = settings_;
+    MotionProblemSettings settings = scaledSettings();
     settings.posturalPose = goalPose;  // the goal state, or for a keypoint goal the start's orientation there
     const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const Eigen::Vector3d target =

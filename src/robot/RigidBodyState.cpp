@@ -54,7 +54,9 @@ void ompl_ip::rigid_body::poseToState(const Eigen::Isometry3d &pose, ob::State *
     {
         auto *s = state->as<ob::SE2StateSpace::StateType>();
         s->setXY(p.x(), p.y());
-        s->setYaw(yaw(pose));
+        // OMPL's SO(2) bounds are [-pi, pi): atan2's +pi (a half turn) is -pi there.
+        const double theta = yaw(pose);
+        s->setYaw(theta >= M_PI ? theta - 2.0 * M_PI : theta);
         return;
     }
     auto *s = state->as<ob::SE3StateSpace::StateType>();

@@ -69,8 +69,10 @@ namespace ompl_ip
     {
     public:
         /** \brief A grid over \e scene's bounds widened by \e settings.margin, with \e settings.resolution nodes along
-            the longest side; nodes whose signed distance to the obstacles is <= the inflation are blocked. Builds
-            and factorizes the operators. Throws ompl_ip::Exception on bad settings. */
+            the longest side; nodes whose signed distance to the obstacles is <= the inflation plus half the node
+            spacing (plus the distance fields' error bound) are blocked, so that no wall thinner than a cell lets
+            the heat through between neighbouring free nodes. Builds and factorizes the operators. Throws
+            ompl_ip::Exception on bad settings. */
         HeatMethodDistance(const Scene &scene, const HeatMethodSettings &settings = HeatMethodSettings());
 
         /** \brief The same on an explicit \e grid and free mask \e free (one entry per node, 1 = free, 0 = blocked),
@@ -82,6 +84,14 @@ namespace ompl_ip
 
         HeatMethodDistance(const HeatMethodDistance &) = delete;
         HeatMethodDistance &operator=(const HeatMethodDistance &) = delete;
+
+        /** \brief The grid resolution (nodes along the longest side of \e scene's bounds) at which a passage just
+            wide enough for the robot (its narrowest extent: the robot mesh's smallest bounding-box side in the
+            motion's plane or space, else two of its smallest keypoint radii) keeps a line of free nodes through it,
+            given the conservative blocking of the constructor with \e inflation: a spacing of half that width
+            minus the inflation and the distance fields' error bound; clamped to [\e minimum, \e maximum] (\e minimum
+           without obstacles). */
+        static int passageResolution(const Scene &scene, double inflation, int minimum, int maximum);
 
         /** \brief The free mask of \e grid for \e scene: 1 where the signed distance to the nearest obstacle is
             greater than \e inflation. */

@@ -88,11 +88,11 @@ namespace ompl_ip
         void setPosturalWeight(double w);
         /** \brief Weight of the joint postural term. */
         double getPosturalWeight() const { return settings_.posturalWeight; }
-        /** \brief Clearance every step and midpoint keeps (>= 0). */
+        /** \brief Clearance every step and midpoint keeps (>= 0), in robot sizes (lengthUnit()). */
         void setMargin(double margin);
         /** \brief Clearance every step and midpoint keeps. */
         double getMargin() const { return settings_.margin; }
-        /** \brief Softmin temperature (1/length; larger tracks the minimum more closely). */
+        /** \brief Softmin temperature (per robot size, lengthUnit(); larger tracks the minimum more closely). */
         void setSoftminTemperature(double temperature);
         /** \brief Softmin temperature. */
         double getSoftminTemperature() const { return settings_.softminTemperature; }
@@ -104,7 +104,8 @@ namespace ompl_ip
         void setConstraintCurvature(bool curvature) { settings_.constraintCurvature = curvature; }
         /** \brief Whether the softmin's curvature is added. */
         bool getConstraintCurvature() const { return settings_.constraintCurvature; }
-        /** \brief Largest position change per time step (0: four keypoint radii; negative: unbounded). */
+        /** \brief Largest position change per time step, in robot sizes (0: four keypoint radii; negative:
+            unbounded). */
         void setMaxStep(double step) { settings_.maxStep = step; }
         /** \brief Largest position change per time step. */
         double getMaxStep() const { return settings_.maxStep; }
@@ -113,9 +114,9 @@ namespace ompl_ip
         void setCollisionPerObstacle(bool perObstacle) { settings_.collisionPerObstacle = perObstacle; }
         /** \brief Whether collision rows are per obstacle. */
         bool getCollisionPerObstacle() const { return settings_.collisionPerObstacle; }
-        /** \brief Trust-region radius (> 0; 0 = off): every solve is a sequence of solves, each with its
-            positions within this of the trajectory it starts from (rotations within it over the lever arm),
-            re-centred on each result until one ends inside its region. It keeps Ipopt's Newton steps where the
+        /** \brief Trust-region radius in robot sizes (lengthUnit(); > 0; 0 = off): every solve is a sequence of solves,
+           each with its positions within this of the trajectory it starts from (rotations within it over the lever
+           arm), re-centred on each result until one ends inside its region. It keeps Ipopt's Newton steps where the
             linearized collision constraints hold, at the price of more solves; good for refining paths. */
         void setTrustRegion(double radius);
         /** \brief Trust-region radius (0 = off). */
@@ -172,7 +173,8 @@ namespace ompl_ip
         void setInitialization(const std::string &initialization);
         /** \brief The first trajectory: `straight`, `stationary` or `flow`. */
         std::string getInitialization() const;
-        /** \brief Nodes of the heat-method grid along the longest side of the bounds (0: 100 in 2D, 64 in 3D). */
+        /** \brief Nodes of the heat-method grid along the longest side of the bounds (0: from the narrowest passage
+            the robot fits through, HeatMethodDistance::passageResolution(), 100 to 400 in 2D, 64 in 3D). */
         void setHeatResolution(unsigned int resolution);
         /** \brief Nodes of the heat-method grid along the longest side. */
         unsigned int getHeatResolution() const { return heatResolution_; }
@@ -181,7 +183,7 @@ namespace ompl_ip
         void setHeatInflation(double fraction);
         /** \brief The heat method's obstacle growth as a fraction of the smallest keypoint radius. */
         double getHeatInflation() const { return heatInflation_; }
-        /** \brief Length scale rho of the workspace geometry map's potentials exp(-sigma / rho). */
+        /** \brief Length scale rho of the workspace geometry map's potentials exp(-sigma / rho), in robot sizes. */
         void setGeometryLengthScale(double rho);
         /** \brief Length scale of the workspace geometry map. */
         double getGeometryLengthScale() const { return settings_.geometryLengthScale; }
@@ -216,6 +218,15 @@ namespace ompl_ip
 
         /** \brief The scene planned in. */
         const ScenePtr &scene() const { return scene_; }
+
+        /** \brief The unit of the length parameters (margin, trust_region, max_step, geometry_length_scale, and the
+            inverse of softmin_temperature): the robot's size, the diameter of the ball about its origin that holds
+            it (1 for the paper's bar of length 1). A problem scaled by any factor, as OMPL.app's are (in cm,
+            inches, ...), is then solved the same way. 1 before the scene is known. */
+        double lengthUnit() const;
+
+        /** \brief The problem settings with the length parameters in the scene's units (lengthUnit()). */
+        MotionProblemSettings scaledSettings() const;
 
     private:
         /** \brief The goal of the current problem as the optimizer sees it, or a status why not. */
