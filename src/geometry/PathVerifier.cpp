@@ -20,10 +20,8 @@ ompl_ip::PathVerifier::PathVerifier(const ompl::base::SpaceInformationPtr &si, S
 
 double ompl_ip::PathVerifier::displacement(const ompl::base::State *a, const ompl::base::State *b) const
 {
-    // OMPL interpolates positions linearly and rotations by slerp.
-    const Eigen::Isometry3d pa = rigid_body::stateToPose(a, dimension_), pb = rigid_body::stateToPose(b, dimension_);
-    return (pb.translation() - pa.translation()).norm() +
-           leverArm_ * Eigen::Quaterniond(pa.linear()).angularDistance(Eigen::Quaterniond(pb.linear()));
+    return rigid_body::displacementBound(rigid_body::stateToPose(a, dimension_), rigid_body::stateToPose(b, dimension_),
+                                         leverArm_);
 }
 
 ompl_ip::PathVerification ompl_ip::PathVerifier::verify(const ompl::geometric::PathGeometric &path,

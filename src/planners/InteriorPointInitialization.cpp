@@ -165,8 +165,11 @@ bool ompl_ip::InteriorPoint::straightLineIsFree(const Trajectory &trajectory) co
 unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path) const
 {
     const KeypointRobot &robot = scene_->robot();
-    const double travel = path.length() * rigid_body::displacementPerUnitDistance(
-                                              *si_->getStateSpace(), scene_->dimension(), robot.leverArm());
+    double travel = 0.0;  // how far the keypoints move along the path, at most
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        travel += rigid_body::displacementBound(rigid_body::stateToPose(path.getState(i), scene_->dimension()),
+                                                rigid_body::stateToPose(path.getState(i + 1), scene_->dimension()),
+                                                robot.leverArm());
     const double steps = std::ceil(travel / (4.0 * robot.minRadius()));
     return static_cast<unsigned int>(
         std::clamp(steps, static_cast<double>(timeSteps_), static_cast<double>(std::max(timeSteps_, maxTimeSteps_))));

@@ -101,3 +101,9 @@ double ompl_ip::rigid_body::displacementPerUnitDistance(const ob::StateSpace &sp
     const double anglePerRotationDistance = dimension == 2 ? 1.0 : 2.0;
     return std::max(1.0 / translationWeight, leverArm * anglePerRotationDistance / rotationWeight);
 }
+
+double ompl_ip::rigid_body::displacementBound(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double leverArm)
+{
+    return (b.translation() - a.translation()).norm() +
+           leverArm * Eigen::Quaterniond(a.linear()).angularDistance(Eigen::Quaterniond(b.linear()));
+}

@@ -38,6 +38,11 @@ namespace ompl_ip
             SE(3): |dp| + w theta / 2 (OMPL's SO(3) distance is half the rotation angle). */
         double displacementPerUnitDistance(const ompl::base::StateSpace &space, unsigned int dimension,
                                            double leverArm);
+
+        /** \brief A bound on how far any point within \e leverArm of the body origin moves along OMPL's
+            interpolation from pose \e a to pose \e b (positions linearly, rotations by slerp): the origin's
+            displacement plus the lever arm times the rotation angle. */
+        double displacementBound(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double leverArm);
     }  // namespace rigid_body
 }  // namespace ompl_ip
 
