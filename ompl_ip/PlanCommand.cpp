@@ -92,6 +92,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         throw InputError("--repair-time " + std::to_string(repairTime) + ": must be a number of seconds >= 0");
 
     // Everything that can be wrong with the input is checked before planning starts.
+    const ompl::time::point loadBegin = ompl::time::now();
     const Problem problem = loadProblem(vm["problem"].as<std::string>());
     validateProblem(problem);
     const Eigen::Isometry3d goalPose = selectedGoal(problem, vm);
@@ -108,7 +109,13 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     if (const ompl::base::OptimizationObjectivePtr objective = problemObjective(problem, si))
         pdef->setOptimizationObjective(objective);
     planner->setProblemDefinition(pdef);
+    const double loadTime = ompl::time::seconds(ompl::time::now() - loadBegin);
+    // What the planner builds per problem (heat method, distance grid) is built here, before the time limit.
+    const ompl::time::point setupBegin = ompl::time::now();
     planner->setup();
+    const double setupTime = ompl::time::seconds(ompl::time::now() - setupBegin);
+    OMPL_INFORM("%s: problem loaded in %.3f s, %s set up in %.3f s", problem.file.c_str(), loadTime,
+                planner->getName().c_str(), setupTime);
 
     const ompl::time::point begin = ompl::time::now();
     const ompl::base::PlannerStatus status = planner->solve(timeLimit);
@@ -174,6 +181,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             .add("exact", exact)
             .add("valid", valid)
             .add("time", solveTime)
+            .add("load_time", loadTime)
+            .add("setup_time", setupTime)
             .add("simplify_time", simplifyDuration)
             .add("repair_time", repair.time)
             .add("repaired_segments", static_cast<long long>(repair.repairedSegments))

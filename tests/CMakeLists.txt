@@ -7,16 +7,23 @@ target_include_directories(ompl_ip_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(ompl_ip_test_common PUBLIC ompl_ip GTest::gtest)
 target_compile_options(ompl_ip_test_common PRIVATE ${OMPL_IP_WARNING_FLAGS})
 
+# OMPL.app's own problems are read from a folder of the user's (their licence forbids redistribution): the tests
+# that run them skip, and say so, when neither this variable nor the environment variable of the same name is set.
+set(OMPLAPP_RESOURCES "$ENV{OMPLAPP_RESOURCES}" CACHE PATH
+    "OMPL.app's resources folder (holding 2D/ and 3D/) for the tests that run its problems; empty: skipped")
+
 # One executable per test file; each of its tests shows up in ctest.
 file(GLOB OMPL_IP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${OMPL_IP_TEST_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE ompl_ip_test_common fcl)
+    target_link_libraries(${name} PRIVATE ompl_ip_test_common fcl assimp::assimp Boost::program_options)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
     target_compile_options(${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
     target_compile_definitions(${name} PRIVATE
         OMPL_IP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        OMPL_IP_CLI="$<TARGET_FILE:ompl_ip_cli>")
+        OMPL_IP_CLI="$<TARGET_FILE:ompl_ip_cli>"
+        OMPLAPP_RESOURCES_DIR="${OMPLAPP_RESOURCES}")
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 120)
 endforeach()
 

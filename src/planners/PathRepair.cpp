@@ -22,6 +22,7 @@ ompl_ip::PathRepair::PathRepair(const ob::SpaceInformationPtr &si, ScenePtr scen
     : si_(si),
       exactSi_(std::make_shared<ob::SpaceInformation>(
           rigid_body::createStateSpace(scene->dimension(), scene->lowerBound(), scene->upperBound()))),
+      scene_(scene),
       verifier_(si, scene)
 {
     const auto *checker = dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get());
@@ -49,6 +50,34 @@ namespace
     }
 }  // namespace
 
+ob::SpaceInformationPtr ompl_ip::PathRepair::localSpace(const ob::State *from, const ob::State *to, double scale) const
+{
+    // The box of both ends' origins, widened by the robot's reach times the scale, within the scene's bounds: the
+    // detour's samples stay near the clip, where RRTConnect's steps are as short as the place is narrow.
+    const unsigned int d = scene_->dimension();
+    Eigen::AlignedBox3d box;
+    box.extend(rigid_body::stateToPose(from, d).translation());
+    box.extend(rigid_body::stateToPose(to, d).translation());
+    const Eigen::Vector3d room = Eigen::Vector3d::Constant(2.0 * scale * scene_->checkedLeverArm());
+    Eigen::Vector3d lower = (box.min() - room).cwiseMax(scene_->lowerBound()),
+                    upper = (box.max() + room).cwiseMin(scene_->upperBound());
+    auto si = std::make_shared<ob::SpaceInformation>(rigid_body::createStateSpace(d, lower, upper));
+    si->setStateValidityChecker(exactSi_->getStateValidityChecker());  // the whole scene's bounds and geometry
+    si->setMotionValidator(std::make_shared<ContinuousMotionValidator>(si.get()));
+    si->setup();
+    return si;
+}
+
+namespace
+{
+    /** \brief A place on a path: the state a fraction of the way along one of its segments. */
+    struct Position
+    {
+        std::size_t segment;
+        double fraction;
+    };
+}  // namespace
+
 ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc,
                                                   double segmentTime) const
 {
@@ -56,7 +85,53 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
     RepairResult result;
     // Each detour removes one clipped stretch; the cap only guards against a checker disagreement.
     const std::size_t maxRepairs = 4 * path.getStateCount() + 16;
+    const double fine = verifier_.keypointStep();
     ob::ScopedState<> before(si_), after(si_);
+    auto stateAt = [&](const Position &p, ob::State *out)
+    { si_->getStateSpace()->interpolate(path.getState(p.segment), path.getState(p.segment + 1), p.fraction, out); };
+    // Moves \e p along the path by \e distance of robot displacement (negative: backwards), across vertices; false at
+    // either end of the path.
+    auto move = [&](Position &p, double distance)
+    {
+        while (distance != 0.0)
+        {
+            const double length =
+                std::max(verifier_.displacement(path.getState(p.segment), path.getState(p.segment + 1)), 1e-12);
+            const double target = p.fraction + distance / length;
+            if (target >= 0.0 && target <= 1.0)
+            {
+                p.fraction = target;
+                return true;
+            }
+            if (target < 0.0)
+            {
+                if (p.segment == 0)
+                {
+                    p.fraction = 0.0;
+                    return false;
+                }
+                distance += p.fraction * length;
+                --p.segment;
+                p.fraction = 1.0;
+            }
+            else
+            {
+                if (p.segment + 2 >= path.getStateCount())
+                {
+                    p.fraction = 1.0;
+                    return false;
+                }
+                distance -= (1.0 - p.fraction) * length;
+                ++p.segment;
+                p.fraction = 0.0;
+            }
+        }
+        return true;
+    };
+    // A state to detour from or to: valid and, for room to move, at least a fine step clear of every obstacle.
+    const ob::StateValidityChecker &checker = *exactSi_->getStateValidityChecker();
+    auto roomy = [&](const ob::State *s) { return checker.isValid(s) && checker.clearance(s) >= fine; };
+
     std::size_t checkedUpTo = 0;  // the segments before this one passed the check
     for (;;)
     {
@@ -65,54 +140,59 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
         if (v.valid || ptc() || result.repairedSegments >= maxRepairs)
             break;
         const std::size_t segment = v.firstInvalidSegment;
-        const ob::State *a = path.getState(segment);
-        if (segment + 1 >= path.getStateCount() || !exactSi_->isValid(a) ||
+        if (segment + 1 >= path.getStateCount() || !exactSi_->isValid(path.getState(segment)) ||
             !exactSi_->isValid(path.getState(segment + 1)))
             break;  // a state itself is invalid: nothing to detour around
-        const ob::State *b = path.getState(segment + 1);
 
-        // The clipped stretch [lastValid, firstValidAfter] of the segment, widened by a few fine steps.
-        const double length = verifier_.displacement(a, b);
-        const double fine = length > 0.0 ? verifier_.keypointStep() / length : 1.0;
-        double from = std::max(0.0, v.lastValidFraction - 4.0 * fine), to = v.invalidFraction;
-        while (to < 1.0)
-        {
-            si_->getStateSpace()->interpolate(a, b, to, after.get());
-            if (exactSi_->isValid(after.get()))
-                break;
-            to = std::min(1.0, to + fine);
-        }
-        to = std::min(1.0, to + 4.0 * fine);
-        si_->getStateSpace()->interpolate(a, b, from, before.get());
-        si_->getStateSpace()->interpolate(a, b, to, after.get());
-        const ob::PlannerTerminationCondition limit =
-            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(segmentTime));
+        // The clipped stretch, widened until both its ends have room (across vertices, up to the path's ends).
         std::optional<og::PathGeometric> local;
-        if (exactSi_->isValid(before.get()) && exactSi_->isValid(after.get()))
-            local = detour(exactSi_, before.get(), after.get(), limit);
-        OMPL_DEBUG("PathRepair: segment %zu, stretch [%.4f, %.4f]: %s after %.3f s", segment, from, to,
-                   local ? "detour" : "none", ompl::time::seconds(ompl::time::now() - begin));
-        const bool wholeSegment = !local;
-        if (wholeSegment)
-            local = detour(exactSi_, a, b, limit);
-        if (!local)
+        Position from{segment, v.lastValidFraction}, to{segment, v.invalidFraction};
+        for (int widening = 0; widening < 3 && !local && !ptc(); ++widening)
         {
-            OMPL_DEBUG("PathRepair: no detour for segment %zu", segment);
-            break;
+            bool more = true;
+            for (int k = 0; k < 8 << (2 * widening) && more; ++k)
+            {
+                stateAt(from, before.get());
+                if (k > 0 && roomy(before.get()))
+                    break;
+                more = move(from, -fine);
+            }
+            more = true;
+            for (int k = 0; k < 64 << (2 * widening) && more; ++k)
+            {
+                more = move(to, fine);
+                stateAt(to, after.get());
+                if (roomy(after.get()))
+                    break;
+            }
+            stateAt(from, before.get());
+            stateAt(to, after.get());
+            if (exactSi_->isValid(before.get()) && exactSi_->isValid(after.get()))
+                local =
+                    detour(localSpace(before.get(), after.get(), std::ldexp(1.0, widening)), before.get(), after.get(),
+                           ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(segmentTime)));
+            OMPL_DEBUG("PathRepair: segment %zu, from %zu:%.4f to %zu:%.4f: %s after %.3f s", segment, from.segment,
+                       from.fraction, to.segment, to.fraction, local ? "detour" : "none",
+                       ompl::time::seconds(ompl::time::now() - begin));
         }
+        if (!local)
+            break;
         og::PathGeometric repaired(si_);
-        for (std::size_t i = 0; i <= segment; ++i)
+        for (std::size_t i = 0; i <= from.segment; ++i)
             repaired.append(path.getState(i));
-        if (!wholeSegment && from > 0.0)
-            repaired.append(before.get());
+        repaired.append(before.get());
         for (std::size_t i = 1; i + 1 < local->getStateCount(); ++i)
             repaired.append(local->getState(i));
-        if (!wholeSegment && to < 1.0)
-            repaired.append(after.get());
-        for (std::size_t i = segment + 1; i < path.getStateCount(); ++i)
+        repaired.append(after.get());
+        for (std::size_t i = to.segment + 1; i < path.getStateCount(); ++i)
             repaired.append(path.getState(i));
-        path = repaired;
-        checkedUpTo = segment;
+        // Drop the duplicates an end at a vertex leaves.
+        og::PathGeometric cleaned(si_);
+        for (std::size_t i = 0; i < repaired.getStateCount(); ++i)
+            if (i == 0 || si_->distance(repaired.getState(i), cleaned.getState(cleaned.getStateCount() - 1)) > 0.0)
+                cleaned.append(repaired.getState(i));
+        path = cleaned;
+        checkedUpTo = from.segment;
         ++result.repairedSegments;
     }
     result.valid = result.verification.valid;

@@ -52,3 +52,15 @@ std::string ompl_ip::test::readText(const std::string &path)
     s << in.rdbuf();
     return s.str();
 }
+
+std::string ompl_ip::test::jsonField(const std::string &json, const std::string &key)
+{
+    const std::string marker = "\"" + key + "\": ";
+    const std::size_t at = json.find(marker);
+    if (at == std::string::npos)
+        return "";
+    const std::size_t begin = at + marker.size();
+    if (json[begin] == '"')
+        return json.substr(begin, json.find('"', begin + 1) - begin + 1);
+    return json.substr(begin, json.find_first_of(",}", begin) - begin);
+}

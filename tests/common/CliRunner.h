@@ -29,6 +29,10 @@ namespace ompl_ip
 
         /** \brief The content of \e path. */
         std::string readText(const std::string &path);
+
+        /** \brief The value of \e key in the one-line JSON object \e json as written (`true`, `1.5`, `"text"`,
+            `null`), empty when the key is absent. */
+        std::string jsonField(const std::string &json, const std::string &key);
     }  // namespace test
 }  // namespace ompl_ip
 

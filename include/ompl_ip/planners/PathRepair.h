@@ -23,9 +23,9 @@ namespace ompl_ip
     /** \brief Makes a path that OMPL's discrete motion checking accepted pass the independent check
         (PathVerifier), by replacing the stretch of each segment that clips an obstacle between its checked states
         with a detour found by RRTConnect under exact motion checking (ContinuousMotionValidator, conservative
-        advancement on FCL's distances, no margin): from the segment's last valid state before the clip to its
-        first valid one after it (a few fine steps beyond, for room), or between the segment's ends when that
-        fails.
+        advancement on FCL's distances, no margin), sampling near the clip: from the last state before the clip to
+        the first after it that are a fine step clear of every obstacle (across vertices if need be), widened twice
+        when no detour is found.
 
         This is what lets OMPL's planners search at OMPL's default motion-check resolution, as fast as OMPL.app,
         while every path ompl_ip reports as valid is checked at the fine resolution: a clipped corner is a
@@ -53,8 +53,16 @@ namespace ompl_ip
             the detours. */
         ompl::base::SpaceInformationPtr exactSi_;
 
+        /** \brief The scene. */
+        ScenePtr scene_;
+
         /** \brief The independent check. */
         PathVerifier verifier_;
+
+        /** \brief A space for one detour from \e from to \e to: exact motion checking as exactSi_, samples within the
+            box of both ends widened by \e scale times the robot's size. */
+        ompl::base::SpaceInformationPtr localSpace(const ompl::base::State *from, const ompl::base::State *to,
+                                                   double scale) const;
     };
 }  // namespace ompl_ip
 
