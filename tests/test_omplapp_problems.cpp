@@ -153,6 +153,19 @@ TEST_P(OmplAppProblems, RrtConnectPlansThroughOmplIpPlan)
     EXPECT_EQ(jsonField(r.out, "setup_time").empty(), false) << r.out;
 }
 
+TEST_P(OmplAppProblems, OurPlannersReportOnlyIndependentlyValidPaths)
+{
+    if (GetParam().goalCollides || !GetParam().quickForRrt)
+        GTEST_SKIP() << GetParam().file << ": not one of the quick problems";
+    for (const char *planner : {"InteriorPoint", "SeededInteriorPoint"})
+    {
+        const CliResult r = runCli("plan '" + cfg_ + "' --planner " + planner + " --seed 2 --json --time 10");
+        ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << planner << ": " << r.err;
+        EXPECT_EQ(jsonField(r.out, "exact"), jsonField(r.out, "valid")) << planner << ": " << r.out;
+        EXPECT_LE(std::stod(jsonField(r.out, "time")), 10.1) << planner << ": " << r.out;
+    }
+}
+
 TEST_P(OmplAppProblems, RefineAcceptsOmplAppsReferencePathAndKeepsItValid)
 {
     if (!GetParam().hasPath || GetParam().goalCollides)

@@ -68,9 +68,12 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     result_.costBefore = result_.costAfter = cost(path);
     if (!optimizer_->isSetup())
         optimizer_->setup();
-    std::string reason;
-    if (!optimizer_->pathIsValid(path, reason))
-        return refuse("the input path is invalid: " + reason);
+    // As OMPL's PathSimplifier, the input is taken to be valid by the space's own motion checking; whatever
+    // comes out passes the independent check too (InteriorPoint::solve), or the input is kept.
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        if (!si_->isValid(path.getState(i)) ||
+            (i + 1 < path.getStateCount() && !si_->checkMotion(path.getState(i), path.getState(i + 1))))
+            return refuse("the input path is invalid: OMPL's motion validator rejects segment " + std::to_string(i));
 
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     pdef->addStartState(path.getState(0));

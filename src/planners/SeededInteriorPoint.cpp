@@ -1,6 +1,7 @@
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/planners/PathPlannerData.h"
+#include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -31,6 +32,7 @@ ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr 
         scene_ = checker->scene();
     }
     refiner_ = std::make_unique<InteriorPointSimplifier>(si_, nullptr, nullptr, scene_);
+    repair_ = std::make_unique<PathRepair>(si_, scene_);
 
     // The refinement's parameters by their InteriorPoint names, then our own (which win on a clash).
     params_.include(refiner_->params());
@@ -143,35 +145,47 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
             continue;
         }
         auto seed = std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>());
-        // Shortcut first (OMPL's own, a few milliseconds): the answer when the refinement does not finish.
+        // Shortcut first (OMPL's own, a few milliseconds): the answer when the refinement does not finish. The seed
+        // planner checked motions at the space's resolution; a clip between its checks is repaired before the seed
+        // counts as a solution (never a path the independent check refuses).
         og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
         shortcutter.reduceVertices(*seed);
         shortcutter.shortcutPath(*seed);
-        seeded = true;
-        status = ob::PlannerStatus::EXACT_SOLUTION;
-        const double seedCost = refiner_->cost(*seed);
-        if (!bestPath_ || better(seedCost, bestCost_))
+        const bool seedValid = repair_->repair(*seed, ptc).valid;
+        if (seedValid)
         {
-            bestPath_ = seed;
-            bestCost_ = seedCost;
-            pdef_->addSolutionPath(seed, false, 0.0, getName() + " (seed)");
+            seeded = true;
+            status = ob::PlannerStatus::EXACT_SOLUTION;
+            const double seedCost = refiner_->cost(*seed);
+            if (!bestPath_ || better(seedCost, bestCost_))
+            {
+                bestPath_ = seed;
+                bestCost_ = seedCost;
+                pdef_->addSolutionPath(seed, false, 0.0, getName() + " (seed)");
+            }
         }
+        else
+            OMPL_DEBUG("%s: the seed clips an obstacle and could not be repaired; refining it", getName().c_str());
 
         // The refinement of the seed.
         auto refined = std::make_shared<og::PathGeometric>(*seed);
         const ompl::time::point refineBegin = ompl::time::now();
         const bool improved = refiner_->refine(*refined, ptc);
         refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
-        if (improved && better(refiner_->lastResult().costAfter, bestCost_))
+        if (improved && (!bestPath_ || better(refiner_->lastResult().costAfter, bestCost_)))
         {
             bestPath_ = refined;
             bestCost_ = refiner_->lastResult().costAfter;
             pdef_->addSolutionPath(refined, false, 0.0, getName());
+            seeded = true;
+            status = ob::PlannerStatus::EXACT_SOLUTION;
         }
         else if (!improved)
             OMPL_DEBUG("%s: refinement kept the seed: %s", getName().c_str(), refiner_->lastResult().reason.c_str());
-        if (!anytime_)
-            break;
+        if (!anytime_ && bestPath_)
+            break;  // without a valid path yet, another seed gets the time that is left
     }
+    if (!bestPath_ && status == ob::PlannerStatus::EXACT_SOLUTION)
+        status = ob::PlannerStatus::TIMEOUT;
     return status;
 }

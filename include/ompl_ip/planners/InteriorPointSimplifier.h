@@ -37,10 +37,12 @@ namespace ompl_ip
         keypoint moves more than its diameter between steps), optimizes it with every term of InteriorPoint from
         there, keeping its first and last states, and writes the result back only if it passes the independent
         validity check and OMPL's motion validator and is no worse in the chosen objective (path length when
-        none is given); otherwise the path is left as it was and lastResult() says why. An invalid input path is
-        refused. The optimizer is an InteriorPoint whose parameters are all settable (optimizer(), params()); it
-        starts with the Euclidean attractor (the path already found its way, and the goal is an exact state) and
-        no restarts.
+        none is given); otherwise the path is left as it was and lastResult() says why. As for PathSimplifier, the
+        input must be valid by the space's own checks (its states, and its motions by OMPL's motion validator),
+        else it is refused; a clip between those checks is no obstacle to refining it, since the result passes the
+        independent check or is not used. The optimizer is an InteriorPoint whose parameters are all settable
+       (optimizer(), params()); it starts with the Euclidean attractor (the path already found its way, and the goal is
+       an exact state) and no restarts.
 
         The space information must come from ompl_ip::createSpaceInformation() (or the scene be given). */
     class InteriorPointSimplifier

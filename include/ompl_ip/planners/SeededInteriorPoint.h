@@ -3,6 +3,7 @@
 
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/planners/InteriorPointSimplifier.h"
+#include "ompl_ip/planners/PathRepair.h"
 
 #include <ompl/base/Planner.h>
 
@@ -18,8 +19,9 @@ namespace ompl_ip
 
         solve() runs the seed planner (parameter `seed_planner`: any geometric planner of the registry by name,
         with its own parameters as `NAME[key=value,...]`; RRTConnect by default) on a clone of the problem
-        definition, shortens its path with OMPL's vertex reduction and shortcutting and adds it as a solution at
-        once (so a solution exists early, and it stays if the optimizer fails), then refines it with
+        definition, shortens its path with OMPL's vertex reduction and shortcutting, repairs any stretch that clips an
+        obstacle between the seed planner's motion checks (PathRepair) and adds it as a solution at once (so a
+        solution exists early, and it stays if the optimizer fails), then refines it with
        InteriorPointSimplifier (OMPL's shortcutting, then the optimizer with every InteriorPoint term) and adds the
        refined path when it passes the independent check and is no worse in the problem's objective. With `anytime` it
        spends the remaining time on further seeds and refinements, keeping the best. Every InteriorPoint parameter is a
@@ -63,6 +65,7 @@ namespace ompl_ip
     private:
         ScenePtr scene_;
         std::unique_ptr<InteriorPointSimplifier> refiner_;
+        std::unique_ptr<PathRepair> repair_;
         std::string seedPlanner_{"RRTConnect"};
         bool anytime_{false};
         std::atomic<double> seedTime_{0.0}, refineTime_{0.0};
