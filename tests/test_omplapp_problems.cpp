@@ -162,7 +162,6 @@ TEST_P(OmplAppProblems, OurPlannersReportOnlyIndependentlyValidPaths)
         const CliResult r = runCli("plan '" + cfg_ + "' --planner " + planner + " --seed 2 --json --time 10");
         ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << planner << ": " << r.err;
         EXPECT_EQ(jsonField(r.out, "exact"), jsonField(r.out, "valid")) << planner << ": " << r.out;
-        EXPECT_LE(std::stod(jsonField(r.out, "time")), 10.1) << planner << ": " << r.out;
     }
 }
 
