@@ -304,6 +304,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"initialization", "flow"},
                                                        {"heat_resolution", "80"},
                                                        {"heat_inflation", "0.5"},
+                                                       {"collision_model", "mesh"},
                                                        {"geometry_length_scale", "0.5"}};
     std::vector<std::string> declared;
     planner->params().getParamNames(declared);

@@ -1,4 +1,5 @@
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "FclGeometry.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -20,23 +21,8 @@
 
 namespace
 {
-    using BvhModel = fcl::BVHModel<fcl::OBBRSSd>;
-
-    /** \brief FCL's BVH model (OBBRSS bounding volumes) of \e mesh. */
-    std::shared_ptr<BvhModel> bvhModel(const ompl_ip::TriangleMesh &mesh)
-    {
-        auto model = std::make_shared<BvhModel>();
-        std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-        std::vector<fcl::Triangle> triangles;
-        triangles.reserve(mesh.triangles.size());
-        for (const Eigen::Vector3i &t : mesh.triangles)
-            triangles.emplace_back(t[0], t[1], t[2]);
-        model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
-        model->addSubModel(vertices, triangles);
-        model->endModel();
-        model->computeLocalAABB();
-        return model;
-    }
+    using ompl_ip::fcl_geometry::transformOf;
+    using ompl_ip::fcl_geometry::translationOf;
 
     /** \brief The triangles of \e mesh grouped by connected part: triangles sharing a corner position (not only
         a vertex index: assimp keeps a vertex per face where normals differ, so a box's faces share no index). */
@@ -88,21 +74,6 @@ namespace
         return true;
     }
 
-    fcl::Transform3d transformOf(const Eigen::Isometry3d &pose)
-    {
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.linear() = pose.linear();
-        tf.translation() = pose.translation();
-        return tf;
-    }
-
-    fcl::Transform3d translationOf(const Eigen::Vector3d &p)
-    {
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.translation() = p;
-        return tf;
-    }
-
     /** \brief Whether FCL finds a contact between \e a at \e ta and \e b at \e tb. */
     bool touch(const fcl::CollisionGeometryd *a, const fcl::Transform3d &ta, const fcl::CollisionGeometryd *b,
                const fcl::Transform3d &tb)
@@ -126,25 +97,11 @@ namespace
 
 struct ompl_ip::FclStateValidityChecker::Impl
 {
-    /** \brief An obstacle: its geometry, where it is, and its world-frame box. */
-    struct Obstacle
-    {
-        std::shared_ptr<fcl::CollisionGeometryd> geometry;
-        fcl::Transform3d transform;
-        Eigen::AlignedBox3d box;
-
-        /** \brief Whether a ball of \e radius at \e centre reaches the obstacle's box. */
-        bool reachedBy(const Eigen::Vector3d &centre, double radius) const
-        {
-            return box.squaredExteriorDistance(centre) <= radius * radius;
-        }
-    };
-
     /** \brief The boxes, then the world mesh. */
-    std::vector<Obstacle> obstacles;
+    std::vector<fcl_geometry::Obstacle> obstacles;
 
     /** \brief The robot mesh (null for a sphere robot). */
-    std::shared_ptr<BvhModel> robotMesh;
+    std::shared_ptr<fcl_geometry::BvhModel> robotMesh;
 
     /** \brief One sphere per keypoint, inflated by the safety margin, for validity. */
     std::vector<std::shared_ptr<fcl::Sphered>> inflatedSpheres;
@@ -179,7 +136,7 @@ struct ompl_ip::FclStateValidityChecker::Impl
     bool meshTouches(const Eigen::Isometry3d &pose) const
     {
         const fcl::Transform3d tf = transformOf(pose);
-        for (const Obstacle &o : obstacles)
+        for (const fcl_geometry::Obstacle &o : obstacles)
             if (o.reachedBy(pose.translation(), robotReach) &&
                 touch(robotMesh.get(), tf, o.geometry.get(), o.transform))
                 return true;
@@ -191,7 +148,7 @@ struct ompl_ip::FclStateValidityChecker::Impl
     {
         const fcl::Transform3d tf = transformOf(pose);
         double best = std::numeric_limits<double>::infinity();
-        for (const Obstacle &o : obstacles)
+        for (const fcl_geometry::Obstacle &o : obstacles)
             if (std::sqrt(o.box.squaredExteriorDistance(pose.translation())) - robotReach < best)
                 best = std::min(best, separation(robotMesh.get(), tf, o.geometry.get(), o.transform));
         return std::max(0.0, best);
@@ -205,7 +162,7 @@ struct ompl_ip::FclStateValidityChecker::Impl
         {
             const Eigen::Vector3d centre = pose * keypoints[i].position;
             const fcl::Transform3d tf = translationOf(centre);
-            for (const Obstacle &o : obstacles)
+            for (const fcl_geometry::Obstacle &o : obstacles)
                 if (o.reachedBy(centre, spheres[i]->radius) &&
                     touch(spheres[i].get(), tf, o.geometry.get(), o.transform))
                     return true;
@@ -274,28 +231,12 @@ ompl_ip::FclStateValidityChecker::FclStateValidityChecker(const ompl::base::Spac
     impl_->scene = scene_;
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 
-    // Planar boxes are extruded along z well beyond anything a sphere at z = 0 can reach.
-    const double extrusion =
-        2.0 * ((scene_->upperBound() - scene_->lowerBound()).norm() + scene_->robot().boundingRadius() + 1.0);
-    for (const OrientedBox &box : scene_->obstacles())
-    {
-        Eigen::Vector3d sides = box.extents;
-        if (box.dimension == 2)
-            sides.z() = extrusion;
-        Impl::Obstacle o{std::make_shared<fcl::Boxd>(sides), fcl::Transform3d::Identity(), {}};
-        o.transform.linear() = box.rotation;
-        o.transform.translation() = box.center;
-        const Eigen::Vector3d half = 0.5 * (box.rotation.cwiseAbs() * sides);
-        o.box = Eigen::AlignedBox3d(box.center - half, box.center + half);
-        impl_->obstacles.push_back(std::move(o));
-    }
+    impl_->obstacles = fcl_geometry::obstacles(*scene_);
     const TriangleMeshPtr &world = scene_->meshes().world;
-    if (world)
-        impl_->obstacles.push_back({bvhModel(*world), fcl::Transform3d::Identity(), world->bounds()});
     const TriangleMeshPtr &robot = scene_->meshes().robot;
     if (robot)
     {
-        impl_->robotMesh = bvhModel(*robot);
+        impl_->robotMesh = fcl_geometry::bvhModel(*robot);
         impl_->robotReach = scene_->checkedLeverArm();
     }
     if (scene_->dimension() == 2 && world)
@@ -401,7 +342,7 @@ double ompl_ip::FclStateValidityChecker::poseClearance(const Eigen::Isometry3d &
     {
         const Eigen::Vector3d centre = pose * keypoints[i].position;
         const fcl::Transform3d tf = translationOf(centre);
-        for (const Impl::Obstacle &o : impl_->obstacles)
+        for (const fcl_geometry::Obstacle &o : impl_->obstacles)
             if (std::sqrt(o.box.squaredExteriorDistance(centre)) - keypoints[i].radius < clearance)
                 clearance = std::min(
                     clearance, separation(impl_->trueSpheres[i].get(), tf, o.geometry.get(), o.transform, colliding));

@@ -1,5 +1,6 @@
 #include "ompl_ip/optimization/MotionProblem.h"
 #include "ompl_ip/optimization/constraints/CollisionConstraint.h"
+#include "ompl_ip/optimization/constraints/MeshClearanceConstraint.h"
 #include "ompl_ip/optimization/constraints/GeodesicGoalConstraint.h"
 #include "ompl_ip/optimization/constraints/NaturalGoalConstraint.h"
 #include "ompl_ip/optimization/constraints/GoalPoseConstraint.h"
@@ -51,9 +52,23 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
         const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + settings.margin
                                                         : std::numeric_limits<double>::infinity();
+        // With the robot's mesh clearance: the steps where the sphere cover (fatter than the robot) cannot keep the
+        // margin are constrained on the mesh itself, the others on the cheap spheres.
+        std::vector<bool> onMesh(initial.steps() + 1, false);
+        std::vector<unsigned int> meshSteps;
+        if (settings.meshClearance)
+            for (unsigned int t = 1; t <= initial.steps(); ++t)
+                if (scene->keypointClearance(MeshClearanceConstraint::pose(evaluation, t)) < settings.margin)
+                {
+                    onMesh[t] = true;
+                    meshSteps.push_back(t);
+                }
+        if (!meshSteps.empty())
+            nlp->addConstraint(std::make_shared<MeshClearanceConstraint>(settings.meshClearance, evaluation,
+                                                                         settings.margin, meshSteps));
         auto collision = std::make_shared<CollisionConstraint>(
             scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionMidpoints,
-            settings.constraintCurvature, settings.collisionPerObstacle, reach);
+            settings.constraintCurvature, settings.collisionPerObstacle, reach, onMesh);
         if (collision->rowCount() > 0)
             nlp->addConstraint(collision);
     }

@@ -77,6 +77,7 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
                               "straight,stationary,flow");
     declareParam<unsigned int>("heat_resolution", this, &P::setHeatResolution, &P::getHeatResolution, "0:10:200");
     declareParam<double>("heat_inflation", this, &P::setHeatInflation, &P::getHeatInflation, "0.:0.1:1.");
+    declareParam<std::string>("collision_model", this, &P::setCollisionModel, &P::getCollisionModel, "spheres,mesh");
     declareParam<double>("geometry_length_scale", this, &P::setGeometryLengthScale, &P::getGeometryLengthScale,
                          "0.05:0.05:5.");
 
@@ -226,6 +227,14 @@ void ompl_ip::InteriorPoint::setHeatInflation(double fraction)
     field_.reset();
 }
 
+void ompl_ip::InteriorPoint::setCollisionModel(const std::string &model)
+{
+    if (model != "spheres" && model != "mesh")
+        throw InputError("InteriorPoint: unknown collision_model '" + model + "' (spheres or mesh)");
+    meshCollision_ = model == "mesh";
+    meshClearance_.reset();
+}
+
 void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
 {
     OMPL_IP_REQUIRE(rho > 0.0 && std::isfinite(rho), "geometry_length_scale must be > 0");
@@ -247,6 +256,14 @@ ompl_ip::MotionProblemSettings ompl_ip::InteriorPoint::scaledSettings() const
         settings.maxStep *= unit;
     settings.geometryLengthScale *= unit;
     settings.softminTemperature /= unit;
+    // The residuals of every cost are lengths (rotations through the lever arm): weights per squared robot size
+    // keep the objective, and Ipopt's tolerances on it, independent of the problem's unit.
+    const double perArea = 1.0 / (unit * unit);
+    settings.accelerationWeight *= perArea;
+    settings.velocityWeight *= perArea;
+    settings.posturalWeight *= perArea;
+    settings.geodesicWeight *= perArea;
+    settings.flowWeight *= perArea;
     return settings;
 }
 
@@ -299,6 +316,8 @@ void ompl_ip::InteriorPoint::setup()
                             "the scene be given to the constructor");
         scene_ = checker->scene();
     }
+    if (meshCollision_ && scene_->meshes().robot && !meshClearance_)
+        meshClearance_ = std::make_shared<MeshClearance>(scene_);
     // The goal-independent part of the geodesic field (grid, operators, factorizations) belongs to setup, as
     // OMPL's planners do their precomputation there; solve() only solves for the goal, within its time.
     if (needsGeodesicField())
@@ -484,6 +503,12 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
 
     // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
     MotionProblemSettings settings = scaledSettings();
+    if (meshCollision_ && scene_->meshes().robot)
+    {
+        if (!meshClearance_)
+            meshClearance_ = std::make_shared<MeshClearance>(scene_);
+        settings.meshClearance = meshClearance_;
+    }
     settings.posturalPose = goalPose;  // the goal state, or for a keypoint goal the start's orientation there
     const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const Eigen::Vector3d target =
@@ -518,6 +543,10 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         optimizationTime_ += lastResult_.time;
         evaluationTime_ += lastResult_.evaluationTime;
         constraintViolation_ = lastResult_.constraintViolation;
+        // Interrupted by the termination condition: the unconverged trajectory is not worth the time of checking it
+        // (the check would run past the time limit).
+        if (lastResult_.status == OptimizationStatus::STOPPED && ptc())
+            break;
         og::PathGeometric path = result.toPath(si_);
         if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
             rigid_body::poseToState(goalPose, path.getState(path.getStateCount() - 1), d);

@@ -2,6 +2,7 @@
 #define OMPL_IP_OPTIMIZATION_MOTION_PROBLEM_
 
 #include "ompl_ip/geodesic/GeodesicField.h"
+#include "ompl_ip/geometry/MeshClearance.h"
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/optimization/TrajectoryNlp.h"
 
@@ -59,6 +60,8 @@ namespace ompl_ip
         bool collisionPerObstacle{false};  //!< one collision row per step and obstacle instead of per step
         double maxStep{-1.0};     //!< largest position change per step (StepBoundConstraint); 0: 4 r_min; < 0: none
         double trustRadius{0.0};  //!< > 0: every variable within this of the initial trajectory (rotations / L)
+        MeshClearancePtr
+            meshClearance;  //!< set: collision rows on the robot's mesh (MeshClearanceConstraint), not its spheres
     };
 
     /** \brief The motion optimization problem (paper, Tables I and II) for \e scene from \e initial (whose q_0

@@ -188,6 +188,14 @@ namespace ompl_ip
         /** \brief Length scale of the workspace geometry map. */
         double getGeometryLengthScale() const { return settings_.geometryLengthScale; }
 
+        /** \brief What the collision rows constrain for a mesh robot: `spheres` (its sphere cover on the world's
+            distance grid: cheap, smooth, conservative, but fatter than the robot) or `mesh` (the robot mesh itself,
+            FCL's signed distance linearized per step, MeshClearanceConstraint). Robots of keypoint spheres always
+            use their spheres. */
+        void setCollisionModel(const std::string &model);
+        /** \brief `spheres` or `mesh`. */
+        std::string getCollisionModel() const { return meshCollision_ ? "mesh" : "spheres"; }
+
         /** \brief Ipopt's print level (0: silent). */
         void setPrintLevel(int level) { ipopt_.printLevel = level; }
         /** \brief Ipopt's print level. */
@@ -220,7 +228,8 @@ namespace ompl_ip
         const ScenePtr &scene() const { return scene_; }
 
         /** \brief The unit of the length parameters (margin, trust_region, max_step, geometry_length_scale, and the
-            inverse of softmin_temperature): the robot's size, the diameter of the ball about its origin that holds
+            inverse of softmin_temperature; the cost weights are per squared unit, their residuals being lengths):
+            the robot's size, the diameter of the ball about its origin that holds
             it (1 for the paper's bar of length 1). A problem scaled by any factor, as OMPL.app's are (in cm,
             inches, ...), is then solved the same way. 1 before the scene is known. */
         double lengthUnit() const;
@@ -291,6 +300,12 @@ namespace ompl_ip
         } initialization_{Initialization::FLOW};
         double heatInflation_{0.5};
         unsigned int heatResolution_{0};
+
+        /** \brief Whether a mesh robot's collision rows are on its mesh. */
+        bool meshCollision_{false};
+
+        /** \brief The robot mesh's clearance (built by setup() when meshCollision_ and the robot has a mesh). */
+        MeshClearancePtr meshClearance_;
         HeatMethodSettings heatSettings_;
         std::shared_ptr<const HeatMethodDistance> heat_;
         GeodesicFieldPtr field_;

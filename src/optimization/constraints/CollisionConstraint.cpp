@@ -7,7 +7,7 @@
 
 ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation,
                                                   double margin, double temperature, bool midpoints, bool curvature,
-                                                  bool perObstacle, double reach)
+                                                  bool perObstacle, double reach, const std::vector<bool> &skippedSteps)
     : ConstraintTerm("collision"),
       scene_(scene),
       steps_(evaluation.steps()),
@@ -48,8 +48,11 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     block_.resize(2 * n_, 2 * n_);
 
     const auto &keypoints = scene->robot().keypoints();
+    auto skipped = [&](unsigned int t) { return t < skippedSteps.size() && skippedSteps[t]; };
     for (unsigned int base = 0; base < (midpoints_ ? 2 * steps_ : steps_); ++base)
     {
+        if (base < steps_ ? skipped(base + 1) : (skipped(base - steps_) || skipped(base - steps_ + 1)))
+            continue;
         basePoints(evaluation, base);
         for (std::size_t g = 0; g < groups_.size(); ++g)
         {

@@ -22,7 +22,9 @@ namespace ompl_ip
         once (SignedDistanceField::coversManyObstacles(), a world mesh) gets one row per keypoint instead.
 
         Reach (optional): rows whose obstacles are all farther than \e reach from every keypoint at the initial
-        trajectory are left out (a trust region bounds how far keypoints can move, so they cannot matter).
+        trajectory are left out (a trust region bounds how far keypoints can move, so they cannot matter). Skipped
+        steps (optional, indexed 0..T): the steps another constraint covers get no rows, nor do the midpoints next
+        to them.
 
         Rows: up to G T (plus G T with midpoints), G = 1 or the obstacle count; step rows first (t major, obstacle
         minor), then midpoint rows. Jacobian: n entries per step row, 2n per midpoint row (n for the first,
@@ -42,7 +44,8 @@ namespace ompl_ip
             \e temperature, for trajectories shaped like \e evaluation's. */
         CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation, double margin,
                             double temperature, bool midpoints, bool curvature = true, bool perObstacle = false,
-                            double reach = std::numeric_limits<double>::infinity());
+                            double reach = std::numeric_limits<double>::infinity(),
+                            const std::vector<bool> &skippedSteps = {});
 
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
