@@ -58,10 +58,9 @@ namespace
 TEST(CliField, PlanarNarrowFieldAtTheDefaultResolution)
 {
     const std::string svg = picture("'" + problems + "planar_narrow.cfg'");
-    // [-2, 2]^2 at the automatic resolution: a passage as narrow as the bar (0.1) keeps free nodes at a spacing
-    // of half of it minus the inflation (half the 0.05 keypoint radius): ceil(4 / 0.025) + 1 = 161 nodes a side,
-    // one panel.
-    EXPECT_EQ(count(svg, "<rect class=\"cell\""), 161u * 161u);
+    // [-2, 2]^2 at the automatic resolution, for a robot of spheres the 100 nodes a side its scenes were tuned
+    // with (a mesh robot's comes from its narrowest extent: test_heat_method), one panel.
+    EXPECT_EQ(count(svg, "<rect class=\"cell\""), 100u * 100u);
     EXPECT_EQ(count(svg, "<g class=\"panel\">"), 1u);
     EXPECT_GT(count(svg, "class=\"arrow\""), 100u);
     EXPECT_EQ(count(svg, "class=\"goal\""), 1u);

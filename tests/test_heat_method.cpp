@@ -4,6 +4,7 @@
 #include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/geodesic/GridShortestPaths.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
+#include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/BoxSignedDistance.h"
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/util/Exception.h"
@@ -550,4 +551,65 @@ TEST(GeodesicField, DescentThroughTheMazeReachesTheGoalWhereTheStreamlineStops)
     EXPECT_LT(length, 2.0 * straight);
     // Far from every reached node there is no descent.
     EXPECT_TRUE(field.descent(Eigen::Vector3d(10.0, 10.0, 10.0)).empty());
+}
+
+namespace
+{
+    /** A planar scene of one wall across the whole workspace at x = 0.02, \e thickness thick, as a box obstacle or as a
+        world mesh (extruded over z in [0, 1]); with \e meshRobot, a 1.0 x 0.4 box robot mesh. */
+    ScenePtr thinWallScene(double thickness, bool asMesh, bool meshRobot)
+    {
+        const Eigen::Vector3d lower(-2, -2, 0), upper(2, 2, 0);
+        std::vector<OrientedBox> boxes;
+        SceneMeshes meshes;
+        if (asMesh)
+        {
+            auto wall = std::make_shared<TriangleMesh>(TriangleMesh::box(
+                Eigen::Vector3d(thickness, 6.0, 1.0), Eigen::Isometry3d(Eigen::Translation3d(0.02, 0, 0.5))));
+            meshes.world = wall;
+            meshes.worldDistance = std::make_shared<MeshDistanceGrid>(*wall, 2, Eigen::Vector3d(-3, -3, 0),
+                                                                      Eigen::Vector3d(3, 3, 0), 200, 0.5);
+        }
+        else
+            boxes.push_back(OrientedBox::planar(0.02, 0.0, thickness, 6.0));
+        if (meshRobot)
+        {
+            auto robot = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(1.0, 0.4, 1.0)));
+            robot->translate(Eigen::Vector3d(0, 0, 0.5));
+            meshes.robot = robot;
+        }
+        return std::make_shared<Scene>(2, lower, upper, boxes, KeypointRobot::bar(2, 1.0, 0.4, 3), meshes);
+    }
+}  // namespace
+
+TEST(HeatMethodDistance, AWallThinnerThanACellDoesNotLeak)
+{
+    // A wall 0.01 thick between the nodes x = 0 and x = 0.04 of a grid of spacing 0.04: no node is inside it, yet
+    // the other side is unreachable.
+    for (bool asMesh : {false, true})
+    {
+        const ScenePtr scene = thinWallScene(0.01, asMesh, false);
+        HeatMethodSettings settings;
+        settings.resolution = 101;
+        settings.inflation = 0.0;
+        const HeatMethodDistance heat(*scene, settings);
+        const Eigen::VectorXd phi = heat.distance(Eigen::Vector3d(-1.0, 0.0, 0.0));
+        const double unreachable = phi.maxCoeff();
+        EXPECT_DOUBLE_EQ(phi[static_cast<Eigen::Index>(heat.sourceNode(Eigen::Vector3d(1.0, 0.0, 0.0)))], unreachable)
+            << (asMesh ? "mesh" : "box");
+        EXPECT_LT(phi[static_cast<Eigen::Index>(heat.sourceNode(Eigen::Vector3d(-1.5, 1.0, 0.0)))], 2.0);
+    }
+}
+
+TEST(HeatMethodDistance, PassageResolutionFollowsAMeshRobotsNarrowestExtent)
+{
+    const double inflation = 0.05;
+    const ScenePtr spheres = thinWallScene(0.1, true, false), mesh = thinWallScene(0.1, true, true);
+    // Keypoint robots keep the minimum; a mesh robot 0.4 wide: spacing 0.2 - inflation - the grid's error bound.
+    EXPECT_EQ(HeatMethodDistance::passageResolution(*spheres, inflation, 100, 400), 100);
+    const double spacing = 0.2 - inflation - mesh->worldDistance()->errorBound();
+    EXPECT_EQ(HeatMethodDistance::passageResolution(*mesh, inflation, 10, 400),
+              static_cast<int>(std::ceil(4.0 / spacing) + 1.0));
+    EXPECT_EQ(HeatMethodDistance::passageResolution(*mesh, inflation, 10, 20), 20);
+    EXPECT_EQ(HeatMethodDistance::passageResolution(*mesh, 0.3, 10, 400), 400) << "no spacing is small enough";
 }

@@ -350,17 +350,16 @@ ompl_ip::HeatMethodDistance::~HeatMethodDistance() = default;
 
 int ompl_ip::HeatMethodDistance::passageResolution(const Scene &scene, double inflation, int minimum, int maximum)
 {
-    if (!scene.hasObstacles())
+    // Only a mesh robot's narrowest extent says how narrow its passages can be; the project's keypoint robots keep
+    // the grid their scenes were tuned with (finer grids measured worse on planar_narrow, benchmarks/README.md).
+    const TriangleMeshPtr &robot = scene.meshes().robot;
+    if (!scene.hasObstacles() || !robot)
         return minimum;
     const unsigned int d = scene.dimension();
-    double width = 2.0 * scene.robot().minRadius();
-    if (const TriangleMeshPtr &robot = scene.meshes().robot)
-    {
-        const Eigen::AlignedBox3d box = robot->bounds();
-        width = std::numeric_limits<double>::infinity();
-        for (unsigned int a = 0; a < d; ++a)
-            width = std::min(width, box.max()[a] - box.min()[a]);
-    }
+    const Eigen::AlignedBox3d box = robot->bounds();
+    double width = std::numeric_limits<double>::infinity();
+    for (unsigned int a = 0; a < d; ++a)
+        width = std::min(width, box.max()[a] - box.min()[a]);
     double errorBound = 0.0;
     for (const SignedDistanceFieldPtr &field : scene.obstacleDistances())
         errorBound = std::max(errorBound, field->errorBound());

@@ -407,8 +407,20 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
         roundSettings.trustRadius = 0.0;
     const double scale =
         settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);
+    // A region smaller than the spacing of the steps would let a round move each step by less than its own length:
+    // on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely change shape.
+    if (roundSettings.trustRadius > 0.0)
+    {
+        double travel = 0.0;
+        for (unsigned int t = 1; t <= trajectory.steps(); ++t)
+            travel += (trajectory.configurations().col(t) - trajectory.configurations().col(t - 1)).head(d).norm();
+        roundSettings.trustRadius = std::max(roundSettings.trustRadius, 1.25 * travel / trajectory.steps());
+    }
+    const double largestRadius = kTrustRegionGrowthLimit * roundSettings.trustRadius;
     do
     {
+        if (ptc())
+            break;
         anchor(trajectory);
         auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal);
         // A round only has to get across its region: a few dozen iterations, then re-centre.
@@ -438,6 +450,10 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
         // out of iterations) within its region continues from where it got, while it still gets somewhere.
         if ((converged && moved < 0.9 * roundSettings.trustRadius) || moved < 0.1 * roundSettings.trustRadius)
             break;
+        // A round that went to the edge of its region and still got somewhere: the linearization held that far, so
+        // the next region is larger (as TrajOpt's trust region expands after a successful step), up to a limit.
+        if (moved >= 0.9 * roundSettings.trustRadius && round.status != OptimizationStatus::INFEASIBLE)
+            roundSettings.trustRadius = std::min(kTrustRegionGrowth * roundSettings.trustRadius, largestRadius);
     } while (!ptc());
     return total;
 }

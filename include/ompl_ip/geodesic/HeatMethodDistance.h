@@ -86,11 +86,11 @@ namespace ompl_ip
         HeatMethodDistance &operator=(const HeatMethodDistance &) = delete;
 
         /** \brief The grid resolution (nodes along the longest side of \e scene's bounds) at which a passage just
-            wide enough for the robot (its narrowest extent: the robot mesh's smallest bounding-box side in the
-            motion's plane or space, else two of its smallest keypoint radii) keeps a line of free nodes through it,
-            given the conservative blocking of the constructor with \e inflation: a spacing of half that width
-            minus the inflation and the distance fields' error bound; clamped to [\e minimum, \e maximum] (\e minimum
-           without obstacles). */
+            wide enough for a mesh robot (its mesh's smallest bounding-box side in the motion's plane or space) keeps
+            a line of free nodes through it, given the conservative blocking of the constructor with \e inflation: a
+            spacing of half that width minus the inflation and the distance fields' error bound; clamped to
+            [\e minimum, \e maximum]. \e minimum for a robot of keypoint spheres (the project's scenes keep the grid
+            they were tuned with) and without obstacles. */
         static int passageResolution(const Scene &scene, double inflation, int minimum, int maximum);
 
         /** \brief The free mask of \e grid for \e scene: 1 where the signed distance to the nearest obstacle is

@@ -256,6 +256,12 @@ namespace ompl_ip
         /** \brief Ipopt iterations of one trust-region round (at most max_iterations). */
         static constexpr int kTrustRegionRoundIterations = 50;
 
+        /** \brief How much a trust region grows after a round that reached its edge without becoming infeasible. */
+        static constexpr double kTrustRegionGrowth = 1.5;
+
+        /** \brief The largest trust region, as a multiple of the trust_region parameter. */
+        static constexpr double kTrustRegionGrowthLimit = 8.0;
+
         /** \brief Whether the attractor, a term or the initialization needs the geodesic field. */
         bool needsGeodesicField() const;
 
