@@ -78,7 +78,9 @@ int main(int argc, char **argv)
         s.simple->setup();
         const double setupTime = ompl::time::seconds(ompl::time::now() - setupBegin);
         const bool startValid = si->isValid(s.simple->getProblemDefinition()->getStartState(0));
-        const ompl::base::PlannerStatus status = s.simple->solve(vm["time"].as<double>());
+        // The same termination condition as `ompl_ip plan` (the clock read at every check).
+        const ompl::base::PlannerStatus status =
+            s.simple->solve(ompl::base::timedPlannerTerminationCondition(vm["time"].as<double>()));
         const double solveTime = s.simple->getLastPlanComputationTime();
         const std::size_t checks = s.checker->calls();
         const double checkSeconds = s.checker->seconds();

@@ -118,7 +118,9 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
                 planner->getName().c_str(), setupTime);
 
     const ompl::time::point begin = ompl::time::now();
-    const ompl::base::PlannerStatus status = planner->solve(timeLimit);
+    // Planner::solve(double) checks a limit of a second or more from a thread every 0.1 s; this condition reads the
+    // clock at every check, so the planner stops as soon as it looks.
+    const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
     const double solveTime = ompl::time::seconds(ompl::time::now() - begin);
 
     ompl::geometric::PathGeometric path(si);
