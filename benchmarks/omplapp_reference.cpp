@@ -17,6 +17,7 @@
 #include <boost/algorithm/string.hpp>
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -96,13 +97,14 @@ int main(int argc, char **argv)
             }
             length = s.simple->getSolutionPath().length();
         }
+        auto number = [](double x) { return std::isfinite(x) ? std::to_string(x) : std::string("null"); };
         std::printf(
             "{\"problem\": \"%s\", \"planner\": \"%s\", \"seed\": %s, \"start_valid\": %s, \"exact\": %s, "
-            "\"status\": \"%s\", \"time\": %.6f, \"setup_time\": %.6f, \"simplify_time\": %.6f, \"raw_length\": %.6g, "
-            "\"length\": %.6g, \"checks\": %zu, \"check_us\": %.4f}\n",
+            "\"status\": \"%s\", \"time\": %.6f, \"setup_time\": %.6f, \"simplify_time\": %.6f, \"raw_length\": %s, "
+            "\"length\": %s, \"checks\": %zu, \"check_us\": %.4f}\n",
             s.problem.name.c_str(), plannerName.c_str(), seed.c_str(), startValid ? "true" : "false",
-            exact ? "true" : "false", status.asString().c_str(), solveTime, setupTime, simplifyTime, rawLength, length,
-            checks, checks ? 1e6 * checkSeconds / checks : 0.0);
+            exact ? "true" : "false", status.asString().c_str(), solveTime, setupTime, simplifyTime,
+            number(rawLength).c_str(), number(length).c_str(), checks, checks ? 1e6 * checkSeconds / checks : 0.0);
         std::fflush(stdout);
     }
     return 0;

@@ -11,6 +11,7 @@ times are over all runs, an unsolved run counting as the time limit; lengths are
 import glob
 import json
 import os
+import re
 import statistics
 import sys
 
@@ -25,7 +26,8 @@ def read(pattern):
             for line in f:
                 line = line.strip()
                 if line:
-                    rows.append(json.loads(line))
+                    # printf's nan (an unsolved run's length) is not JSON
+                    rows.append(json.loads(re.sub(r"(?<=: )-?nan\b", "null", line)))
     return rows
 
 

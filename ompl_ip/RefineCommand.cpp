@@ -96,6 +96,7 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
         JsonObject json;
         json.add("problem", problem.name)
             .add("refined", refined)
+            .add("optimized", result.optimized)
             .add("reason", result.reason)
             .add("time", elapsed)
             .add("refine_time", result.time)

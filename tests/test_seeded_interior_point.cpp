@@ -79,6 +79,32 @@ TEST(InteriorPointSimplifier, RefinesAnRrtConnectPathKeepingItsEnds)
     }
 }
 
+TEST(InteriorPointSimplifier, FallsBackToOmplsShortcutWhenTheOptimizerFails)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    const og::PathGeometric seed = rrtConnectPath(si, problem);
+    og::PathGeometric path = seed;
+    InteriorPointSimplifier refiner(si);
+    refiner.optimizer().setMaxIterations(1);  // stops far from a solution: the optimizer gives nothing valid
+    ASSERT_TRUE(refiner.refine(path, 30.0)) << refiner.lastResult().reason;
+    const RefinementResult &result = refiner.lastResult();
+    EXPECT_TRUE(result.refined);
+    EXPECT_FALSE(result.optimized);
+    EXPECT_NE(result.reason.find("shortcut"), std::string::npos) << result.reason;
+    EXPECT_LT(result.costAfter, result.costBefore);
+    EXPECT_NEAR(result.costAfter, path.length(), 1e-9);
+    EXPECT_TRUE(PathVerifier(si, problem.scene).verify(path).valid);
+    EXPECT_LT(si->distance(path.getState(0), seed.getState(0)), 1e-9);
+    EXPECT_LT(si->distance(path.getState(path.getStateCount() - 1), seed.getState(seed.getStateCount() - 1)), 1e-9);
+    // Without the shortcut there is nothing to fall back to: the input is kept.
+    og::PathGeometric kept = seed;
+    refiner.setShortcut(false);
+    EXPECT_FALSE(refiner.refine(kept, 30.0));
+    EXPECT_FALSE(refiner.lastResult().optimized);
+    EXPECT_EQ(kept.getStateCount(), seed.getStateCount());
+}
+
 TEST(InteriorPointSimplifier, LeavesAnOptimalPathAsItIs)
 {
     const Problem problem = loadProblem(problems + "planar_easy.cfg");

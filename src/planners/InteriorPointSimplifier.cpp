@@ -30,7 +30,10 @@ ompl_ip::InteriorPointSimplifier::InteriorPointSimplifier(const ob::SpaceInforma
     optimizer_->setName("InteriorPointSimplifier");
     optimizer_->setAttractor("euclidean");
     optimizer_->setRestarts(0);
+    repair_ = std::make_unique<PathRepair>(si_, scene_);
 }
+
+ompl_ip::InteriorPointSimplifier::~InteriorPointSimplifier() = default;
 
 double ompl_ip::InteriorPointSimplifier::cost(const og::PathGeometric &path) const
 {
@@ -43,6 +46,37 @@ bool ompl_ip::InteriorPointSimplifier::refuse(const std::string &reason)
     result_.reason = reason;
     result_.costAfter = result_.costBefore;
     return false;
+}
+
+bool ompl_ip::InteriorPointSimplifier::better(double after, double before) const
+{
+    const double tolerance = 1e-6 * std::max(1.0, std::abs(before));
+    return objective_
+               ? objective_->isCostBetterThan(ob::Cost(after), ob::Cost(before)) && std::abs(after - before) > tolerance
+               : after < before - tolerance;
+}
+
+bool ompl_ip::InteriorPointSimplifier::fallBack(og::PathGeometric &path, og::PathGeometric shortcut,
+                                                const ob::PlannerTerminationCondition &ptc, const std::string &reason)
+{
+    const double before = result_.costBefore;
+    if (!shortcut_ || !repair_->repair(shortcut, ptc).valid)
+        return refuse(reason);
+    // OMPL's B-spline smoothing rounds the shortcut's corners (fewer sharp turns, lower acceleration) where its
+    // motion checks allow; kept when it stays independently valid and no worse.
+    og::PathGeometric smoothed = shortcut;
+    og::PathSimplifier(si_, goal_, objective_).smoothBSpline(smoothed);
+    if (repair_->repair(smoothed, ptc).valid && !better(cost(shortcut), cost(smoothed)))
+        shortcut = smoothed;
+    const double after = cost(shortcut);
+    if (!better(after, before) || (goal_ && !goal_->isSatisfied(shortcut.getState(shortcut.getStateCount() - 1))))
+        return refuse(reason);
+    path = shortcut;
+    result_.refined = true;
+    result_.optimized = false;
+    result_.costAfter = after;
+    result_.reason = reason + "; OMPL's shortcut of the input is used";
+    return true;
 }
 
 bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, double maxTime)
@@ -105,23 +139,17 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     result_.iterations = optimizer_->lastResult().iterations;
     result_.steps = optimizer_->lastPath() ? static_cast<unsigned int>(optimizer_->lastPath()->getStateCount() - 1) : 0;
     if (status != ob::PlannerStatus::EXACT_SOLUTION)
-        return refuse(std::string("the optimizer found no valid path (") + status.asString() + ")");
+        return fallBack(path, initial, ptc,
+                        std::string("the optimizer found no valid path (") + status.asString() + ")");
     const auto refined = *pdef->getSolutionPath()->as<og::PathGeometric>();
     if (goal_ && !goal_->isSatisfied(refined.getState(refined.getStateCount() - 1)))
-        return refuse("the refined path does not end in the goal");
+        return fallBack(path, initial, ptc, "the refined path does not end in the goal");
     const double after = cost(refined);
-    const double tolerance = 1e-6 * std::max(1.0, std::abs(result_.costBefore));
-    const bool better = objective_ ? objective_->isCostBetterThan(ob::Cost(after), ob::Cost(result_.costBefore)) &&
-                                         std::abs(after - result_.costBefore) > tolerance
-                                   : after < result_.costBefore - tolerance;
-    if (!better)
-    {
-        refuse("the refined path is no better in the objective");
-        result_.costAfter = after;
-        return false;
-    }
+    if (!better(after, result_.costBefore))
+        return fallBack(path, initial, ptc, "the refined path is no better in the objective");
     path = refined;
     result_.refined = true;
+    result_.optimized = true;
     result_.costAfter = after;
     return true;
 }

@@ -3,6 +3,7 @@
 
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/PathRepair.h"
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/OptimizationObjective.h>
@@ -19,6 +20,7 @@ namespace ompl_ip
     struct RefinementResult
     {
         bool refined{false};         //!< whether the path was replaced
+        bool optimized{false};       //!< whether the replacement is the optimizer's (else OMPL's shortcut of the input)
         std::string reason;          //!< why it was not (empty when it was)
         double costBefore{0.0};      //!< the input path's cost in the chosen objective
         double costAfter{0.0};       //!< the optimized path's cost (the input's when there was none)
@@ -37,7 +39,10 @@ namespace ompl_ip
         keypoint moves more than its diameter between steps), optimizes it with every term of InteriorPoint from
         there, keeping its first and last states, and writes the result back only if it passes the independent
         validity check and OMPL's motion validator and is no worse in the chosen objective (path length when
-        none is given); otherwise the path is left as it was and lastResult() says why. As for PathSimplifier, the
+        none is given); when the optimizer's path is not that, the shortcut copy takes its place if it passes the
+        independent check (repaired by PathRepair where OMPL's shortcutting clipped a corner) and is better, so the
+        result is never worse than OMPL's own simplifier; otherwise the path is left as it was and lastResult() says
+        why. As for PathSimplifier, the
         input must be valid by the space's own checks (its states, and its motions by OMPL's motion validator),
         else it is refused; a clip between those checks is no obstacle to refining it, since the result passes the
         independent check or is not used. The optimizer is an InteriorPoint whose parameters are all settable
@@ -55,6 +60,7 @@ namespace ompl_ip
                                 const ompl::base::GoalPtr &goal = ompl::base::GoalPtr(),
                                 const ompl::base::OptimizationObjectivePtr &objective = nullptr,
                                 ScenePtr scene = nullptr);
+        ~InteriorPointSimplifier();
 
         /** \brief Refines \e path in place while \e ptc allows; true when it was replaced. */
         bool refine(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc);
@@ -86,14 +92,23 @@ namespace ompl_ip
         double cost(const ompl::geometric::PathGeometric &path) const;
 
     private:
+        /** \brief Whether a cost \e after is better than \e before (beyond rounding) in the chosen objective. */
+        bool better(double after, double before) const;
+
         /** \brief Refuses \e reason: fills result_ and returns false. */
         bool refuse(const std::string &reason);
+
+        /** \brief The optimizer's path was not used for \e reason: \e shortcut replaces \e path if it is valid (after
+            repair) and better, else refuse(). */
+        bool fallBack(ompl::geometric::PathGeometric &path, ompl::geometric::PathGeometric shortcut,
+                      const ompl::base::PlannerTerminationCondition &ptc, const std::string &reason);
 
         ompl::base::SpaceInformationPtr si_;
         ompl::base::GoalPtr goal_;
         ompl::base::OptimizationObjectivePtr objective_;
         ScenePtr scene_;
         std::shared_ptr<InteriorPoint> optimizer_;
+        std::unique_ptr<PathRepair> repair_;
         RefinementResult result_;
         bool shortcut_{true};
     };
