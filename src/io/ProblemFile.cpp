@@ -367,8 +367,8 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
         {
             auto grid =
                 std::make_shared<MeshDistanceGrid>(*worldMesh, dimension, gridLower, gridUpper, resolution, slice, 3);
-            OMPL_INFORM("%s: the world mesh's distance grid (%zu nodes, spacing %g) took %.3f s", file.c_str(),
-                        grid->grid().size(), grid->grid().spacing, grid->buildSeconds());
+            OMPL_INFORM("%s: the world mesh's distance grid (%zu nodes, spacing %g, %.1f MB) took %.3f s", file.c_str(),
+                        grid->grid().size(), grid->grid().spacing, grid->memoryBytes() / 1e6, grid->buildSeconds());
             return grid;
         };
     }

@@ -56,25 +56,32 @@ bool ompl_ip::InteriorPointSimplifier::better(double after, double before) const
                : after < before - tolerance;
 }
 
-bool ompl_ip::InteriorPointSimplifier::fallBack(og::PathGeometric &path, og::PathGeometric shortcut,
-                                                const ob::PlannerTerminationCondition &ptc, const std::string &reason)
+bool ompl_ip::InteriorPointSimplifier::prepareFallback(og::PathGeometric &shortcut,
+                                                       const ob::PlannerTerminationCondition &ptc)
 {
-    const double before = result_.costBefore;
-    if (!shortcut_ || !repair_->repair(shortcut, ptc).valid)
-        return refuse(reason);
+    if (!shortcut_)
+        return false;
     // OMPL's B-spline smoothing rounds the shortcut's corners (fewer sharp turns, lower acceleration) where its
     // motion checks allow; kept when it stays independently valid and no worse.
     og::PathGeometric smoothed = shortcut;
     og::PathSimplifier(si_, goal_, objective_).smoothBSpline(smoothed);
     if (repair_->repair(smoothed, ptc).valid && !better(cost(shortcut), cost(smoothed)))
         shortcut = smoothed;
-    const double after = cost(shortcut);
-    if (!better(after, before) || (goal_ && !goal_->isSatisfied(shortcut.getState(shortcut.getStateCount() - 1))))
+    else if (!repair_->repair(shortcut, ptc).valid)
+        return false;
+    return better(cost(shortcut), result_.costBefore) &&
+           (!goal_ || goal_->isSatisfied(shortcut.getState(shortcut.getStateCount() - 1)));
+}
+
+bool ompl_ip::InteriorPointSimplifier::fallBack(og::PathGeometric &path, const og::PathGeometric *shortcut,
+                                                const std::string &reason)
+{
+    if (!shortcut)
         return refuse(reason);
-    path = shortcut;
+    path = *shortcut;
     result_.refined = true;
     result_.optimized = false;
-    result_.costAfter = after;
+    result_.costAfter = cost(path);
     result_.reason = reason + "; OMPL's shortcut of the input is used";
     return true;
 }
@@ -124,6 +131,9 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
         simplifier.reduceVertices(initial);
         simplifier.shortcutPath(initial);
     }
+    // The answer when the optimizer gives nothing better, ready before it runs (it may run to the end of ptc).
+    og::PathGeometric shortcut = initial;
+    const og::PathGeometric *fallback = prepareFallback(shortcut, ptc) ? &shortcut : nullptr;
     optimizer_->setInitialPath(initial);
     ob::PlannerStatus status;
     try
@@ -139,14 +149,13 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     result_.iterations = optimizer_->lastResult().iterations;
     result_.steps = optimizer_->lastPath() ? static_cast<unsigned int>(optimizer_->lastPath()->getStateCount() - 1) : 0;
     if (status != ob::PlannerStatus::EXACT_SOLUTION)
-        return fallBack(path, initial, ptc,
-                        std::string("the optimizer found no valid path (") + status.asString() + ")");
+        return fallBack(path, fallback, std::string("the optimizer found no valid path (") + status.asString() + ")");
     const auto refined = *pdef->getSolutionPath()->as<og::PathGeometric>();
     if (goal_ && !goal_->isSatisfied(refined.getState(refined.getStateCount() - 1)))
-        return fallBack(path, initial, ptc, "the refined path does not end in the goal");
+        return fallBack(path, fallback, "the refined path does not end in the goal");
     const double after = cost(refined);
     if (!better(after, result_.costBefore))
-        return fallBack(path, initial, ptc, "the refined path is no better in the objective");
+        return fallBack(path, fallback, "the refined path is no better in the objective");
     path = refined;
     result_.refined = true;
     result_.optimized = true;

@@ -93,6 +93,9 @@ namespace ompl_ip
         /** \brief The values at the nodes, as given to the constructor. */
         const Eigen::VectorXd &values() const { return values_; }
 
+        /** \brief The bytes the node values and the spline's coefficients take. */
+        std::size_t memoryBytes() const { return sizeof(double) * (values_.size() + coefficients_.size()); }
+
     private:
         /** \brief The kernel for dimension \e D (2 or 3), with derivatives up to \e Order (0, 1 or 2): the
             gradient is written when Order >= 1, the Hessian when Order == 2. */

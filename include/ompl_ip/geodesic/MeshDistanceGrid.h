@@ -58,6 +58,9 @@ namespace ompl_ip
         /** \brief The signed distances at the nodes (before interpolation). */
         const Eigen::VectorXd &nodeDistances() const { return interpolation_.values(); }
 
+        /** \brief The bytes the grid's values and spline coefficients take. */
+        std::size_t memoryBytes() const { return interpolation_.memoryBytes(); }
+
         /** \brief The height of the 2D slice (unused in 3D). */
         double sliceHeight() const { return sliceHeight_; }
 

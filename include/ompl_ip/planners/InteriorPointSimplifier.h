@@ -98,10 +98,16 @@ namespace ompl_ip
         /** \brief Refuses \e reason: fills result_ and returns false. */
         bool refuse(const std::string &reason);
 
-        /** \brief The optimizer's path was not used for \e reason: \e shortcut replaces \e path if it is valid (after
-            repair) and better, else refuse(). */
-        bool fallBack(ompl::geometric::PathGeometric &path, ompl::geometric::PathGeometric shortcut,
-                      const ompl::base::PlannerTerminationCondition &ptc, const std::string &reason);
+        /** \brief Makes \e shortcut (OMPL's shortcut of the input) the fallback answer: B-spline smoothed where that
+            stays valid, repaired by PathRepair; true when it is independently valid, ends in the goal and is better
+            than the input. */
+        bool prepareFallback(ompl::geometric::PathGeometric &shortcut,
+                             const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** \brief The optimizer's path was not used for \e reason: \e shortcut (prepareFallback()'s, or null when
+            there is none) replaces \e path, else refuse(). */
+        bool fallBack(ompl::geometric::PathGeometric &path, const ompl::geometric::PathGeometric *shortcut,
+                      const std::string &reason);
 
         ompl::base::SpaceInformationPtr si_;
         ompl::base::GoalPtr goal_;
