@@ -46,7 +46,7 @@ run_problem() {
     if [ -f "$resources/$problem.path" ]; then
         local line code=0
         line=$("$build/bin/ompl_ip" refine "$cfg" --path-in "$resources/$problem.path" --time "$limit" --json 2>/dev/null) || code=$?
-        [ -n "$line" ] || line="{}"
+        [ -n "$line" ] || line="{\"refined\": null}"
         echo "${line%\}}, \"problem_file\": \"$name\", \"exit_code\": $code}" >> "$out/refine-$worker.jsonl"
     fi
 }

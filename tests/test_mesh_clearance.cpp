@@ -3,6 +3,7 @@
 
 #include "FiniteDifference.h"
 #include "NlpMaps.h"
+#include "RandomPose.h"
 
 #include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
@@ -36,21 +37,10 @@ namespace
                                        std::vector<OrientedBox>{}, coverMeshWithSpheres(*robot, dimension, 6), meshes);
     }
 
+    /** A random pose with x in [\e xMin, \e xMax] and y, z in [-1, 1]. */
     Eigen::Isometry3d randomPose(std::mt19937 &random, unsigned int dimension, double xMin, double xMax)
     {
-        std::uniform_real_distribution<double> x(xMin, xMax), yz(-1.0, 1.0), angle(-M_PI, M_PI);
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        if (dimension == 2)
-        {
-            pose.linear() = Eigen::AngleAxisd(angle(random), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-            pose.translation() = Eigen::Vector3d(x(random), yz(random), 0.0);
-        }
-        else
-        {
-            pose.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
-            pose.translation() = Eigen::Vector3d(x(random), yz(random), yz(random));
-        }
-        return pose;
+        return test::randomPose(random, dimension, Eigen::Vector3d(xMin, -1.0, -1.0), Eigen::Vector3d(xMax, 1.0, 1.0));
     }
 }  // namespace
 

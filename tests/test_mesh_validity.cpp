@@ -1,6 +1,8 @@
 // FCL on meshes: a world mesh and a robot mesh as BVH models agree with the same geometry as boxes and
 // spheres; the continuous motion validator finds what a coarse discrete check misses.
 
+#include "RandomPose.h"
+
 #include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/ContinuousMotionValidator.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
@@ -73,19 +75,7 @@ namespace
 
     Eigen::Isometry3d randomPose(std::mt19937 &random, unsigned int dimension)
     {
-        std::uniform_real_distribution<double> u(-1.8, 1.8), angle(-M_PI, M_PI);
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        if (dimension == 2)
-        {
-            pose.linear() = Eigen::AngleAxisd(angle(random), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-            pose.translation() = Eigen::Vector3d(u(random), u(random), 0.0);
-        }
-        else
-        {
-            pose.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
-            pose.translation() = Eigen::Vector3d(u(random), u(random), u(random));
-        }
-        return pose;
+        return test::randomPose(random, dimension, Eigen::Vector3d::Constant(-1.8), Eigen::Vector3d::Constant(1.8));
     }
 }  // namespace
 
