@@ -95,15 +95,16 @@ def main():
 
     if refines:
         print("\n### `ompl_ip refine` on OMPL.app's reference paths\n")
-        print("| problem | exit | refined | time (s) | length before → after | acceleration cost before → after | "
-              "valid before → after | repaired segments |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("Optimized: the optimizer's path (else OMPL's shortcut of the input, B-spline smoothed, repaired).\n")
+        print("| problem | exit | refined | optimized | time (s) | length before → after | "
+              "acceleration cost before → after | valid before → after | repaired segments |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for p in problems:
             for r in [r for r in refines if r.get("problem_file") == p]:
                 if "before_length" not in r:
-                    print(f"| {p} | {r.get('exit_code')} | – | – | – | – | – | – |")
+                    print(f"| {p} | {r.get('exit_code')} | – | – | – | – | – | – | – |")
                     continue
-                print(f"| {p} | {r['exit_code']} | {r['refined']} | {fmt(r['time'], 2)} | "
+                print(f"| {p} | {r['exit_code']} | {r['refined']} | {r.get('optimized', '–')} | {fmt(r['time'], 2)} | "
                       f"{fmt(r['before_length'], 1)} → {fmt(r['after_length'], 1)} | "
                       f"{r['before_acceleration_cost']:.3g} → {r['after_acceleration_cost']:.3g} | "
                       f"{r['before_valid']} → {r['after_valid']} | {r.get('repaired_segments', 0)} |")
