@@ -97,7 +97,14 @@ int main(int argc, char **argv)
         for (std::size_t i = 0; i < states.size(); ++i)
         {
             valid += ours[i];
-            disagreements += ours[i] != bare[i] ? 1 : 0;
+            if (ours[i] != bare[i])
+            {
+                ++disagreements;
+                // Which way, and how close the meshes are there (FCL's distance; 0 when touching).
+                std::fprintf(stderr, "%s: state %zu: ompl_ip says %s, bare fcl::collide %s; clearance %g\n",
+                             problem.name.c_str(), i, ours[i] ? "valid" : "invalid", bare[i] ? "valid" : "invalid",
+                             si->getStateValidityChecker()->clearance(states[i]));
+            }
         }
         std::printf("| %s | %d | %d | %zu / %zu | %.2f | %.2f | %.2f | %zu |\n", problem.name.c_str(), robot.num_tris,
                     world.num_tris, valid, states.size(), 1e6 * bareSeconds, 1e6 * ourSeconds, ourSeconds / bareSeconds,
