@@ -186,20 +186,23 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
             if (!exact || !pdef->getSolutionPath())
                 return;
             ompl::geometric::PathGeometric path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            ompl::geometric::PathGeometric unsimplified(si);  // empty unless simplified
             double simplifyTime = 0.0;
             if (simplify && !ours(planner))
             {
+                unsimplified = path;
                 const ompl::time::point begin = ompl::time::now();
                 ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, timeLimit);
                 simplifyTime = ompl::time::seconds(ompl::time::now() - begin);
             }
             // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: such
             // stretches get exactly checked detours (as `ompl_ip plan` does), then every metric is measured.
-            const RepairResult repair =
-                repairer.repair(path, ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)));
+            const RepairResult repair = repairer.repairSimplified(
+                path, unsimplified, ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)));
             const PathMetrics metrics = measurePath(si, problem.scene, path);
             run["repair time REAL"] = text(repair.time);
             run["repaired segments INTEGER"] = std::to_string(repair.repairedSegments);
+            run["unsimplified BOOLEAN"] = repair.reverted ? "1" : "0";
             run["postprocessing time REAL"] = text(simplifyTime);
             run["final length REAL"] = text(metrics.length);
             run["final smoothness REAL"] = text(metrics.smoothness);

@@ -123,7 +123,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
     const double solveTime = ompl::time::seconds(ompl::time::now() - begin);
 
-    ompl::geometric::PathGeometric path(si);
+    ompl::geometric::PathGeometric path(si), unsimplified(si);
     double simplifyDuration = 0.0;
     const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     if (pdef->hasSolution())
@@ -135,17 +135,20 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
                           std::dynamic_pointer_cast<SeededInteriorPoint>(planner) != nullptr;
         if (exact && simplifyTime > 0.0 && (!ours || !vm["simplify-time"].defaulted()))
         {
+            unsimplified = path;
             const ompl::time::point simplifyBegin = ompl::time::now();
             ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, simplifyTime);
             simplifyDuration = ompl::time::seconds(ompl::time::now() - simplifyBegin);
         }
     }
     // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: the
-    // independent check finds it, and the repair replaces such segments by exactly checked detours.
+    // independent check finds it, and the repair replaces such segments by exactly checked detours (or, where the
+    // simplifier's shortcuts cannot be repaired, keeps the planner's own path if that passes).
     const PathRepair repairer(si, problem.scene);
     const RepairResult repair =
         path.getStateCount() > 0
-            ? repairer.repair(path, ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0))
+            ? repairer.repairSimplified(path, unsimplified,
+                                        ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0))
             : RepairResult{};
     const PathVerification &verification = repair.verification;
     const bool valid = exact && verification.valid;
@@ -188,6 +191,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             .add("simplify_time", simplifyDuration)
             .add("repair_time", repair.time)
             .add("repaired_segments", static_cast<long long>(repair.repairedSegments))
+            .add("unsimplified", repair.reverted)
             .add("length", path.getStateCount() ? path.length() : NAN)
             .add("smoothness", path.getStateCount() > 2 ? path.smoothness() : (path.getStateCount() ? 0.0 : NAN))
             .add("clearance_min", verification.minClearance)

@@ -209,3 +209,47 @@ TEST(PathRepair, LeavesAPathWithAnInvalidStateAlone)
     EXPECT_FALSE(result.reason.empty());
     EXPECT_EQ(path.getStateCount(), 2u);
 }
+
+TEST(PathRepair, KeepsThePlannersOwnPathWhereItsSimplificationCannotBeRepaired)
+{
+    const ScenePtr scene = wallScene();
+    auto si = createSpaceInformation(scene);
+    // The planner's path through the gap, in free motions; a "simplification" of it that cuts through the upper
+    // wall with a state inside it (not repairable: PathRepair leaves invalid states alone).
+    ompl::base::ScopedState<> a(si), gapBefore(si), gapAfter(si), c(si), inWall(si);
+    rigid_body::poseToState(rigid_body::planarPose(-1.5, 0.0, 0.0), a.get(), 2);
+    rigid_body::poseToState(rigid_body::planarPose(-0.5, 0.0, 0.0), gapBefore.get(), 2);
+    rigid_body::poseToState(rigid_body::planarPose(0.5, 0.0, 0.0), gapAfter.get(), 2);
+    rigid_body::poseToState(rigid_body::planarPose(1.5, 1.5, 0.0), c.get(), 2);
+    rigid_body::poseToState(rigid_body::planarPose(0.0, 1.1, 0.0), inWall.get(), 2);
+    ompl::geometric::PathGeometric original(si), simplified(si);
+    for (const auto *s : {&a, &gapBefore, &gapAfter, &c})
+        original.append(s->get());
+    for (const auto *s : {&a, &inWall, &c})
+        simplified.append(s->get());
+    const PathRepair repair(si, scene);
+    ASSERT_TRUE(repair.verifier().verify(original).valid);
+    ASSERT_FALSE(si->isValid(inWall.get()));
+
+    const auto ptc = ompl::base::timedPlannerTerminationCondition(2.0);
+    ompl::geometric::PathGeometric path = simplified;
+    const RepairResult result = repair.repairSimplified(path, original, ptc);
+    EXPECT_TRUE(result.valid) << result.reason;
+    EXPECT_TRUE(result.reverted);
+    ASSERT_EQ(path.getStateCount(), original.getStateCount());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        EXPECT_EQ(si->distance(path.getState(i), original.getState(i)), 0.0);
+
+    // A repairable simplification is kept (not reverted); without an original there is nothing to fall back to.
+    ompl::geometric::PathGeometric direct(si, a.get(), gapAfter.get());
+    direct.append(c.get());
+    const RepairResult kept = repair.repairSimplified(direct, original, ptc);
+    EXPECT_TRUE(kept.valid) << kept.reason;
+    EXPECT_FALSE(kept.reverted);
+    EXPECT_EQ(direct.getStateCount(), 3u);
+    ompl::geometric::PathGeometric alone = simplified;
+    const RepairResult none = repair.repairSimplified(alone, ompl::geometric::PathGeometric(si), ptc);
+    EXPECT_FALSE(none.valid);
+    EXPECT_FALSE(none.reverted);
+    EXPECT_EQ(alone.getStateCount(), 3u);
+}

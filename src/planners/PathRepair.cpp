@@ -200,3 +200,27 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
     result.time = ompl::time::seconds(ompl::time::now() - begin);
     return result;
 }
+
+ompl_ip::RepairResult ompl_ip::PathRepair::repairSimplified(og::PathGeometric &simplified,
+                                                            const og::PathGeometric &original,
+                                                            const ob::PlannerTerminationCondition &ptc) const
+{
+    RepairResult result = repair(simplified, ptc);
+    if (result.valid || original.getStateCount() == 0)
+        return result;
+    // The simplifier's long shortcuts can clip where no local detour exists (alpha-1.5, Apartment); the planner's
+    // own path, of shorter motions, usually passes or is repairable. Its check runs even when ptc has ended.
+    og::PathGeometric fallback = original;
+    RepairResult second = repair(fallback, ptc);
+    second.time += result.time;
+    if (!second.valid)
+    {
+        result.time = second.time;
+        return result;
+    }
+    OMPL_INFORM("PathRepair: the simplified path could not be repaired (%s); the unsimplified path is used",
+                result.reason.c_str());
+    simplified = fallback;
+    second.reverted = true;
+    return second;
+}

@@ -148,10 +148,11 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         // Shortcut first (OMPL's own, a few milliseconds): the answer when the refinement does not finish. The seed
         // planner checked motions at the space's resolution; a clip between its checks is repaired before the seed
         // counts as a solution (never a path the independent check refuses).
+        const og::PathGeometric unsimplified = *seed;
         og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
         shortcutter.reduceVertices(*seed);
         shortcutter.shortcutPath(*seed);
-        const bool seedValid = repair_->repair(*seed, ptc).valid;
+        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, ptc).valid;
         if (seedValid)
         {
             seeded = true;

@@ -18,6 +18,7 @@ namespace ompl_ip
         double time{0.0};                  //!< wall time of the call, seconds
         std::string reason;                //!< why the path is still invalid (empty when valid)
         PathVerification verification;     //!< the independent check of the path as it is now
+        bool reverted{false};  //!< repairSimplified() kept the unsimplified path (its simplification was not repaired)
     };
 
     /** \brief Makes a path that OMPL's discrete motion checking accepted pass the independent check
@@ -41,6 +42,14 @@ namespace ompl_ip
             seconds; returns what it did. */
         RepairResult repair(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc,
                             double segmentTime = 1.0) const;
+
+        /** \brief Repairs \e simplified, a simplification of \e original (OMPL's PathSimplifier: its long shortcuts
+            may clip where no local detour is found); when that fails and \e original is not empty, \e
+            original is repaired instead and, if that works, replaces \e simplified. The result says which was
+            kept in its \c reverted flag. */
+        RepairResult repairSimplified(ompl::geometric::PathGeometric &simplified,
+                                      const ompl::geometric::PathGeometric &original,
+                                      const ompl::base::PlannerTerminationCondition &ptc) const;
 
         /** \brief The independent check this repair satisfies. */
         const PathVerifier &verifier() const { return verifier_; }
