@@ -198,7 +198,8 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
             // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: such
             // stretches get exactly checked detours (as `ompl_ip plan` does), then every metric is measured.
             const RepairResult repair = repairer.repairSimplified(
-                path, unsimplified, ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)));
+                path, unsimplified,
+                [&] { return ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)); });
             const PathMetrics metrics = measurePath(si, problem.scene, path);
             run["repair time REAL"] = text(repair.time);
             run["repaired segments INTEGER"] = std::to_string(repair.repairedSegments);

@@ -147,8 +147,9 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     const PathRepair repairer(si, problem.scene);
     const RepairResult repair =
         path.getStateCount() > 0
-            ? repairer.repairSimplified(path, unsimplified,
-                                        ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0))
+            ? repairer.repairSimplified(
+                  path, unsimplified,
+                  [&] { return ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0); })
             : RepairResult{};
     const PathVerification &verification = repair.verification;
     const bool valid = exact && verification.valid;

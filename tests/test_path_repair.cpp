@@ -231,24 +231,32 @@ TEST(PathRepair, KeepsThePlannersOwnPathWhereItsSimplificationCannotBeRepaired)
     ASSERT_TRUE(repair.verifier().verify(original).valid);
     ASSERT_FALSE(si->isValid(inWall.get()));
 
-    const auto ptc = ompl::base::timedPlannerTerminationCondition(2.0);
+    const auto budget = [] { return ompl::base::timedPlannerTerminationCondition(2.0); };
     ompl::geometric::PathGeometric path = simplified;
-    const RepairResult result = repair.repairSimplified(path, original, ptc);
+    const RepairResult result = repair.repairSimplified(path, original, budget);
     EXPECT_TRUE(result.valid) << result.reason;
     EXPECT_TRUE(result.reverted);
     ASSERT_EQ(path.getStateCount(), original.getStateCount());
     for (std::size_t i = 0; i < path.getStateCount(); ++i)
         EXPECT_EQ(si->distance(path.getState(i), original.getState(i)), 0.0);
 
+    // Under a planner's condition that has ended there is no time for the fallback.
+    ompl::geometric::PathGeometric late = simplified;
+    const RepairResult ended =
+        repair.repairSimplified(late, original, [] { return ompl::base::plannerAlwaysTerminatingCondition(); });
+    EXPECT_FALSE(ended.valid);
+    EXPECT_FALSE(ended.reverted);
+    EXPECT_EQ(late.getStateCount(), 3u);
+
     // A repairable simplification is kept (not reverted); without an original there is nothing to fall back to.
     ompl::geometric::PathGeometric direct(si, a.get(), gapAfter.get());
     direct.append(c.get());
-    const RepairResult kept = repair.repairSimplified(direct, original, ptc);
+    const RepairResult kept = repair.repairSimplified(direct, original, budget);
     EXPECT_TRUE(kept.valid) << kept.reason;
     EXPECT_FALSE(kept.reverted);
     EXPECT_EQ(direct.getStateCount(), 3u);
     ompl::geometric::PathGeometric alone = simplified;
-    const RepairResult none = repair.repairSimplified(alone, ompl::geometric::PathGeometric(si), ptc);
+    const RepairResult none = repair.repairSimplified(alone, ompl::geometric::PathGeometric(si), budget);
     EXPECT_FALSE(none.valid);
     EXPECT_FALSE(none.reverted);
     EXPECT_EQ(alone.getStateCount(), 3u);

@@ -59,7 +59,7 @@ bool ompl_ip::InteriorPointSimplifier::better(double after, double before) const
 bool ompl_ip::InteriorPointSimplifier::prepareFallback(og::PathGeometric &shortcut,
                                                        const ob::PlannerTerminationCondition &ptc)
 {
-    if (!shortcut_)
+    if (!shortcut_ || ptc())
         return false;
     // OMPL's B-spline smoothing rounds the shortcut's corners (fewer sharp turns, lower acceleration) where its
     // motion checks allow; kept when it stays independently valid and no worse.
@@ -67,8 +67,8 @@ bool ompl_ip::InteriorPointSimplifier::prepareFallback(og::PathGeometric &shortc
     og::PathSimplifier(si_, goal_, objective_).smoothBSpline(smoothed);
     if (repair_->repair(smoothed, ptc).valid && !better(cost(shortcut), cost(smoothed)))
         shortcut = smoothed;
-    else if (!repair_->repair(shortcut, ptc).valid)
-        return false;
+    else if (ptc() || !repair_->repair(shortcut, ptc).valid)
+        return false;  // (a repair checks its path even when ptc has ended: not a second time then)
     return better(cost(shortcut), result_.costBefore) &&
            (!goal_ || goal_->isSatisfied(shortcut.getState(shortcut.getStateCount() - 1)));
 }

@@ -203,13 +203,16 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
 
 ompl_ip::RepairResult ompl_ip::PathRepair::repairSimplified(og::PathGeometric &simplified,
                                                             const og::PathGeometric &original,
-                                                            const ob::PlannerTerminationCondition &ptc) const
+                                                            const TerminationBudget &budget) const
 {
-    RepairResult result = repair(simplified, ptc);
+    RepairResult result = repair(simplified, budget());
     if (result.valid || original.getStateCount() == 0)
         return result;
     // The simplifier's long shortcuts can clip where no local detour exists (alpha-1.5, Apartment); the planner's
-    // own path, of shorter motions, usually passes or is repairable. Its check runs even when ptc has ended.
+    // own path, of shorter motions, usually passes or is repairable.
+    const ob::PlannerTerminationCondition ptc = budget();
+    if (ptc())
+        return result;  // no time left for it (a planner's condition that has ended)
     og::PathGeometric fallback = original;
     RepairResult second = repair(fallback, ptc);
     second.time += result.time;

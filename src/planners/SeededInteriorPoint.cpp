@@ -152,7 +152,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
         shortcutter.reduceVertices(*seed);
         shortcutter.shortcutPath(*seed);
-        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, ptc).valid;
+        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return ptc; }).valid;
         if (seedValid)
         {
             seeded = true;

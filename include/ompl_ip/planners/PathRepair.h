@@ -8,6 +8,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <functional>
+
 namespace ompl_ip
 {
     /** \brief What PathRepair::repair() did. */
@@ -43,13 +45,17 @@ namespace ompl_ip
         RepairResult repair(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc,
                             double segmentTime = 1.0) const;
 
+        /** \brief Each repair's termination condition: a fresh timer for a repair budget, or a planner's own
+            condition shared by both. */
+        using TerminationBudget = std::function<ompl::base::PlannerTerminationCondition()>;
+
         /** \brief Repairs \e simplified, a simplification of \e original (OMPL's PathSimplifier: its long shortcuts
-            may clip where no local detour is found); when that fails and \e original is not empty, \e
-            original is repaired instead and, if that works, replaces \e simplified. The result says which was
-            kept in its \c reverted flag. */
+            may clip where no local detour is found), under budget(); when that fails and \e original is not
+            empty, \e original is repaired instead under a new budget() (unless that has ended already) and, if
+            that works, replaces \e simplified. The result says which was kept in its \c reverted flag. */
         RepairResult repairSimplified(ompl::geometric::PathGeometric &simplified,
                                       const ompl::geometric::PathGeometric &original,
-                                      const ompl::base::PlannerTerminationCondition &ptc) const;
+                                      const TerminationBudget &budget) const;
 
         /** \brief The independent check this repair satisfies. */
         const PathVerifier &verifier() const { return verifier_; }
