@@ -2,6 +2,8 @@
 #include "IpoptAdapter.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <ompl/util/Console.h>
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
@@ -31,8 +33,9 @@ namespace
         switch (status)
         {
             case Ipopt::Solve_Succeeded:
-            case Ipopt::Feasible_Point_Found:
                 return S::SOLVED;
+            case Ipopt::Feasible_Point_Found:
+                return S::FEASIBLE;
             case Ipopt::Solved_To_Acceptable_Level:
                 return S::ACCEPTABLE;
             case Ipopt::Infeasible_Problem_Detected:
@@ -68,6 +71,10 @@ const char *ompl_ip::toString(OptimizationStatus status)
             return "solved";
         case OptimizationStatus::ACCEPTABLE:
             return "acceptable";
+        case OptimizationStatus::STALLED:
+            return "stalled";
+        case OptimizationStatus::FEASIBLE:
+            return "feasible";
         case OptimizationStatus::INFEASIBLE:
             return "infeasible";
         case OptimizationStatus::ITERATION_LIMIT:
@@ -78,6 +85,12 @@ const char *ompl_ip::toString(OptimizationStatus status)
         default:
             return "failed";
     }
+}
+
+bool ompl_ip::endsAtUsableIterate(OptimizationStatus status)
+{
+    return status == OptimizationStatus::SOLVED || status == OptimizationStatus::ACCEPTABLE ||
+           status == OptimizationStatus::STALLED || status == OptimizationStatus::FEASIBLE;
 }
 
 ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp &nlp,
@@ -93,34 +106,51 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
     const auto begin = std::chrono::steady_clock::now();
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList &list = *app->Options();
-    list.SetIntegerValue("print_level", options.printLevel);
-    list.SetStringValue("sb", "yes");
-    list.SetNumericValue("tol", options.tolerance);
-    list.SetNumericValue("constr_viol_tol", options.constraintTolerance);
-    list.SetNumericValue("acceptable_tol", options.acceptableTolerance);
-    list.SetIntegerValue("acceptable_iter", options.acceptableIterations);
-    list.SetIntegerValue("max_iter", options.maxIterations);
-    list.SetStringValue("mu_strategy", options.muStrategy);
+    // Every option is checked as it is set (Ipopt returns false for an unknown name or a bad value).
+    std::string rejected;
+    auto check = [&rejected](bool accepted, const std::string &key, const std::string &value)
+    {
+        if (!accepted)
+            rejected += (rejected.empty() ? "" : ", ") + key + "=" + value;
+    };
+    auto setString = [&](const std::string &key, const std::string &value)
+    { check(list.SetStringValue(key, value), key, value); };
+    auto setInteger = [&](const std::string &key, int value)
+    { check(list.SetIntegerValue(key, value), key, std::to_string(value)); };
+    auto setNumber = [&](const std::string &key, double value)
+    { check(list.SetNumericValue(key, value), key, std::to_string(value)); };
+    setInteger("print_level", options.printLevel);
+    setString("sb", "yes");
+    setNumber("tol", options.tolerance);
+    setNumber("constr_viol_tol", options.constraintTolerance);
+    setNumber("acceptable_tol", options.acceptableTolerance);
+    setInteger("acceptable_iter", options.acceptableIterations);
+    setInteger("max_iter", options.maxIterations);
+    setString("mu_strategy", options.muStrategy);
     if (options.muStrategy == "adaptive")
-        list.SetStringValue("mu_oracle", options.muOracle);
-    list.SetStringValue("hessian_approximation", options.limitedMemory ? "limited-memory" : "exact");
+        setString("mu_oracle", options.muOracle);
+    setString("hessian_approximation", options.limitedMemory ? "limited-memory" : "exact");
     for (const auto &[key, value] : options.stringOptions)
-        list.SetStringValue(key, value);
+        setString(key, value);
     for (const auto &[key, value] : options.integerOptions)
-        list.SetIntegerValue(key, value);
+        setInteger(key, value);
     for (const auto &[key, value] : options.numericOptions)
-        list.SetNumericValue(key, value);
+        setNumber(key, value);
 
     OptimizationResult result;
-    if (app->Initialize() != Ipopt::Solve_Succeeded)
+    // An empty file name: Ipopt reads no ipopt.opt from the working directory behind our options' back.
+    if (!rejected.empty() || app->Initialize(std::string()) != Ipopt::Solve_Succeeded)
     {
         result.ipoptStatus = Ipopt::Invalid_Option;
+        result.message =
+            rejected.empty() ? std::string("Ipopt's Initialize() failed") : "Ipopt rejected the option(s) " + rejected;
+        OMPL_ERROR("%s", result.message.c_str());
         return result;
     }
     Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress, options);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
     result.ipoptStatus = static_cast<int>(status);
-    result.status = adapter->stalled() ? OptimizationStatus::ACCEPTABLE : mapStatus(status);
+    result.status = adapter->stalled() ? OptimizationStatus::STALLED : mapStatus(status);
     result.iterations = adapter->iterations();
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics(); Ipopt::IsValid(statistics))
         result.iterations = static_cast<unsigned int>(statistics->IterationCount());

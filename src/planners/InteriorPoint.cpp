@@ -444,8 +444,7 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
         if (roundSettings.trustRadius <= 0.0 || round.status == OptimizationStatus::STOPPED ||
             round.status == OptimizationStatus::FAILED)
             break;
-        const bool converged =
-            round.status == OptimizationStatus::SOLVED || round.status == OptimizationStatus::ACCEPTABLE;
+        const bool converged = endsAtUsableIterate(round.status);
         // Done when a round converged inside its region; a round that could not reach the goal (infeasible or
         // out of iterations) within its region continues from where it got, while it still gets somewhere.
         if ((converged && moved < 0.9 * roundSettings.trustRadius) || moved < 0.1 * roundSettings.trustRadius)
@@ -569,8 +568,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         double distance = 0.0;
         const bool reached = pdef_->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1), &distance);
         std::string reason;
-        const bool converged =
-            lastResult_.status == OptimizationStatus::SOLVED || lastResult_.status == OptimizationStatus::ACCEPTABLE;
+        const bool converged = endsAtUsableIterate(lastResult_.status);
         const bool valid = pathIsValid(path, reason);
         lastPath_ = path;
         lastPathValid_ = valid;

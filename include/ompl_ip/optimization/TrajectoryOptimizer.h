@@ -14,8 +14,10 @@ namespace ompl_ip
     /** \brief What became of an optimization, from Ipopt's return status. */
     enum class OptimizationStatus
     {
-        SOLVED,           //!< converged to the tolerance (Solve_Succeeded, Feasible_Point_Found)
-        ACCEPTABLE,       //!< converged to the acceptable tolerance
+        SOLVED,           //!< converged to the tolerance (Solve_Succeeded)
+        ACCEPTABLE,       //!< converged to the acceptable tolerance (Solved_To_Acceptable_Level)
+        STALLED,          //!< stopped early: feasible, and the objective had stopped improving (IpoptOptions::stall*)
+        FEASIBLE,         //!< a feasible point without optimality (Feasible_Point_Found)
         INFEASIBLE,       //!< Ipopt found the constraints locally infeasible
         ITERATION_LIMIT,  //!< the iteration cap was reached
         STOPPED,          //!< the termination condition fired (or a CPU time limit)
@@ -24,6 +26,10 @@ namespace ompl_ip
 
     /** \brief A readable name of a status. */
     const char *toString(OptimizationStatus status);
+
+    /** \brief Whether a solve that ended with \e status left an iterate worth using: converged (SOLVED,
+        ACCEPTABLE) or feasible and no longer improving (STALLED, FEASIBLE). Whoever uses it still checks it. */
+    bool endsAtUsableIterate(OptimizationStatus status);
 
     /** \brief The outcome of TrajectoryOptimizer::optimize(). */
     struct OptimizationResult
@@ -35,13 +41,15 @@ namespace ompl_ip
         double constraintViolation{0.0};                        //!< largest constraint violation there
         double time{0.0};                                       //!< wall time of the solve, s
         double evaluationTime{0.0};                             //!< of which in our callbacks, s
+        std::string message;  //!< why Ipopt did not start, when it did not (empty otherwise)
     };
 
     /** \brief Solves a TrajectoryNlp with Ipopt (interior point, sparse, MUMPS), silently unless asked.
 
         The termination condition is polled from Ipopt's intermediate callback after every iteration, so a
         planner's time limit stops a solve within one iteration (about a millisecond at T = 50). On return the
-        NLP is at the final point (its trajectory() is the result). Ipopt's headers stay inside the library. */
+        NLP is at the final point (its trajectory() is the result). Only the options given are used: Ipopt's
+        option file (ipopt.opt in the working directory) is never read. Ipopt's headers stay inside the library. */
     class TrajectoryOptimizer
     {
     public:
