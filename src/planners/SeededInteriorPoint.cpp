@@ -90,8 +90,6 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
     const ob::OptimizationObjectivePtr objective = pdef_->getOptimizationObjective();
     refiner_->setObjective(objective);
     refiner_->setGoal(pdef_->getGoal());
-    const auto better = [&](double a, double b)
-    { return objective ? objective->isCostBetterThan(ob::Cost(a), ob::Cost(b)) : a < b; };
 
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     bool seeded = false;
@@ -158,7 +156,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
             seeded = true;
             status = ob::PlannerStatus::EXACT_SOLUTION;
             const double seedCost = refiner_->cost(*seed);
-            if (!bestPath_ || better(seedCost, bestCost_))
+            if (!bestPath_ || refiner_->better(seedCost, bestCost_))
             {
                 bestPath_ = seed;
                 bestCost_ = seedCost;
@@ -173,7 +171,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         const ompl::time::point refineBegin = ompl::time::now();
         const bool improved = refiner_->refine(*refined, ptc);
         refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
-        if (improved && (!bestPath_ || better(refiner_->lastResult().costAfter, bestCost_)))
+        if (improved && (!bestPath_ || refiner_->better(refiner_->lastResult().costAfter, bestCost_)))
         {
             bestPath_ = refined;
             bestCost_ = refiner_->lastResult().costAfter;

@@ -91,10 +91,10 @@ namespace ompl_ip
         /** \brief The cost of \e path in the chosen objective (its length without one). */
         double cost(const ompl::geometric::PathGeometric &path) const;
 
-    private:
         /** \brief Whether a cost \e after is better than \e before (beyond rounding) in the chosen objective. */
         bool better(double after, double before) const;
 
+    private:
         /** \brief Refuses \e reason: fills result_ and returns false. */
         bool refuse(const std::string &reason);
 
