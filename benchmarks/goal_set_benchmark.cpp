@@ -53,8 +53,9 @@ int main(int argc, char **argv)
         planners = {"InteriorPoint", "RRTConnect"};
 
     std::printf(
-        "| scene | planner | goals | success | median time (s) | 90th pct time (s) | median length | Ipopt "
-        "iterations (median) | evaluation share |\n|---|---|---|---|---|---|---|---|---|\n");
+        "| scene | planner | goals | success | median time (s) | 90th pct time (s) | median setup (s) | median length "
+        "| "
+        "Ipopt iterations (median) | evaluation share |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &scene : scenes)
     {
         const ompl_ip::Problem problem =
@@ -62,7 +63,7 @@ int main(int argc, char **argv)
         const unsigned int d = problem.scene->dimension();
         for (const std::string &name : planners)
         {
-            std::vector<double> times, lengths, iterations;
+            std::vector<double> times, setups, lengths, iterations;
             double optimization = 0.0, evaluation = 0.0;
             unsigned int successes = 0;
             for (const Eigen::Isometry3d &goalPose : problem.goalSet)
@@ -75,7 +76,9 @@ int main(int argc, char **argv)
                 pdef->setStartAndGoalStates(start, goal, 1e-6);
                 auto planner = ompl_ip::PlannerRegistry::instance().create(ompl_ip::PlannerSpec::parse(name), si);
                 planner->setProblemDefinition(pdef);
-                planner->setup();
+                const ompl::time::point setupBegin = ompl::time::now();
+                planner->setup();  // InteriorPoint: the heat method and the geodesic field to this goal
+                setups.push_back(ompl::time::seconds(ompl::time::now() - setupBegin));
                 const ompl::time::point begin = ompl::time::now();
                 const ompl::base::PlannerStatus status = planner->solve(limit);
                 const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
@@ -106,9 +109,9 @@ int main(int argc, char **argv)
                 std::snprintf(shareText, sizeof(shareText), "%.0f %%",
                               100.0 * evaluation / std::max(optimization, 1e-12));
             }
-            std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.3f | %s | %s |\n", scene.c_str(), name.c_str(),
+            std::printf("| %s | %s | %zu | %.2f | %.3f | %.3f | %.3f | %.3f | %s | %s |\n", scene.c_str(), name.c_str(),
                         problem.goalSet.size(), static_cast<double>(successes) / problem.goalSet.size(), median(times),
-                        p90, median(lengths), iterationText, shareText);
+                        p90, median(setups), median(lengths), iterationText, shareText);
             std::fflush(stdout);
         }
     }

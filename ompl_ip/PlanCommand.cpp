@@ -39,10 +39,11 @@ namespace
         return value;
     }
 
-    std::optional<long long> plannerIterations(const ompl::base::Planner &planner)
+    /** The integer progress property \e name ("iterations INTEGER") of \e planner, when it has one. */
+    std::optional<long long> integerProperty(const ompl::base::Planner &planner, const std::string &name)
     {
         const auto &properties = planner.getPlannerProgressProperties();
-        auto it = properties.find("iterations INTEGER");
+        auto it = properties.find(name);
         if (it == properties.end())
             return std::nullopt;
         try
@@ -197,7 +198,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             .add("smoothness", path.getStateCount() > 2 ? path.smoothness() : (path.getStateCount() ? 0.0 : NAN))
             .add("clearance_min", verification.minClearance)
             .add("states", static_cast<long long>(path.getStateCount()))
-            .add("iterations", plannerIterations(*planner))
+            .add("iterations", integerProperty(*planner, "iterations INTEGER"))
+            .add("rounds", integerProperty(*planner, "rounds INTEGER"))
             .add("goal_distance", pdef->hasSolution() ? pdef->getSolutionDifference() : NAN)
             .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
         if (!verification.reason.empty())

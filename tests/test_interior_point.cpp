@@ -289,6 +289,10 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"max_step", "0.3"},
                                                        {"collision_per_obstacle", "1"},
                                                        {"trust_region", "0.2"},
+                                                       {"round_iterations", "15"},
+                                                       {"warm_mu", "1e-6"},
+                                                       {"warm_start", "0"},
+                                                       {"inner_tolerance", "0.05"},
                                                        {"mu_strategy", "monotone"},
                                                        {"tolerance", "0.001"},
                                                        {"max_iterations", "50"},
@@ -319,6 +323,10 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_DOUBLE_EQ(ip->getMargin(), 0.02);
     EXPECT_EQ(ip->getHessianMode(), "limited_memory");
     EXPECT_FALSE(ip->getCollisionMidpoints());
+    EXPECT_EQ(ip->getRoundIterations(), 15);
+    EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);
+    EXPECT_FALSE(ip->getWarmStart());
+    EXPECT_DOUBLE_EQ(ip->getInnerTolerance(), 0.05);
     // Bad values are refused with an error, the old value kept.
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);

@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <cmath>
 #include <random>
 
@@ -28,6 +31,7 @@ namespace
         Attractor attractor{Attractor::EUCLIDEAN};
         bool riemannian{false};   //!< with the geodesic and flow terms
         bool perObstacle{false};  //!< collision rows per step and obstacle
+        bool production{false};   //!< InteriorPoint's settings: softmin temperature, step bound, rows per obstacle
     };
 
     /** A random trajectory near the straight line of \e problem, T = 8, with random chart centres. */
@@ -56,6 +60,15 @@ namespace
         settings.softminTemperature = 20.0;  // smooth enough for central differences
         settings.attractor = c.attractor;
         settings.collisionPerObstacle = c.perObstacle;
+        if (c.production)
+        {
+            // What InteriorPoint solves with (its defaults in the problem's units): the temperature of a nearly
+            // hard minimum, and the step bound.
+            const double unit = 2.0 * problem.scene->robot().boundingRadius();
+            settings.softminTemperature = 1000.0 / unit;
+            settings.maxStep = 0.0;  // 4 r_min
+            settings.collisionPerObstacle = true;
+        }
         if (c.riemannian)
         {
             settings.geodesicWeight = 3.0;
@@ -102,6 +115,13 @@ TEST_P(TrajectoryNlpDerivatives, MatchFiniteDifferences)
         for (Eigen::Index i = 0; i < x.size(); ++i)
             x[i] += small(rng);
 
+        if (GetParam().production)
+        {
+            bool stepBound = false;
+            for (const auto &block : nlp->constraintBlocks())
+                stepBound = stepBound || std::get<0>(block) == "step bound";
+            EXPECT_TRUE(stepBound) << "the production settings include StepBoundConstraint";
+        }
         test::NlpObjectiveMap objective(*nlp);
         test::NlpConstraintMap constraints(*nlp);
         test::NlpResidualMap residuals(*nlp);
@@ -159,14 +179,75 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"cartesian_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::GEODESIC, true},
                       Case{"cartesian_maze.cfg", MotionGoal::Type::POSE, Attractor::NATURAL, true},
                       Case{"planar_narrow.cfg", MotionGoal::Type::KEYPOINT, Attractor::EUCLIDEAN, false, true},
-                      Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true}),
+                      Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true, true},
+                      Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true, true},
+                      Case{"cartesian_maze.cfg", MotionGoal::Type::KEYPOINT, Attractor::EUCLIDEAN, false, true, true}),
     [](const ::testing::TestParamInfo<Case> &info)
     {
         std::string name = info.param.file.substr(0, info.param.file.find('.'));
         name += info.param.goal == MotionGoal::Type::POSE ? "_pose" : "_keypoint";
         name += "_" + toString(info.param.attractor);
-        return name + (info.param.riemannian ? "_riemannian" : "") + (info.param.perObstacle ? "_per_obstacle" : "");
+        return name + (info.param.riemannian ? "_riemannian" : "") + (info.param.perObstacle ? "_per_obstacle" : "") +
+               (info.param.production ? "_production" : "");
     });
+
+TEST(CollisionConstraint, SoftminCurvatureMatchesFiniteDifferencesAtTheProductionTemperature)
+{
+    // A point robot (one sphere at its origin) between two walls it sees in their face regions: every pair
+    // distance is affine in the configuration, so the Hessian of sum_i lambda_i g_i is exactly the softmin's own
+    // curvature, which CollisionConstraint adds weighted by min(lambda, 0). The points sit where the two walls are
+    // within 1 / beta of equally close, where that curvature is largest (beta: InteriorPoint's 1000 per unit).
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / "ompl_ip_softmin_curvature.cfg";
+    {
+        std::ofstream out(file);
+        out << "[problem]\nstart.x = -1\nstart.y = -1\nstart.theta = 0\ngoal.x = -0.5\ngoal.y = -0.5\n"
+               "goal.theta = 0\nvolume.min.x = -4\nvolume.min.y = -4\nvolume.max.x = 4\nvolume.max.y = 4\n"
+               "[robot]\nsphere.1 = 0 0 0.05\n[obstacles]\nbox.1 = 0.75 0 0.5 20\nbox.2 = 0 0.75 20 0.5\n";
+    }
+    const Problem problem = loadProblem(file.string());
+    std::filesystem::remove(file);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> near(0.0, 5e-4), along(0.0, 0.1);
+    std::uniform_real_distribution<double> multiplier(-3.0, 1.0);
+    const unsigned int T = 6;
+    Trajectory initial = Trajectory::straightLine(problem.start, problem.goal, 2, T);
+    for (unsigned int t = 1; t <= T; ++t)
+    {
+        const double diagonal = -0.2 + along(rng);
+        initial.configurations()(0, t) = diagonal + near(rng);
+        initial.configurations()(1, t) = diagonal + near(rng);
+    }
+    for (const bool midpoints : {false, true})
+    {
+        const double beta = 1000.0 / (2.0 * problem.scene->robot().boundingRadius());
+        TrajectoryNlp nlp(problem.scene->robot(), initial, Eigen::VectorXd::Constant(3, -10.0),
+                          Eigen::VectorXd::Constant(3, 10.0));
+        nlp.addConstraint(
+            std::make_shared<CollisionConstraint>(problem.scene, nlp.evaluation(), 0.01, beta, midpoints, true, false));
+        nlp.setup();
+        std::vector<double> lambda(nlp.constraintCount());
+        for (double &l : lambda)
+            l = multiplier(rng);  // both signs: positive multipliers must add nothing
+        Eigen::VectorXd x(nlp.variableCount());
+        nlp.initialPoint(x.data());
+        std::vector<double> negative = lambda;
+        for (double &l : negative)
+            l = std::min(l, 0.0);
+        test::NlpCurvatureMap curvature(nlp, lambda), expected(nlp, negative);
+        // The curvature with all the multipliers is that of their negative part (the part Ipopt's lower-bounded
+        // rows give), and it is the finite-difference Hessian of that part's Lagrangian.
+        Eigen::MatrixXd withAll(x.size(), x.size()), withNegative(x.size(), x.size());
+        curvature.jacobian(x, withAll);
+        expected.jacobian(x, withNegative);
+        EXPECT_LT((withAll - withNegative).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_GT(withNegative.cwiseAbs().maxCoeff(), 1.0) << "the points should be where the softmin bends";
+        test::Tolerance tolerance;
+        tolerance.absolute = 1e-4;
+        tolerance.relative = 1e-4;
+        EXPECT_TRUE(test::jacobianMatches(expected, x, tolerance)) << (midpoints ? "with midpoints" : "steps only");
+    }
+}
 
 TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurvature)
 {

@@ -1,11 +1,15 @@
 #include "IpoptAdapter.h"
 
+#include <IpIpoptData.hpp>
+#include <IpTimingStatistics.hpp>
+
 #include <algorithm>
 #include <cmath>
 
 ompl_ip::IpoptAdapter::IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
-                                    const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options)
-    : nlp_(nlp), ptc_(ptc), progress_(progress), options_(options)
+                                    const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options,
+                                    const Multipliers *warmStart)
+    : nlp_(nlp), ptc_(ptc), progress_(progress), options_(options), warmStart_(warmStart)
 {
 }
 
@@ -34,12 +38,22 @@ bool ompl_ip::IpoptAdapter::get_bounds_info(Ipopt::Index /*n*/, Ipopt::Number *x
     return true;
 }
 
-bool ompl_ip::IpoptAdapter::get_starting_point(Ipopt::Index /*n*/, bool init_x, Ipopt::Number *x, bool init_z,
-                                               Ipopt::Number * /*z_L*/, Ipopt::Number * /*z_U*/, Ipopt::Index /*m*/,
-                                               bool init_lambda, Ipopt::Number * /*lambda*/)
+bool ompl_ip::IpoptAdapter::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number *x, bool init_z,
+                                               Ipopt::Number *z_L, Ipopt::Number *z_U, Ipopt::Index m, bool init_lambda,
+                                               Ipopt::Number *lambda)
 {
     if (init_z || init_lambda)
-        return false;  // no warm start of multipliers
+    {
+        if (!warmStart_ || !warmStart_->fits(static_cast<std::size_t>(n), static_cast<std::size_t>(m)))
+            return false;  // asked for multipliers that were not given
+        if (init_z)
+        {
+            std::copy(warmStart_->lower.begin(), warmStart_->lower.end(), z_L);
+            std::copy(warmStart_->upper.begin(), warmStart_->upper.end(), z_U);
+        }
+        if (init_lambda)
+            std::copy(warmStart_->constraints.begin(), warmStart_->constraints.end(), lambda);
+    }
     if (init_x)
         nlp_.initialPoint(x);
     return true;
@@ -102,13 +116,14 @@ bool ompl_ip::IpoptAdapter::eval_h(Ipopt::Index /*n*/, const Ipopt::Number *x, b
 }
 
 bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
-                                                  Ipopt::Number inf_pr, Ipopt::Number /*inf_du*/, Ipopt::Number /*mu*/,
+                                                  Ipopt::Number inf_pr, Ipopt::Number /*inf_du*/, Ipopt::Number mu,
                                                   Ipopt::Number /*d_norm*/, Ipopt::Number /*regularization_size*/,
                                                   Ipopt::Number /*alpha_du*/, Ipopt::Number /*alpha_pr*/,
                                                   Ipopt::Index /*ls_trials*/, const Ipopt::IpoptData * /*ip_data*/,
                                                   Ipopt::IpoptCalculatedQuantities * /*ip_cq*/)
 {
     iterations_ = static_cast<unsigned int>(iter);
+    barrier_ = mu;
     if (progress_)
         progress_(iterations_, obj_value, inf_pr);
     // Feasible and no longer improving: what remains is Ipopt polishing multipliers; the path is final.
@@ -129,13 +144,22 @@ bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipo
     return !ptc_();
 }
 
-void ompl_ip::IpoptAdapter::finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index /*n*/,
-                                              const Ipopt::Number *x, const Ipopt::Number * /*z_L*/,
-                                              const Ipopt::Number * /*z_U*/, Ipopt::Index /*m*/,
-                                              const Ipopt::Number * /*g*/, const Ipopt::Number * /*lambda*/,
-                                              Ipopt::Number /*obj_value*/, const Ipopt::IpoptData * /*ip_data*/,
+void ompl_ip::IpoptAdapter::finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index n, const Ipopt::Number *x,
+                                              const Ipopt::Number *z_L, const Ipopt::Number *z_U, Ipopt::Index m,
+                                              const Ipopt::Number * /*g*/, const Ipopt::Number *lambda,
+                                              Ipopt::Number /*obj_value*/, const Ipopt::IpoptData *ip_data,
                                               Ipopt::IpoptCalculatedQuantities * /*ip_cq*/)
 {
     nlp_.setVariables(x);
     finalized_ = true;
+    multipliers_.lower.assign(z_L, z_L + n);
+    multipliers_.upper.assign(z_U, z_U + n);
+    multipliers_.constraints.assign(lambda, lambda + m);
+    if (ip_data)
+    {
+        Ipopt::TimingStatistics &timing = const_cast<Ipopt::IpoptData *>(ip_data)->TimingStats();
+        // The primal-dual system solver: MUMPS's analysis, factorizations (inertia corrections included) and
+        // back-solves, with Ipopt's iterative refinement around them.
+        linearSolverTime_ = timing.PDSystemSolverTotal().TotalWallclockTime();
+    }
 }

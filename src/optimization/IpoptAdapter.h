@@ -19,7 +19,8 @@ namespace ompl_ip
     {
     public:
         IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
-                     const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options);
+                     const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options,
+                     const Multipliers *warmStart = nullptr);
 
         bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g, Ipopt::Index &nnz_h_lag,
                           IndexStyleEnum &index_style) override;
@@ -57,6 +58,15 @@ namespace ompl_ip
         /** \brief Whether finalize_solution() delivered a point. */
         bool finalized() const { return finalized_; }
 
+        /** \brief The multipliers finalize_solution() delivered. */
+        Multipliers &multipliers() { return multipliers_; }
+
+        /** \brief The barrier parameter at the last iteration. */
+        double barrier() const { return barrier_; }
+
+        /** \brief Seconds Ipopt spent in its linear solver (factorization and back-solves), at finalize. */
+        double linearSolverTime() const { return linearSolverTime_; }
+
     private:
         /** \brief Enter x when Ipopt says it is new. */
         void enter(const Ipopt::Number *x, bool new_x);
@@ -79,6 +89,10 @@ namespace ompl_ip
         const IpoptOptions &options_;
         std::vector<double> objectives_;  //!< objective of every feasible iteration in a row
         bool stalled_{false};
+        const Multipliers *warmStart_;  //!< the multipliers to start from, or null
+        Multipliers multipliers_;       //!< the final point's
+        double linearSolverTime_{0.0};
+        double barrier_{0.0};
     };
 }  // namespace ompl_ip
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -273,6 +274,20 @@ std::vector<std::pair<std::string, double>> ompl_ip::TrajectoryNlp::costBreakdow
     for (const CostBlock &block : costs_)
         breakdown.emplace_back(block.term->name(), 0.5 * block.term->weight() * block.residuals.squaredNorm());
     return breakdown;
+}
+
+std::vector<std::uint64_t> ompl_ip::TrajectoryNlp::rowKeys() const
+{
+    std::vector<std::uint64_t> keys;
+    keys.reserve(constraintRows_);
+    for (const ConstraintBlock &block : constraintBlocks_)
+    {
+        // The block's name in the high bits: keys of different blocks never meet (rows per block < 2^40).
+        const std::uint64_t name = static_cast<std::uint64_t>(std::hash<std::string>()(block.term->name())) << 40;
+        for (unsigned int r = 0; r < block.term->rowCount(); ++r)
+            keys.push_back(name ^ block.term->rowKey(r));
+    }
+    return keys;
 }
 
 std::vector<std::tuple<std::string, unsigned int, unsigned int>> ompl_ip::TrajectoryNlp::constraintBlocks() const

@@ -96,7 +96,8 @@ bool ompl_ip::endsAtUsableIterate(OptimizationStatus status)
 ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp &nlp,
                                                                    const ompl::base::PlannerTerminationCondition &ptc,
                                                                    const IpoptOptions &options,
-                                                                   const Progress &progress)
+                                                                   const Progress &progress,
+                                                                   const Multipliers *warmStart)
 {
     keepAllocatorWorkspace();
     auto it = options.stringOptions.find("linear_solver");
@@ -130,6 +131,9 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
     if (options.muStrategy == "adaptive")
         setString("mu_oracle", options.muOracle);
     setString("hessian_approximation", options.limitedMemory ? "limited-memory" : "exact");
+    const bool warm = warmStart && warmStart->fits(nlp.variableCount(), nlp.constraintCount());
+    if (warm)
+        setString("warm_start_init_point", "yes");
     for (const auto &[key, value] : options.stringOptions)
         setString(key, value);
     for (const auto &[key, value] : options.integerOptions)
@@ -147,7 +151,7 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
         OMPL_ERROR("%s", result.message.c_str());
         return result;
     }
-    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress, options);
+    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress, options, warm ? warmStart : nullptr);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
     result.ipoptStatus = static_cast<int>(status);
     result.status = adapter->stalled() ? OptimizationStatus::STALLED : mapStatus(status);
@@ -163,6 +167,9 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
     result.objective = nlp.objective();
     result.constraintViolation = nlp.constraintViolation();
     result.evaluationTime = adapter->evaluationTime();
+    result.linearSolverTime = adapter->linearSolverTime();
+    result.barrier = adapter->barrier();
+    result.multipliers = std::move(adapter->multipliers());
     result.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return result;
 }

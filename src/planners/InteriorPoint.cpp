@@ -2,6 +2,7 @@
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
+#include "ompl_ip/optimization/TrustRegionSolver.h"
 #include "ompl_ip/planners/KeypointGoal.h"
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/robot/RigidBodyState.h"
@@ -60,6 +61,10 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<double>("max_step", this, &P::setMaxStep, &P::getMaxStep, "-1.:0.05:1.");
     declareParam<bool>("collision_per_obstacle", this, &P::setCollisionPerObstacle, &P::getCollisionPerObstacle, "0,1");
     declareParam<double>("trust_region", this, &P::setTrustRegion, &P::getTrustRegion, "0.:0.05:1.");
+    declareParam<int>("round_iterations", this, &P::setRoundIterations, &P::getRoundIterations, "1:5:300");
+    declareParam<double>("warm_mu", this, &P::setWarmMu, &P::getWarmMu, "1e-9:1e-3:1.");
+    declareParam<bool>("warm_start", this, &P::setWarmStart, &P::getWarmStart, "0,1");
+    declareParam<double>("inner_tolerance", this, &P::setInnerTolerance, &P::getInnerTolerance, "1e-8:1e-3:1.");
     declareParam<std::string>("mu_strategy", this, &P::setMuStrategy, &P::getMuStrategy, "adaptive,monotone");
     declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
     declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
@@ -82,6 +87,7 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
                          "0.05:0.05:5.");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+    addPlannerProgressProperty("rounds INTEGER", [this] { return std::to_string(rounds_.load()); });
     addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
     addPlannerProgressProperty("constraint violation REAL",
                                [this] { return std::to_string(constraintViolation_.load()); });
@@ -132,6 +138,24 @@ void ompl_ip::InteriorPoint::setTolerance(double tolerance)
 {
     OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "tolerance must be > 0");
     ipopt_.tolerance = tolerance;
+}
+
+void ompl_ip::InteriorPoint::setRoundIterations(int iterations)
+{
+    OMPL_IP_REQUIRE(iterations >= 1, "round_iterations must be >= 1");
+    trustRegion_.roundIterations = iterations;
+}
+
+void ompl_ip::InteriorPoint::setWarmMu(double mu)
+{
+    OMPL_IP_REQUIRE(mu > 0.0 && std::isfinite(mu), "warm_mu must be > 0");
+    trustRegion_.warmMuInit = mu;
+}
+
+void ompl_ip::InteriorPoint::setInnerTolerance(double tolerance)
+{
+    OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "inner_tolerance must be > 0");
+    trustRegion_.innerTolerance = tolerance;
 }
 
 void ompl_ip::InteriorPoint::setMuStrategy(const std::string &strategy)
@@ -325,12 +349,30 @@ void ompl_ip::InteriorPoint::setup()
         try
         {
             buildHeatMethod();
+            // The field to the problem's goal too, when the goal is known already (a GoalState or KeypointGoal):
+            // solve() then only checks that the goal is the same.
+            if (const std::optional<Eigen::Vector3d> target = knownGoalTarget())
+                geodesicField(*target);
         }
         catch (const ompl::Exception &e)  // solve() tries again and reports it as an invalid goal
         {
             OMPL_ERROR("%s: no heat method for the geodesic field: %s", getName().c_str(), e.what());
         }
     }
+}
+
+std::optional<Eigen::Vector3d> ompl_ip::InteriorPoint::knownGoalTarget() const
+{
+    if (!pdef_ || !pdef_->getGoal())
+        return std::nullopt;
+    const ob::Goal *g = pdef_->getGoal().get();
+    if (const auto *keypoint = dynamic_cast<const KeypointGoal *>(g))
+        return keypoint->target();
+    const auto *state = dynamic_cast<const ob::GoalState *>(g);
+    if (!state || !state->getState() || !si_->satisfiesBounds(state->getState()))
+        return std::nullopt;
+    const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
+    return Eigen::Vector3d(rigid_body::stateToPose(state->getState(), scene_->dimension()) * effector);
 }
 
 void ompl_ip::InteriorPoint::clear()
@@ -341,6 +383,7 @@ void ompl_ip::InteriorPoint::clear()
     lastPathValid_ = lastPathReached_ = false;
     lastResult_ = OptimizationResult();
     solves_ = 0;
+    rounds_ = 0;
     iterations_ = 0;
     bestCost_ = std::numeric_limits<double>::infinity();
     constraintViolation_ = std::numeric_limits<double>::infinity();
@@ -399,62 +442,27 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
         ++iterations_;
         constraintViolation_ = violation;
     };
-    OptimizationResult total;
+    const TrustRegionSolver solver(scene_, settings, goal, ipopt_, trustRegion_);
+    OptimizationResult result = solver.solve(trajectory, ptc, progress, anchor);
+    rounds_ += solver.rounds();
+    return result;
+}
+
+ompl_ip::Trajectory ompl_ip::InteriorPoint::firstTrajectory()
+{
+    checkValidity();
+    OMPL_IP_REQUIRE(pdef_->getStartStateCount() > 0 && si_->isValid(pdef_->getStartState(0)),
+                    getName() + ": no valid start state");
+    const ob::State *start = pdef_->getStartState(0);
+    MotionGoal goal;
+    Eigen::Isometry3d goalPose;
+    OMPL_IP_REQUIRE(!readGoal(start, goal, goalPose), getName() + ": no usable goal");
     const unsigned int d = scene_->dimension();
-    // The trust region protects the linearized collision constraints; without obstacles there are none.
-    MotionProblemSettings roundSettings = settings;
-    if (!scene_->hasObstacles())
-        roundSettings.trustRadius = 0.0;
-    const double scale =
-        settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);
-    // A region smaller than the spacing of the steps would let a round move each step by less than its own length:
-    // on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely change shape.
-    if (roundSettings.trustRadius > 0.0)
-    {
-        double travel = 0.0;
-        for (unsigned int t = 1; t <= trajectory.steps(); ++t)
-            travel += (trajectory.configurations().col(t) - trajectory.configurations().col(t - 1)).head(d).norm();
-        roundSettings.trustRadius = std::max(roundSettings.trustRadius, 1.25 * travel / trajectory.steps());
-    }
-    const double largestRadius = kTrustRegionGrowthLimit * roundSettings.trustRadius;
-    do
-    {
-        if (ptc())
-            break;
-        anchor(trajectory);
-        auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal);
-        // A round only has to get across its region: a few dozen iterations, then re-centre.
-        IpoptOptions options = ipopt_;
-        if (roundSettings.trustRadius > 0.0)
-            options.maxIterations = std::min(options.maxIterations, kTrustRegionRoundIterations);
-        const OptimizationResult round = TrajectoryOptimizer::optimize(*nlp, ptc, options, progress);
-        const unsigned int iterations = total.iterations + round.iterations;
-        const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime;
-        total = round;
-        total.iterations = iterations;
-        total.time = time;
-        total.evaluationTime = evaluation;
-        Trajectory result = nlp->trajectory();
-        // How far the result moved from the centre of its region (positions; rotations times the lever arm).
-        const Eigen::MatrixXd change = result.configurations() - trajectory.configurations();
-        const double moved = std::max(change.topRows(d).cwiseAbs().maxCoeff(),
-                                      scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
-        result.rebase();
-        trajectory = result;
-        if (roundSettings.trustRadius <= 0.0 || round.status == OptimizationStatus::STOPPED ||
-            round.status == OptimizationStatus::FAILED)
-            break;
-        const bool converged = endsAtUsableIterate(round.status);
-        // Done when a round converged inside its region; a round that could not reach the goal (infeasible or
-        // out of iterations) within its region continues from where it got, while it still gets somewhere.
-        if ((converged && moved < 0.9 * roundSettings.trustRadius) || moved < 0.1 * roundSettings.trustRadius)
-            break;
-        // A round that went to the edge of its region and still got somewhere: the linearization held that far, so
-        // the next region is larger (as TrajOpt's trust region expands after a successful step), up to a limit.
-        if (moved >= 0.9 * roundSettings.trustRadius && round.status != OptimizationStatus::INFEASIBLE)
-            roundSettings.trustRadius = std::min(kTrustRegionGrowth * roundSettings.trustRadius, largestRadius);
-    } while (!ptc());
-    return total;
+    if (initialPath_)
+        return Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_));
+    if (!rng_)
+        rng_ = randomSeed_ ? std::make_unique<ompl::RNG>(randomSeed_) : std::make_unique<ompl::RNG>();
+    return initialTrajectory(rigid_body::stateToPose(start, d), goalPose, goal, false);
 }
 
 bool ompl_ip::InteriorPoint::pathIsValid(const og::PathGeometric &path, std::string &reason) const
@@ -490,7 +498,9 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
 
     bestPath_.reset();
     solves_ = 0;
+    rounds_ = 0;
     optimizationTime_ = evaluationTime_ = 0.0;
+    breakdown_ = TimeBreakdown();
     iterations_ = 0;
     bestCost_ = std::numeric_limits<double>::infinity();
     std::optional<og::PathGeometric> approximate;
@@ -557,6 +567,10 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         ++solves_;
         optimizationTime_ += lastResult_.time;
         evaluationTime_ += lastResult_.evaluationTime;
+        breakdown_.optimization += lastResult_.time;
+        breakdown_.evaluation += lastResult_.evaluationTime;
+        breakdown_.linearSolver += lastResult_.linearSolverTime;
+        breakdown_.build += lastResult_.buildTime;
         constraintViolation_ = lastResult_.constraintViolation;
         // Interrupted by the termination condition: the unconverged trajectory is not worth the time of checking it
         // (the check would run past the time limit).

@@ -54,6 +54,7 @@ std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectory(const 
     };
     Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
     double angle = d == 2 ? trajectory.configurations()(2, 0) : 0.0;
+    Eigen::Vector3d heading = Eigen::Vector3d::Zero();  // the flow direction the body axis was last turned to
     for (unsigned int t = 1; t < T; ++t)
     {
         const double s = static_cast<double>(t) / T;
@@ -66,8 +67,11 @@ std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectory(const 
         {
             tangent.normalize();
             const Eigen::Vector3d current = reference * axis;
-            if (current.dot(tangent) < 0.0)  // a body axis has two ends: turn the nearer one
+            // A body axis has two ends: turn the nearer one, and once chosen keep turning the same one, so that
+            // the orientation does not flip by half a turn between steps where the flow is across the axis.
+            if (heading.isZero() ? current.dot(tangent) < 0.0 : heading.dot(tangent) < 0.0)
                 tangent = -tangent;
+            heading = tangent;
             const Eigen::Quaterniond aligned = Eigen::Quaterniond::FromTwoVectors(current, tangent) * reference;
             orientation = reference.slerp(std::min(1.0, 2.5 * std::sin(M_PI * s)), aligned);
         }

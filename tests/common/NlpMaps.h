@@ -105,6 +105,48 @@ namespace ompl_ip
             TrajectoryNlp &nlp_;
             unsigned int size_;
         };
+
+        /** \brief The gradient of the constraints weighted by fixed multipliers, \f$ x \mapsto J(x)^T \lambda \f$, as a
+            DifferentiableMap whose Jacobian is the NLP's constraint curvature (hessianValues() with objective factor
+            0 and these multipliers, made symmetric): where the curvature a term offers is exact, the shared
+            finite-difference checker verifies it. */
+        class NlpCurvatureMap : public DifferentiableMap
+        {
+        public:
+            NlpCurvatureMap(TrajectoryNlp &nlp, std::vector<double> multipliers)
+                : nlp_(nlp), multipliers_(std::move(multipliers))
+            {
+            }
+            unsigned int inputDimension() const override { return nlp_.variableCount(); }
+            unsigned int outputDimension() const override { return nlp_.variableCount(); }
+            std::string name() const override { return "TrajectoryNlp constraint curvature"; }
+            void evaluate(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> value) const override
+            {
+                Eigen::MatrixXd J(nlp_.constraintCount(), nlp_.variableCount());
+                NlpConstraintMap(nlp_).jacobian(x, J);
+                value = J.transpose() * Eigen::Map<const Eigen::VectorXd>(multipliers_.data(), multipliers_.size());
+            }
+            void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> H) const override
+            {
+                const Eigen::VectorXd copy = x;
+                nlp_.setVariables(copy.data());
+                std::vector<int> rows(nlp_.hessianNonzeroCount()), columns(rows.size());
+                std::vector<double> values(rows.size());
+                nlp_.hessianStructure(rows.data(), columns.data());
+                nlp_.hessianValues(0.0, multipliers_.data(), values.data());
+                H.setZero();
+                for (std::size_t e = 0; e < rows.size(); ++e)
+                {
+                    H(rows[e], columns[e]) += values[e];
+                    if (rows[e] != columns[e])
+                        H(columns[e], rows[e]) += values[e];
+                }
+            }
+
+        private:
+            TrajectoryNlp &nlp_;
+            std::vector<double> multipliers_;
+        };
     }  // namespace test
 }  // namespace ompl_ip
 

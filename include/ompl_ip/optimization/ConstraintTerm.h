@@ -3,6 +3,7 @@
 
 #include "ompl_ip/optimization/TrajectoryEvaluation.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,11 @@ namespace ompl_ip
 
         /** \brief The number of rows. */
         virtual unsigned int rowCount() const = 0;
+
+        /** \brief A key of row \e row that names what it constrains, the same in every block built with the same
+            settings for a trajectory of the same length (e.g. step and obstacle), so a sequence of solves can carry
+            a row's multiplier to the next block even when the row set changes. The row index by default. */
+        virtual std::uint64_t rowKey(unsigned int row) const { return row; }
 
         /** \brief Lower and upper bounds of every row (+-infinity allowed). */
         virtual void bounds(double *lower, double *upper) const = 0;

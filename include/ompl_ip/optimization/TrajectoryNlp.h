@@ -6,6 +6,7 @@
 #include "ompl_ip/optimization/TrajectoryEvaluation.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -104,6 +105,10 @@ namespace ompl_ip
 
         /** \brief The value \f$ \frac{w}{2} \|r\|^2 \f$ of every cost term at the current point. */
         std::vector<std::pair<std::string, double>> costBreakdown();
+
+        /** \brief A key per constraint row: its block's name and ConstraintTerm::rowKey() combined, so that rows
+            of two NLPs built alike for trajectories of the same length match by key. */
+        std::vector<std::uint64_t> rowKeys() const;
 
         /** \brief The constraint rows of each block: (name, first row, row count). */
         std::vector<std::tuple<std::string, unsigned int, unsigned int>> constraintBlocks() const;

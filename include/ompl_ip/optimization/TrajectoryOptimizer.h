@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace ompl_ip
 {
@@ -31,6 +32,22 @@ namespace ompl_ip
         ACCEPTABLE) or feasible and no longer improving (STALLED, FEASIBLE). Whoever uses it still checks it. */
     bool endsAtUsableIterate(OptimizationStatus status);
 
+    /** \brief The multipliers of a solve's final point, in Ipopt's sign convention: of the lower and upper
+        variable bounds (z_L, z_U >= 0, one per variable) and of the constraint rows (lambda). What the next solve
+        of a sequence starts from (TrajectoryOptimizer::optimize()'s warm start). */
+    struct Multipliers
+    {
+        std::vector<double> lower;        //!< z_L, one per variable
+        std::vector<double> upper;        //!< z_U, one per variable
+        std::vector<double> constraints;  //!< lambda, one per constraint row
+
+        /** \brief Whether the multipliers fit an NLP of \e variables and \e rows. */
+        bool fits(std::size_t variables, std::size_t rows) const
+        {
+            return lower.size() == variables && upper.size() == variables && constraints.size() == rows;
+        }
+    };
+
     /** \brief The outcome of TrajectoryOptimizer::optimize(). */
     struct OptimizationResult
     {
@@ -41,7 +58,11 @@ namespace ompl_ip
         double constraintViolation{0.0};                        //!< largest constraint violation there
         double time{0.0};                                       //!< wall time of the solve, s
         double evaluationTime{0.0};                             //!< of which in our callbacks, s
-        std::string message;  //!< why Ipopt did not start, when it did not (empty otherwise)
+        double linearSolverTime{0.0};  //!< of which in MUMPS (Ipopt's factorizations and back-solves), s
+        double buildTime{0.0};         //!< outside the solves: building the NLPs of a sequence (TrustRegionSolver), s
+        Multipliers multipliers;       //!< at the final point (empty when Ipopt did not deliver one)
+        double barrier{0.0};           //!< Ipopt's barrier parameter mu at the last iteration
+        std::string message;           //!< why Ipopt did not start, when it did not (empty otherwise)
     };
 
     /** \brief Solves a TrajectoryNlp with Ipopt (interior point, sparse, MUMPS), silently unless asked.
@@ -56,10 +77,13 @@ namespace ompl_ip
         /** \brief Called after every iteration with (iteration, objective, constraint violation). */
         using Progress = std::function<void(unsigned int, double, double)>;
 
-        /** \brief Run Ipopt on \e nlp (set up) from its initial point. */
+        /** \brief Run Ipopt on \e nlp (set up) from its initial point. With \e warmStart (fitting the NLP), the
+            multipliers start there too (Ipopt's warm_start_init_point), so a solve that continues another one
+            does not pay the barrier's homotopy again; the options should then start mu small (mu_init). */
         static OptimizationResult optimize(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
                                            const IpoptOptions &options = IpoptOptions(),
-                                           const Progress &progress = Progress());
+                                           const Progress &progress = Progress(),
+                                           const Multipliers *warmStart = nullptr);
     };
 }  // namespace ompl_ip
 

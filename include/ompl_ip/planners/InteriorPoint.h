@@ -6,6 +6,7 @@
 #include "ompl_ip/optimization/MotionProblem.h"
 #include "ompl_ip/optimization/Trajectory.h"
 #include "ompl_ip/optimization/TrajectoryOptimizer.h"
+#include "ompl_ip/optimization/TrustRegionSolver.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -213,6 +214,16 @@ namespace ompl_ip
         /** \brief Seconds the last solve() call spent in Ipopt, and of those in our evaluation callbacks. */
         std::pair<double, double> optimizationTime() const { return {optimizationTime_, evaluationTime_}; }
 
+        /** \brief Where the last solve() call's time went, s: in Ipopt's solves (optimization), of that in our
+            callbacks (evaluation) and in MUMPS (linearSolver), and outside them building the NLPs (build). */
+        struct TimeBreakdown
+        {
+            double optimization{0.0}, evaluation{0.0}, linearSolver{0.0}, build{0.0};
+        };
+
+        /** \brief The last solve() call's time breakdown. */
+        const TimeBreakdown &timeBreakdown() const { return breakdown_; }
+
         /** \brief The path of the last Ipopt solve (whatever its outcome), whether it passed the validity checks
             and whether it reached the goal: what an ablation study reports for failed runs. */
         const std::optional<ompl::geometric::PathGeometric> &lastPath() const { return lastPath_; }
@@ -221,8 +232,43 @@ namespace ompl_ip
         /** \brief Whether lastPath() ends in the goal. */
         bool lastPathReachedGoal() const { return lastPathReached_; }
 
+        /** \brief The trajectory the first solve of solve() starts from, for the problem definition's first start
+            and its goal (set up; for a goal region, its next sample): the initial path when one was given, else
+            the initialization (setInitialization()). Throws when the start or goal is missing or invalid. */
+        Trajectory firstTrajectory();
+
+        /** \brief The geodesic field last computed (by setup() for a known goal, or by solve()); null before. */
+        const GeodesicFieldPtr &problemField() const { return field_; }
+
         /** \brief Solves run by the last solve() call. */
         unsigned int solveCount() const { return solves_; }
+
+        /** \brief Trust-region rounds (Ipopt solves) run by the last solve() call, over all its solves. */
+        unsigned int roundCount() const { return rounds_; }
+
+        /** \brief Whether each trust-region round starts from the last one's multipliers with a small barrier
+            parameter (TrustRegionSettings::warmStart); true by default. */
+        void setWarmStart(bool warm) { trustRegion_.warmStart = warm; }
+        /** \brief Whether rounds are warm-started. */
+        bool getWarmStart() const { return trustRegion_.warmStart; }
+
+        /** \brief Ipopt's tolerance in trust-region rounds before the last (the tolerance parameter in the last). */
+        void setInnerTolerance(double tolerance);
+        /** \brief The inner rounds' tolerance. */
+        double getInnerTolerance() const { return trustRegion_.innerTolerance; }
+
+        /** \brief Ipopt iterations of one trust-region round. */
+        void setRoundIterations(int iterations);
+        /** \brief Ipopt iterations of one trust-region round. */
+        int getRoundIterations() const { return trustRegion_.roundIterations; }
+
+        /** \brief The smallest mu_init of a warm-started round (TrustRegionSettings::warmMuInit). */
+        void setWarmMu(double mu);
+        /** \brief The smallest mu_init of a warm-started round. */
+        double getWarmMu() const { return trustRegion_.warmMuInit; }
+
+        /** \brief How the trust-region rounds are driven (for the knobs that have no planner parameter). */
+        TrustRegionSettings &trustRegionSettings() { return trustRegion_; }
 
         /** \brief The scene planned in. */
         const ScenePtr &scene() const { return scene_; }
@@ -253,17 +299,12 @@ namespace ompl_ip
             keeps a collision-free straight line: nothing to find a way around). */
         bool straightLineIsFree(const Trajectory &trajectory) const;
 
-        /** \brief Ipopt iterations of one trust-region round (at most max_iterations). */
-        static constexpr int kTrustRegionRoundIterations = 50;
-
-        /** \brief How much a trust region grows after a round that reached its edge without becoming infeasible. */
-        static constexpr double kTrustRegionGrowth = 1.5;
-
-        /** \brief The largest trust region, as a multiple of the trust_region parameter. */
-        static constexpr double kTrustRegionGrowthLimit = 8.0;
-
         /** \brief Whether the attractor, a term or the initialization needs the geodesic field. */
         bool needsGeodesicField() const;
+
+        /** \brief The end effector's target of the problem definition's goal when setup() can know it (a GoalState
+            or a KeypointGoal), so that the geodesic field to it is computed there, not in solve(). */
+        std::optional<Eigen::Vector3d> knownGoalTarget() const;
 
         /** \brief The goal-independent heat method (grid, operators, factorizations), unless it exists. */
         void buildHeatMethod();
@@ -291,6 +332,7 @@ namespace ompl_ip
         ScenePtr scene_;
         MotionProblemSettings settings_;
         IpoptOptions ipopt_;
+        TrustRegionSettings trustRegion_;
         unsigned int timeSteps_{50};
         unsigned int maxTimeSteps_{200};
         unsigned int restarts_{1000};
@@ -322,9 +364,11 @@ namespace ompl_ip
         OptimizationResult lastResult_;
         unsigned int solves_{0};
         double optimizationTime_{0.0}, evaluationTime_{0.0};
+        TimeBreakdown breakdown_;
         std::unique_ptr<ompl::RNG> rng_;
 
         std::atomic<unsigned long> iterations_{0};
+        std::atomic<unsigned int> rounds_{0};
         std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
         std::atomic<double> constraintViolation_{std::numeric_limits<double>::infinity()};
     };

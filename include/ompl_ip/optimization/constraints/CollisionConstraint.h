@@ -48,6 +48,11 @@ namespace ompl_ip
                             const std::vector<bool> &skippedSteps = {});
 
         unsigned int rowCount() const override;
+        /** \brief Base (step or midpoint) and obstacle group: the same whichever rows the reach left out. */
+        std::uint64_t rowKey(unsigned int row) const override
+        {
+            return static_cast<std::uint64_t>(rows_[row].base) * groups_.size() + rows_[row].group;
+        }
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
         void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;

@@ -32,6 +32,8 @@ namespace ompl_ip
                                 std::vector<unsigned int> steps);
 
         unsigned int rowCount() const override { return static_cast<unsigned int>(steps_.size()); }
+        /** \brief The row's step. */
+        std::uint64_t rowKey(unsigned int row) const override { return steps_[row]; }
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
         void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;

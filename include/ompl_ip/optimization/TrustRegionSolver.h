@@ -1,0 +1,85 @@
+#ifndef OMPL_IP_OPTIMIZATION_TRUST_REGION_SOLVER_
+#define OMPL_IP_OPTIMIZATION_TRUST_REGION_SOLVER_
+
+#include "ompl_ip/optimization/MotionProblem.h"
+#include "ompl_ip/optimization/TrajectoryOptimizer.h"
+
+#include <functional>
+
+namespace ompl_ip
+{
+    /** \brief How TrustRegionSolver drives its rounds. */
+    struct TrustRegionSettings
+    {
+        /** \brief Ipopt iterations of one round (at most the options' max_iter): a round only has to make progress
+            inside its region before it is re-centred; warm-started, the next round continues from there. */
+        int roundIterations{10};
+
+        /** \brief How much the region grows after a round that reached its edge without becoming infeasible. */
+        double growth{1.5};
+
+        /** \brief The largest region, as a multiple of the first. */
+        double growthLimit{8.0};
+
+        /** \brief Whether a round starts from the last one's multipliers (x, z_L, z_U, lambda) with a small
+            barrier parameter, instead of from x alone at Ipopt's default barrier. */
+        bool warmStart{true};
+
+        /** \brief The smallest mu_init of a warm-started round, which starts at the barrier parameter the last round
+            ended with (so the barrier's homotopy continues across rounds instead of restarting or being skipped). */
+        double warmMuInit{1e-9};
+
+        /** \brief Ipopt's tolerance (tol) in a round that is not the last: the full one only at the end. */
+        double innerTolerance{1e-2};
+    };
+
+    /** \brief Solves a motion problem (buildMotionProblem()) as a sequence of trust-region rounds: every
+        variable within a box around the trajectory the round starts from (MotionProblemSettings::trustRadius),
+        so that the collision rows of the obstacles within reach are all that can matter and no step jumps a
+        wall; the box is re-centred on the result and grows while the rounds reach its edge.
+
+        Each round after the first is warm-started from the last in primal and dual (the multipliers of the rows
+        that persist, matched by TrajectoryNlp::rowKeys(); a small mu_init), so a round costs a few Newton steps
+        instead of Ipopt's whole barrier homotopy; inner rounds stop at a loose tolerance. Without a trust
+        radius, or without obstacles, it is one Ipopt solve. */
+    class TrustRegionSolver
+    {
+    public:
+        /** \brief Re-centres the goal's chart of a trajectory before each round. */
+        using Anchor = std::function<void(Trajectory &)>;
+
+        /** \brief A solver for the problem of \e scene, \e settings and \e goal, with Ipopt's \e options. */
+        TrustRegionSolver(ScenePtr scene, MotionProblemSettings settings, MotionGoal goal, IpoptOptions options,
+                          TrustRegionSettings trustRegion = TrustRegionSettings());
+
+        /** \brief Optimizes \e trajectory (replaced by the result, rebased): the iterations, times and the last
+            round's status. */
+        OptimizationResult solve(Trajectory &trajectory, const ompl::base::PlannerTerminationCondition &ptc,
+                                 const TrajectoryOptimizer::Progress &progress = TrajectoryOptimizer::Progress(),
+                                 const Anchor &anchor = Anchor()) const;
+
+        /** \brief Rounds of the last solve(). */
+        unsigned int rounds() const { return rounds_; }
+
+    private:
+        /** \brief The scene. */
+        ScenePtr scene_;
+
+        /** \brief The problem, its trust radius the first round's. */
+        MotionProblemSettings settings_;
+
+        /** \brief The goal. */
+        MotionGoal goal_;
+
+        /** \brief Ipopt's options of the last round (inner rounds loosen them). */
+        IpoptOptions options_;
+
+        /** \brief How the rounds are driven. */
+        TrustRegionSettings trustRegion_;
+
+        /** \brief Rounds of the last solve. */
+        mutable unsigned int rounds_{0};
+    };
+}  // namespace ompl_ip
+
+#endif

@@ -1,0 +1,167 @@
+#include "ompl_ip/optimization/TrustRegionSolver.h"
+
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+namespace
+{
+    /** The multipliers of \e previous (rows keyed by \e previousKeys) carried to an NLP whose rows have \e keys:
+        a persisting row keeps its multiplier, a new one starts at 0. */
+    ompl_ip::Multipliers carriedMultipliers(const ompl_ip::Multipliers &previous,
+                                            const std::vector<std::uint64_t> &previousKeys,
+                                            const std::vector<std::uint64_t> &keys)
+    {
+        ompl_ip::Multipliers carried;
+        carried.lower = previous.lower;
+        carried.upper = previous.upper;
+        carried.constraints.assign(keys.size(), 0.0);
+        std::unordered_map<std::uint64_t, double> byKey;
+        byKey.reserve(previousKeys.size());
+        for (std::size_t i = 0; i < previousKeys.size() && i < previous.constraints.size(); ++i)
+            byKey.emplace(previousKeys[i], previous.constraints[i]);
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            if (auto it = byKey.find(keys[i]); it != byKey.end())
+                carried.constraints[i] = it->second;
+        return carried;
+    }
+}  // namespace
+
+ompl_ip::TrustRegionSolver::TrustRegionSolver(ScenePtr scene, MotionProblemSettings settings, MotionGoal goal,
+                                              IpoptOptions options, TrustRegionSettings trustRegion)
+    : scene_(std::move(scene)),
+      settings_(std::move(settings)),
+      goal_(std::move(goal)),
+      options_(std::move(options)),
+      trustRegion_(trustRegion)
+{
+}
+
+ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajectory,
+                                                              const ompl::base::PlannerTerminationCondition &ptc,
+                                                              const TrajectoryOptimizer::Progress &progress,
+                                                              const Anchor &anchor) const
+{
+    rounds_ = 0;
+    OptimizationResult total;
+    const unsigned int d = scene_->dimension();
+    // The trust region protects the linearized collision constraints; without obstacles there are none.
+    MotionProblemSettings roundSettings = settings_;
+    if (!scene_->hasObstacles())
+        roundSettings.trustRadius = 0.0;
+    const bool sequence = roundSettings.trustRadius > 0.0;
+    const double scale =
+        settings_.rotationScale > 0.0 ? settings_.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);
+    // A region smaller than the spacing of the steps would let a round move each step by less than its own length:
+    // on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely change shape.
+    if (sequence)
+    {
+        double travel = 0.0;
+        for (unsigned int t = 1; t <= trajectory.steps(); ++t)
+            travel += (trajectory.configurations().col(t) - trajectory.configurations().col(t - 1)).head(d).norm();
+        roundSettings.trustRadius = std::max(roundSettings.trustRadius, 1.25 * travel / trajectory.steps());
+    }
+    const double largestRadius = trustRegion_.growthLimit * roundSettings.trustRadius;
+    Multipliers previous;
+    double barrier = 0.0;
+    std::vector<std::uint64_t> previousKeys;
+    bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
+    while (!ptc())
+    {
+        if (anchor)
+            anchor(trajectory);
+        const auto buildBegin = std::chrono::steady_clock::now();
+        auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal_);
+        const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildBegin).count();
+        IpoptOptions options = options_;
+        if (sequence)
+        {
+            // A round only has to get across its region: a few dozen iterations, then re-centre.
+            if (!polish)
+            {
+                options.maxIterations = std::min(options.maxIterations, trustRegion_.roundIterations);
+                options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
+            }
+        }
+        const std::vector<std::uint64_t> keys = nlp->rowKeys();
+        Multipliers warm;
+        const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount();
+        if (warmStart)
+        {
+            warm = carriedMultipliers(previous, previousKeys, keys);
+            // The barrier continues where the last round left it: its homotopy is what keeps the iterates off
+            // the walls' bad local minima, so a warm round neither restarts it nor skips it.
+            const double mu = std::max(barrier, trustRegion_.warmMuInit);
+            // The region moved: a bound multiplier starts on the central path at the new slack (mu / slack), so
+            // that the barrier does not see the old region's active bounds as a complementarity gap.
+            std::vector<double> x(nlp->variableCount()), lower(x.size()), upper(x.size());
+            nlp->initialPoint(x.data());
+            nlp->variableBounds(lower.data(), upper.data());
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                warm.lower[i] = std::isfinite(lower[i]) ? mu / std::max(x[i] - lower[i], 1e-9) : 0.0;
+                warm.upper[i] = std::isfinite(upper[i]) ? mu / std::max(upper[i] - x[i], 1e-9) : 0.0;
+            }
+            options.numericOptions.emplace("mu_init", mu);
+            options.numericOptions.emplace("warm_start_bound_push", 1e-6);
+            options.numericOptions.emplace("warm_start_bound_frac", 1e-6);
+            options.numericOptions.emplace("warm_start_slack_bound_push", 1e-6);
+            options.numericOptions.emplace("warm_start_slack_bound_frac", 1e-6);
+            options.numericOptions.emplace("warm_start_mult_bound_push", 1e-6);
+        }
+        OptimizationResult round =
+            TrajectoryOptimizer::optimize(*nlp, ptc, options, progress, warmStart ? &warm : nullptr);
+        ++rounds_;
+        const unsigned int iterations = total.iterations + round.iterations, roundIterations = round.iterations;
+        const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime,
+                     linear = total.linearSolverTime + round.linearSolverTime, built = total.buildTime + build;
+        previous = std::move(round.multipliers);
+        barrier = round.barrier;
+        previousKeys = keys;
+        total = std::move(round);
+        total.iterations = iterations;
+        total.time = time;
+        total.evaluationTime = evaluation;
+        total.linearSolverTime = linear;
+        total.buildTime = built;
+        Trajectory result = nlp->trajectory();
+        // How far the result moved from the centre of its region (positions; rotations times the lever arm).
+        const Eigen::MatrixXd change = result.configurations() - trajectory.configurations();
+        const double moved = std::max(change.topRows(d).cwiseAbs().maxCoeff(),
+                                      scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
+        result.rebase();
+        trajectory = result;
+        OMPL_DEBUG(
+            "TrustRegionSolver: round %u (radius %g, %s, %zu rows): %s after %u iterations, moved %g, "
+            "objective %g, violation %g",
+            rounds_, roundSettings.trustRadius, warmStart ? "warm" : "cold", keys.size(), toString(total.status),
+            roundIterations, moved, total.objective, total.constraintViolation);
+        if (!sequence || polish || total.status == OptimizationStatus::STOPPED ||
+            total.status == OptimizationStatus::FAILED)
+            break;
+        const bool converged = endsAtUsableIterate(total.status);
+        const bool feasible = total.constraintViolation <= options_.constraintTolerance;
+        // Done when a round converged inside its region; a round that could not reach the goal (infeasible or
+        // out of iterations) within its region continues from where it got, while it still gets somewhere. The
+        // last round is a polish to the full tolerance, with the whole iteration budget, when the rounds stopped at
+        // a loose tolerance or, feasible, on a round's iteration limit.
+        if ((converged && moved < 0.9 * roundSettings.trustRadius) || moved < 0.1 * roundSettings.trustRadius)
+        {
+            const bool loose = converged && options.tolerance > options_.tolerance;
+            const bool unfinished = !converged && feasible && total.status == OptimizationStatus::ITERATION_LIMIT;
+            if (!trustRegion_.warmStart || !(loose || unfinished))
+                break;
+            polish = true;
+            continue;
+        }
+        // A round that went to the edge of its region and still got somewhere: the linearization held that far, so
+        // the next region is larger (as TrajOpt's trust region expands after a successful step), up to a limit.
+        if (moved >= 0.9 * roundSettings.trustRadius && total.status != OptimizationStatus::INFEASIBLE)
+            roundSettings.trustRadius = std::min(trustRegion_.growth * roundSettings.trustRadius, largestRadius);
+    }
+    total.multipliers = Multipliers();
+    return total;
+}

@@ -1,0 +1,197 @@
+// The sequential solver's parts do what they promise: a warm start resumes a converged solve where it ended
+// (few iterations, where a cold start pays Ipopt's barrier homotopy again), multipliers follow their rows across
+// NLPs built with different row sets, and the trust-region sequence ends at a valid path through a narrow
+// passage, warm-started or cold.
+
+#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/optimization/MotionProblem.h"
+#include "ompl_ip/optimization/TrajectoryOptimizer.h"
+#include "ompl_ip/optimization/TrustRegionSolver.h"
+#include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace ompl_ip;
+
+namespace
+{
+    const std::string problems = std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/";
+
+    MotionGoal poseGoal(const Problem &problem, const Trajectory &initial)
+    {
+        MotionGoal goal;
+        goal.type = MotionGoal::Type::POSE;
+        goal.pose = problem.goal;
+        goal.angle = initial.configurations()(2, initial.steps());
+        return goal;
+    }
+
+    /** planar_narrow's problem from the planner's own first trajectory, with the planner's settings. */
+    struct NarrowProblem
+    {
+        Problem problem = loadProblem(problems + "planar_narrow.cfg");
+        MotionProblemSettings settings;
+        Trajectory initial{2, 1};
+        MotionGoal goal;
+
+        NarrowProblem()
+        {
+            auto si = createSpaceInformation(problem.scene);
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            ompl::base::ScopedState<> start(si), goalState(si);
+            rigid_body::poseToState(problem.start, start.get(), 2);
+            rigid_body::poseToState(problem.goal, goalState.get(), 2);
+            pdef->setStartAndGoalStates(start, goalState);
+            InteriorPoint planner(si, problem.scene);
+            planner.setProblemDefinition(pdef);
+            planner.setup();
+            initial = planner.firstTrajectory();
+            settings = planner.scaledSettings();
+            settings.field = planner.problemField();
+            goal = poseGoal(problem, initial);
+        }
+    };
+}  // namespace
+
+TEST(TrajectoryOptimizer, WarmStartResumesAConvergedSolveInAFewIterations)
+{
+    const NarrowProblem narrow;
+    const Problem &problem = narrow.problem;
+    MotionProblemSettings settings = narrow.settings;
+    settings.trustRadius = 0.0;  // one problem, whose optimum the second solve starts from
+    const MotionGoal &goal = narrow.goal;
+    auto first = buildMotionProblem(problem.scene, narrow.initial, settings, goal);
+    IpoptOptions options;
+    options.stallTolerance = 0.0;  // run to Ipopt's own convergence
+    options.maxIterations = 3000;
+    const OptimizationResult cold =
+        TrajectoryOptimizer::optimize(*first, ompl::base::plannerNonTerminatingCondition(), options);
+    ASSERT_TRUE(cold.status == OptimizationStatus::SOLVED || cold.status == OptimizationStatus::ACCEPTABLE)
+        << toString(cold.status);
+    ASSERT_TRUE(cold.multipliers.fits(first->variableCount(), first->constraintCount()));
+    EXPECT_GT(cold.barrier, 0.0);
+
+    // The same problem from the converged point: cold, Ipopt pushes the point off its bounds and restarts mu at
+    // 0.1; warm, with the multipliers and the last mu, it stays at the same optimum.
+    auto again = [&](const Multipliers *warm)
+    {
+        auto nlp = buildMotionProblem(problem.scene, first->trajectory(), settings, goal);
+        IpoptOptions resumed = options;
+        if (warm)
+        {
+            resumed.numericOptions["mu_init"] = std::max(cold.barrier, 1e-9);
+            resumed.numericOptions["warm_start_bound_push"] = 1e-9;
+            resumed.numericOptions["warm_start_mult_bound_push"] = 1e-9;
+            resumed.numericOptions["warm_start_slack_bound_push"] = 1e-9;
+        }
+        return TrajectoryOptimizer::optimize(*nlp, ompl::base::plannerNonTerminatingCondition(), resumed, {}, warm);
+    };
+    const OptimizationResult coldAgain = again(nullptr), warmAgain = again(&cold.multipliers);
+    EXPECT_TRUE(endsAtUsableIterate(warmAgain.status)) << toString(warmAgain.status);
+    // (It still takes some iterations: Ipopt rescales the problem at the new start, and the Gauss-Newton Hessian
+    // converges linearly to its tolerance.)
+    EXPECT_LT(2 * warmAgain.iterations, coldAgain.iterations);
+    EXPECT_NEAR(warmAgain.objective, cold.objective, 1e-3 * std::abs(cold.objective));
+}
+
+TEST(TrajectoryOptimizer, MultipliersOfAnotherShapeAreNotUsed)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    const Trajectory initial = Trajectory::straightLine(problem.start, problem.goal, 2, 20);
+    auto nlp = buildMotionProblem(problem.scene, initial, MotionProblemSettings(), poseGoal(problem, initial));
+    Multipliers wrong;
+    wrong.lower.assign(nlp->variableCount(), 1.0);
+    wrong.upper.assign(nlp->variableCount(), 1.0);
+    wrong.constraints.assign(nlp->constraintCount() + 1, 1.0);  // one row too many
+    ASSERT_FALSE(wrong.fits(nlp->variableCount(), nlp->constraintCount()));
+    const OptimizationResult result =
+        TrajectoryOptimizer::optimize(*nlp, ompl::base::plannerNonTerminatingCondition(), IpoptOptions(), {}, &wrong);
+    EXPECT_NE(result.status, OptimizationStatus::FAILED) << result.message;
+    EXPECT_GT(result.iterations, 0u);
+}
+
+TEST(TrajectoryNlp, RowKeysAreUniqueAndFollowTheirRowsAcrossRowSets)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    const Trajectory initial = Trajectory::straightLine(problem.start, problem.goal, 2, 30);
+    MotionProblemSettings settings;
+    settings.collisionPerObstacle = true;
+    const MotionGoal goal = poseGoal(problem, initial);
+    auto all = buildMotionProblem(problem.scene, initial, settings, goal);
+    settings.trustRadius = 0.05;  // leaves out the rows of the steps far from the wall
+    auto near = buildMotionProblem(problem.scene, initial, settings, goal);
+    ASSERT_LT(near->constraintCount(), all->constraintCount());
+
+    const std::vector<std::uint64_t> allKeys = all->rowKeys(), nearKeys = near->rowKeys();
+    ASSERT_EQ(allKeys.size(), all->constraintCount());
+    ASSERT_EQ(nearKeys.size(), near->constraintCount());
+    EXPECT_EQ(std::set<std::uint64_t>(allKeys.begin(), allKeys.end()).size(), allKeys.size());
+    // Every row of the smaller set is a row of the larger one, with the same bounds.
+    std::vector<double> allLower(allKeys.size()), allUpper(allKeys.size()), nearLower(nearKeys.size()),
+        nearUpper(nearKeys.size());
+    all->constraintBounds(allLower.data(), allUpper.data());
+    near->constraintBounds(nearLower.data(), nearUpper.data());
+    std::vector<double> allValues(allKeys.size()), nearValues(nearKeys.size());
+    all->constraints(allValues.data());
+    near->constraints(nearValues.data());
+    for (std::size_t i = 0; i < nearKeys.size(); ++i)
+    {
+        const auto it = std::find(allKeys.begin(), allKeys.end(), nearKeys[i]);
+        ASSERT_NE(it, allKeys.end()) << "row " << i;
+        const std::size_t j = static_cast<std::size_t>(it - allKeys.begin());
+        EXPECT_EQ(nearLower[i], allLower[j]);
+        EXPECT_EQ(nearUpper[i], allUpper[j]);
+        EXPECT_NEAR(nearValues[i], allValues[j], 1e-12) << "row " << i << " is not the same constraint";
+    }
+}
+
+TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
+{
+    const NarrowProblem narrow;
+    auto si = createSpaceInformation(narrow.problem.scene);
+    for (const bool warm : {true, false})
+    {
+        TrustRegionSettings trustRegion;
+        trustRegion.warmStart = warm;
+        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(), trustRegion);
+        Trajectory trajectory = narrow.initial;
+        const OptimizationResult result =
+            solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition(), {}, {});
+        SCOPED_TRACE(warm ? "warm" : "cold");
+        // A cold sequence may end on a round's iteration limit once rounds stop getting anywhere; a warm one
+        // converges.
+        if (warm)
+        {
+            EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
+        }
+        EXPECT_NE(result.status, OptimizationStatus::FAILED);
+        EXPECT_GT(solver.rounds(), 1u);
+        EXPECT_LT(result.constraintViolation, 1e-3);
+        EXPECT_GE(result.time, result.evaluationTime + result.linearSolverTime);
+        ompl::geometric::PathGeometric path = trajectory.toPath(si);
+        EXPECT_TRUE(PathVerifier(si, narrow.problem.scene).verify(path).valid);
+        EXPECT_LT(
+            (trajectory.configurations().col(trajectory.steps()).head(2) - narrow.problem.goal.translation().head(2))
+                .norm(),
+            1e-3);
+    }
+}
+
+TEST(InteriorPoint, FlowInitializationTurnsTheBarOneWay)
+{
+    // The bar starts and ends upright and the flow is across it: turning "the nearer end" at every step alone would
+    // flip it by half a turn wherever the flow's direction wobbles. Consecutive orientations stay close.
+    const NarrowProblem narrow;
+    const Eigen::MatrixXd &q = narrow.initial.configurations();
+    for (unsigned int t = 1; t <= narrow.initial.steps(); ++t)
+        EXPECT_LT(std::abs(q(2, t) - q(2, t - 1)), 0.5) << "step " << t;
+}
