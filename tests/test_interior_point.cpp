@@ -290,6 +290,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"collision_per_obstacle", "1"},
                                                        {"trust_region", "0.2"},
                                                        {"round_iterations", "15"},
+                                                       {"cold_round_iterations", "40"},
                                                        {"warm_mu", "1e-6"},
                                                        {"warm_start", "0"},
                                                        {"inner_tolerance", "0.05"},
@@ -324,6 +325,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_EQ(ip->getHessianMode(), "limited_memory");
     EXPECT_FALSE(ip->getCollisionMidpoints());
     EXPECT_EQ(ip->getRoundIterations(), 15);
+    EXPECT_EQ(ip->getColdRoundIterations(), 40);
     EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);
     EXPECT_FALSE(ip->getWarmStart());
     EXPECT_DOUBLE_EQ(ip->getInnerTolerance(), 0.05);

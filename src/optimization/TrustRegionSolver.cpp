@@ -66,7 +66,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     }
     const double largestRadius = trustRegion_.growthLimit * roundSettings.trustRadius;
     Multipliers previous;
-    double barrier = 0.0;
+    double barrier = 0.0, previousViolation = 0.0;
     std::vector<std::uint64_t> previousKeys;
     bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
     while (!ptc())
@@ -77,18 +77,19 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal_);
         const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildBegin).count();
         IpoptOptions options = options_;
-        if (sequence)
-        {
-            // A round only has to get across its region: a few dozen iterations, then re-centre.
-            if (!polish)
-            {
-                options.maxIterations = std::min(options.maxIterations, trustRegion_.roundIterations);
-                options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
-            }
-        }
         const std::vector<std::uint64_t> keys = nlp->rowKeys();
         Multipliers warm;
-        const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount();
+        // A round continues the last one only from a feasible point: from an infeasible one the small barrier
+        // cannot restore feasibility, so the round starts the homotopy again (cold, with the cold round budget).
+        const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount() &&
+                               previousViolation <= trustRegion_.warmViolation;
+        if (sequence && !polish)
+        {
+            // A round only has to get across its region: a few iterations, then re-centre.
+            options.maxIterations = std::min(
+                options.maxIterations, warmStart ? trustRegion_.roundIterations : trustRegion_.coldRoundIterations);
+            options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
+        }
         if (warmStart)
         {
             warm = carriedMultipliers(previous, previousKeys, keys);
@@ -120,6 +121,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                      linear = total.linearSolverTime + round.linearSolverTime, built = total.buildTime + build;
         previous = std::move(round.multipliers);
         barrier = round.barrier;
+        previousViolation = round.constraintViolation;
         previousKeys = keys;
         total = std::move(round);
         total.iterations = iterations;

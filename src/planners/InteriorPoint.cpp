@@ -62,6 +62,7 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<bool>("collision_per_obstacle", this, &P::setCollisionPerObstacle, &P::getCollisionPerObstacle, "0,1");
     declareParam<double>("trust_region", this, &P::setTrustRegion, &P::getTrustRegion, "0.:0.05:1.");
     declareParam<int>("round_iterations", this, &P::setRoundIterations, &P::getRoundIterations, "1:5:300");
+    declareParam<int>("cold_round_iterations", this, &P::setColdRoundIterations, &P::getColdRoundIterations, "1:5:300");
     declareParam<double>("warm_mu", this, &P::setWarmMu, &P::getWarmMu, "1e-9:1e-3:1.");
     declareParam<bool>("warm_start", this, &P::setWarmStart, &P::getWarmStart, "0,1");
     declareParam<double>("inner_tolerance", this, &P::setInnerTolerance, &P::getInnerTolerance, "1e-8:1e-3:1.");
@@ -144,6 +145,12 @@ void ompl_ip::InteriorPoint::setRoundIterations(int iterations)
 {
     OMPL_IP_REQUIRE(iterations >= 1, "round_iterations must be >= 1");
     trustRegion_.roundIterations = iterations;
+}
+
+void ompl_ip::InteriorPoint::setColdRoundIterations(int iterations)
+{
+    OMPL_IP_REQUIRE(iterations >= 1, "cold_round_iterations must be >= 1");
+    trustRegion_.coldRoundIterations = iterations;
 }
 
 void ompl_ip::InteriorPoint::setWarmMu(double mu)

@@ -8,33 +8,55 @@ ompl_ip::KeypointKinematics::KeypointKinematics(const KeypointRobot &robot, cons
 {
 }
 
+ompl_ip::KeypointKinematics::Frame ompl_ip::KeypointKinematics::frame(const Eigen::Ref<const Eigen::VectorXd> &q) const
+{
+    Frame frame;
+    if (robot_.dimension() == 2)
+    {
+        frame.origin = Eigen::Vector3d(q[0], q[1], 0.0);
+        frame.rotation = Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        frame.rightJacobian.setIdentity();
+    }
+    else
+    {
+        const Eigen::Vector3d omega = q.segment<3>(3);
+        frame.origin = q.head<3>();
+        frame.rotation = reference_ * rotation::exp(omega);
+        frame.rightJacobian = rotation::rightJacobian(omega);
+    }
+    return frame;
+}
+
 Eigen::Vector3d ompl_ip::KeypointKinematics::keypoint(const Eigen::Ref<const Eigen::VectorXd> &q, unsigned int k,
                                                       Eigen::Ref<Eigen::MatrixXd> *jacobian) const
 {
-    const Eigen::Vector3d &b = robot_.keypoints()[k].position;
-    if (robot_.dimension() == 2)
-    {
-        const double c = std::cos(q[2]), s = std::sin(q[2]);
-        const Eigen::Vector3d rotated(c * b.x() - s * b.y(), s * b.x() + c * b.y(), 0.0);
-        if (jacobian)
-        {
-            jacobian->setZero();
-            (*jacobian)(0, 0) = 1.0;
-            (*jacobian)(1, 1) = 1.0;
-            (*jacobian)(0, 2) = -rotated.y();
-            (*jacobian)(1, 2) = rotated.x();
-        }
-        return Eigen::Vector3d(q[0], q[1], 0.0) + rotated;
-    }
+    return keypoint(frame(q), k, jacobian);
+}
 
-    const Eigen::Vector3d omega = q.segment<3>(3);
-    const Eigen::Matrix3d R = reference_ * rotation::exp(omega);
+Eigen::Vector3d ompl_ip::KeypointKinematics::keypoint(const Frame &frame, unsigned int k,
+                                                      Eigen::Ref<Eigen::MatrixXd> *jacobian) const
+{
+    const Eigen::Vector3d &b = robot_.keypoints()[k].position;
     if (jacobian)
     {
-        jacobian->leftCols<3>().setIdentity();
-        jacobian->rightCols<3>() = -R * rotation::skew(b) * rotation::rightJacobian(omega);
+        rotatedVectorJacobian(frame, b, *jacobian);
+        jacobian->leftCols(robot_.dimension()).setIdentity();
     }
-    return q.head<3>() + R * b;
+    return frame.origin + frame.rotation * b;
+}
+
+void ompl_ip::KeypointKinematics::rotatedVectorJacobian(const Frame &frame, const Eigen::Vector3d &v,
+                                                        Eigen::Ref<Eigen::MatrixXd> jacobian) const
+{
+    const unsigned int d = robot_.dimension();
+    jacobian.leftCols(d).setZero();
+    if (d == 2)
+    {
+        const Eigen::Vector3d rotated = frame.rotation * v;
+        jacobian.col(2) = Eigen::Vector3d(-rotated.y(), rotated.x(), 0.0);
+    }
+    else
+        jacobian.rightCols<3>() = -frame.rotation * rotation::skew(v) * frame.rightJacobian;
 }
 
 void ompl_ip::KeypointKinematics::evaluate(const Eigen::Ref<const Eigen::VectorXd> &q,

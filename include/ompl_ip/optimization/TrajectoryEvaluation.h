@@ -2,6 +2,7 @@
 #define OMPL_IP_OPTIMIZATION_TRAJECTORY_EVALUATION_
 
 #include "ompl_ip/optimization/Trajectory.h"
+#include "ompl_ip/robot/KeypointKinematics.h"
 #include "ompl_ip/robot/KeypointRobot.h"
 
 #include <Eigen/Core>
@@ -76,6 +77,9 @@ namespace ompl_ip
     private:
         /** \brief The robot whose keypoints are evaluated. */
         KeypointRobot robot_;
+
+        /** \brief The forward kinematics, its chart re-centred on each step's reference. */
+        KeypointKinematics kinematics_;
 
         /** \brief 2 or 3. */
         unsigned int dimension_;

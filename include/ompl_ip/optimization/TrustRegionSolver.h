@@ -15,6 +15,12 @@ namespace ompl_ip
             inside its region before it is re-centred; warm-started, the next round continues from there. */
         int roundIterations{10};
 
+        /** \brief Ipopt iterations of a cold round (the first, and one after an infeasible round). */
+        int coldRoundIterations{50};
+
+        /** \brief The largest constraint violation a round may end with for the next to continue it warm. */
+        double warmViolation{1e-3};
+
         /** \brief How much the region grows after a round that reached its edge without becoming infeasible. */
         double growth{1.5};
 

@@ -262,6 +262,11 @@ namespace ompl_ip
         /** \brief Ipopt iterations of one trust-region round. */
         int getRoundIterations() const { return trustRegion_.roundIterations; }
 
+        /** \brief Ipopt iterations of a cold trust-region round (the first, and one after an infeasible round). */
+        void setColdRoundIterations(int iterations);
+        /** \brief Ipopt iterations of a cold trust-region round. */
+        int getColdRoundIterations() const { return trustRegion_.coldRoundIterations; }
+
         /** \brief The smallest mu_init of a warm-started round (TrustRegionSettings::warmMuInit). */
         void setWarmMu(double mu);
         /** \brief The smallest mu_init of a warm-started round. */

@@ -42,10 +42,30 @@ namespace ompl_ip
         void hessian(const Eigen::Ref<const Eigen::VectorXd> &q, const Eigen::Ref<const Eigen::VectorXd> &weights,
                      Eigen::Ref<Eigen::MatrixXd> hessian) const override;
 
+        /** \brief What all keypoints of one configuration share, computed once per configuration by frame(). */
+        struct Frame
+        {
+            Eigen::Vector3d origin;         //!< the body's origin (z = 0 in 2D)
+            Eigen::Matrix3d rotation;       //!< R (about z in 2D; R_0 Exp(omega) in 3D)
+            Eigen::Matrix3d rightJacobian;  //!< J_r(omega) in 3D, the identity in 2D
+        };
+
+        /** \brief The frame of configuration \e q. */
+        Frame frame(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+
         /** \brief The world position of keypoint \e k (z = 0 in 2D) and, when \e jacobian is not null, its
             Jacobian (3 x inputDimension(), last row zero in 2D). Allocation-free kernel. */
         Eigen::Vector3d keypoint(const Eigen::Ref<const Eigen::VectorXd> &q, unsigned int k,
                                  Eigen::Ref<Eigen::MatrixXd> *jacobian = nullptr) const;
+
+        /** \brief keypoint() at a frame already computed (the kernel every keypoint of a configuration shares). */
+        Eigen::Vector3d keypoint(const Frame &frame, unsigned int k,
+                                 Eigen::Ref<Eigen::MatrixXd> *jacobian = nullptr) const;
+
+        /** \brief d(R v)/dq of a body vector \e v at \e frame into \e jacobian (3 x inputDimension()): zero
+            translation block; \f$ [e_z]_\times R v \f$ in 2D, \f$ -R [v]_\times J_r(\omega) \f$ in 3D. */
+        void rotatedVectorJacobian(const Frame &frame, const Eigen::Vector3d &v,
+                                   Eigen::Ref<Eigen::MatrixXd> jacobian) const;
 
         /** \brief The chart's reference orientation R_0 (identity for planar robots). */
         const Eigen::Matrix3d &reference() const { return reference_; }
