@@ -162,6 +162,8 @@ TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
     {
         TrustRegionSettings trustRegion;
         trustRegion.warmStart = warm;
+        if (!warm)
+            trustRegion.coldRoundIterations = 50;  // every round a whole homotopy: the sequence before warm starts
         const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(), trustRegion);
         Trajectory trajectory = narrow.initial;
         const OptimizationResult result =

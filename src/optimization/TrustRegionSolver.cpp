@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace
@@ -67,6 +68,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     const double largestRadius = trustRegion_.growthLimit * roundSettings.trustRadius;
     Multipliers previous;
     double barrier = 0.0, previousViolation = 0.0;
+    double violationBefore = std::numeric_limits<double>::infinity();  // the round before the last one's
     std::vector<std::uint64_t> previousKeys;
     bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
     while (!ptc())
@@ -79,13 +81,16 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         IpoptOptions options = options_;
         const std::vector<std::uint64_t> keys = nlp->rowKeys();
         Multipliers warm;
-        // A round continues the last one only from a feasible point: from an infeasible one the small barrier
-        // cannot restore feasibility, so the round starts the homotopy again (cold, with the cold round budget).
-        const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount() &&
-                               previousViolation <= trustRegion_.warmViolation;
+        // A round continues the last one unless the rounds have stopped restoring feasibility (infeasible, and the
+        // violation not halved by the last round): the small barrier then cannot get out, so the round starts the
+        // homotopy again (cold, with the cold round budget).
+        const bool restoring =
+            previousViolation <= trustRegion_.warmViolation || previousViolation <= 0.5 * violationBefore;
+        const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount() && restoring;
         if (sequence && !polish)
         {
-            // A round only has to get across its region: a few iterations, then re-centre.
+            // A round only has to get across its region: a few iterations, then re-centre. A cold round (the first,
+            // or a restart out of rounds that stopped restoring feasibility) gets more: it runs a barrier homotopy.
             options.maxIterations = std::min(
                 options.maxIterations, warmStart ? trustRegion_.roundIterations : trustRegion_.coldRoundIterations);
             options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
@@ -121,6 +126,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                      linear = total.linearSolverTime + round.linearSolverTime, built = total.buildTime + build;
         previous = std::move(round.multipliers);
         barrier = round.barrier;
+        violationBefore = warmStart ? previousViolation : std::numeric_limits<double>::infinity();
         previousViolation = round.constraintViolation;
         previousKeys = keys;
         total = std::move(round);

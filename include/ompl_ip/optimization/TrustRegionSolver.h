@@ -15,10 +15,12 @@ namespace ompl_ip
             inside its region before it is re-centred; warm-started, the next round continues from there. */
         int roundIterations{10};
 
-        /** \brief Ipopt iterations of a cold round (the first, and one after an infeasible round). */
-        int coldRoundIterations{50};
+        /** \brief Ipopt iterations of a cold round: the first, and a restart after rounds that stopped restoring
+            feasibility (it runs a barrier homotopy). */
+        int coldRoundIterations{20};
 
-        /** \brief The largest constraint violation a round may end with for the next to continue it warm. */
+        /** \brief A round continues the last one warm when that ended with at most this constraint violation, or
+            at least halved the violation of the round before. */
         double warmViolation{1e-3};
 
         /** \brief How much the region grows after a round that reached its edge without becoming infeasible. */
