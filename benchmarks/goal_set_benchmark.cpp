@@ -4,6 +4,7 @@
 //   goal_set_benchmark [TIME_LIMIT=5] [--scene NAME]... [PLANNER_SPEC...]
 //   (default: the three paper scenes; planners InteriorPoint RRTConnect)
 
+#include "common/GoalSetRuns.h"
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
@@ -22,17 +23,7 @@
 #include <string>
 #include <vector>
 
-namespace
-{
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return NAN;
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
-}  // namespace
+using ompl_ip::benchmarks::median;
 
 int main(int argc, char **argv)
 {
@@ -60,7 +51,6 @@ int main(int argc, char **argv)
     {
         const ompl_ip::Problem problem =
             ompl_ip::loadProblem(std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/" + scene + ".cfg");
-        const unsigned int d = problem.scene->dimension();
         for (const std::string &name : planners)
         {
             std::vector<double> times, setups, lengths, iterations;
@@ -69,11 +59,7 @@ int main(int argc, char **argv)
             for (const Eigen::Isometry3d &goalPose : problem.goalSet)
             {
                 auto si = ompl_ip::createSpaceInformation(problem.scene);
-                auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-                ompl::base::ScopedState<> start(si), goal(si);
-                ompl_ip::rigid_body::poseToState(problem.start, start.get(), d);
-                ompl_ip::rigid_body::poseToState(goalPose, goal.get(), d);
-                pdef->setStartAndGoalStates(start, goal, 1e-6);
+                auto pdef = ompl_ip::benchmarks::goalProblem(si, problem, goalPose);
                 auto planner = ompl_ip::PlannerRegistry::instance().create(ompl_ip::PlannerSpec::parse(name), si);
                 planner->setProblemDefinition(pdef);
                 const ompl::time::point setupBegin = ompl::time::now();

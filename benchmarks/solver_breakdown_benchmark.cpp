@@ -9,6 +9,7 @@
 //   solver_breakdown_benchmark [TIME_LIMIT=5] [--scene NAME]... [PLANNER_SPEC]
 //   (default: planar_narrow and cartesian_narrow; InteriorPoint with its defaults)
 
+#include "common/GoalSetRuns.h"
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
@@ -34,14 +35,6 @@
 
 namespace
 {
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return NAN;
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
 
     /** Rows with another block's Jacobian pattern whose values are linear in x and never active: what Ipopt
         pays for rows of that shape, without any work of ours. */
@@ -122,6 +115,8 @@ namespace
     }
 }  // namespace
 
+using ompl_ip::benchmarks::median;
+
 int main(int argc, char **argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -157,11 +152,7 @@ int main(int argc, char **argv)
         for (const Eigen::Isometry3d &goalPose : goals)
         {
             auto si = ompl_ip::createSpaceInformation(problem.scene);
-            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            ompl::base::ScopedState<> start(si), goal(si);
-            ompl_ip::rigid_body::poseToState(problem.start, start.get(), d);
-            ompl_ip::rigid_body::poseToState(goalPose, goal.get(), d);
-            pdef->setStartAndGoalStates(start, goal, 1e-6);
+            auto pdef = ompl_ip::benchmarks::goalProblem(si, problem, goalPose);
             auto planner = std::dynamic_pointer_cast<ompl_ip::InteriorPoint>(
                 ompl_ip::PlannerRegistry::instance().create(ompl_ip::PlannerSpec::parse(spec), si));
             if (!planner)

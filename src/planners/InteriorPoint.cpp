@@ -28,6 +28,20 @@ namespace
         OMPL_IP_REQUIRE(value >= 0.0 && std::isfinite(value), std::string(parameter) + " must be a number >= 0");
         return value;
     }
+
+    /** \e value, or an ompl_ip::Exception naming the parameter when it is not a finite number > 0. */
+    double positive(const char *parameter, double value)
+    {
+        OMPL_IP_REQUIRE(value > 0.0 && std::isfinite(value), std::string(parameter) + " must be > 0");
+        return value;
+    }
+
+    /** \e value, or an ompl_ip::Exception naming the parameter when it is below 1. */
+    int atLeastOne(const char *parameter, int value)
+    {
+        OMPL_IP_REQUIRE(value >= 1, std::string(parameter) + " must be >= 1");
+        return value;
+    }
 }  // namespace
 
 ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePtr scene)
@@ -137,32 +151,27 @@ void ompl_ip::InteriorPoint::setSoftminTemperature(double temperature)
 
 void ompl_ip::InteriorPoint::setTolerance(double tolerance)
 {
-    OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "tolerance must be > 0");
-    ipopt_.tolerance = tolerance;
+    ipopt_.tolerance = positive("tolerance", tolerance);
 }
 
 void ompl_ip::InteriorPoint::setRoundIterations(int iterations)
 {
-    OMPL_IP_REQUIRE(iterations >= 1, "round_iterations must be >= 1");
-    trustRegion_.roundIterations = iterations;
+    trustRegion_.roundIterations = atLeastOne("round_iterations", iterations);
 }
 
 void ompl_ip::InteriorPoint::setColdRoundIterations(int iterations)
 {
-    OMPL_IP_REQUIRE(iterations >= 1, "cold_round_iterations must be >= 1");
-    trustRegion_.coldRoundIterations = iterations;
+    trustRegion_.coldRoundIterations = atLeastOne("cold_round_iterations", iterations);
 }
 
 void ompl_ip::InteriorPoint::setWarmMu(double mu)
 {
-    OMPL_IP_REQUIRE(mu > 0.0 && std::isfinite(mu), "warm_mu must be > 0");
-    trustRegion_.warmMuInit = mu;
+    trustRegion_.warmMuInit = positive("warm_mu", mu);
 }
 
 void ompl_ip::InteriorPoint::setInnerTolerance(double tolerance)
 {
-    OMPL_IP_REQUIRE(tolerance > 0.0 && std::isfinite(tolerance), "inner_tolerance must be > 0");
-    trustRegion_.innerTolerance = tolerance;
+    trustRegion_.innerTolerance = positive("inner_tolerance", tolerance);
 }
 
 void ompl_ip::InteriorPoint::setMuStrategy(const std::string &strategy)
