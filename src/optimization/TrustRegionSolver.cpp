@@ -10,24 +10,34 @@
 
 namespace
 {
-    /** The multipliers of \e previous (rows keyed by \e previousKeys) carried to an NLP whose rows have \e keys:
-        a persisting row keeps its multiplier, a new one starts at 0. */
-    ompl_ip::Multipliers carriedMultipliers(const ompl_ip::Multipliers &previous,
-                                            const std::vector<std::uint64_t> &previousKeys,
-                                            const std::vector<std::uint64_t> &keys)
+    /** The warm start of \e nlp from the last round: the constraint multipliers of \e previous (rows keyed by
+        \e previousKeys) where \e nlp has the same rows, 0 for new rows; the bound multipliers on the central path of
+        \e nlp's bounds at its initial point (mu / slack), since the region moved and the old region's active bounds
+        would otherwise look like a complementarity gap to the barrier. */
+    ompl_ip::Multipliers warmMultipliers(const ompl_ip::TrajectoryNlp &nlp, const std::vector<std::uint64_t> &keys,
+                                         const ompl_ip::Multipliers &previous,
+                                         const std::vector<std::uint64_t> &previousKeys, double mu)
     {
-        ompl_ip::Multipliers carried;
-        carried.lower = previous.lower;
-        carried.upper = previous.upper;
-        carried.constraints.assign(keys.size(), 0.0);
+        ompl_ip::Multipliers warm;
+        warm.constraints.assign(keys.size(), 0.0);
         std::unordered_map<std::uint64_t, double> byKey;
         byKey.reserve(previousKeys.size());
         for (std::size_t i = 0; i < previousKeys.size() && i < previous.constraints.size(); ++i)
             byKey.emplace(previousKeys[i], previous.constraints[i]);
         for (std::size_t i = 0; i < keys.size(); ++i)
             if (auto it = byKey.find(keys[i]); it != byKey.end())
-                carried.constraints[i] = it->second;
-        return carried;
+                warm.constraints[i] = it->second;
+        std::vector<double> x(nlp.variableCount()), lower(x.size()), upper(x.size());
+        nlp.initialPoint(x.data());
+        nlp.variableBounds(lower.data(), upper.data());
+        warm.lower.resize(x.size());
+        warm.upper.resize(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i)
+        {
+            warm.lower[i] = std::isfinite(lower[i]) ? mu / std::max(x[i] - lower[i], 1e-9) : 0.0;
+            warm.upper[i] = std::isfinite(upper[i]) ? mu / std::max(upper[i] - x[i], 1e-9) : 0.0;
+        }
+        return warm;
     }
 }  // namespace
 
@@ -80,7 +90,6 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildBegin).count();
         IpoptOptions options = options_;
         const std::vector<std::uint64_t> keys = nlp->rowKeys();
-        Multipliers warm;
         // A round continues the last one unless the rounds have stopped restoring feasibility (infeasible, and the
         // violation not halved by the last round): the small barrier then cannot get out, so the round starts the
         // homotopy again (cold, with the cold round budget).
@@ -93,24 +102,16 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             // or a restart out of rounds that stopped restoring feasibility) gets more: it runs a barrier homotopy.
             options.maxIterations = std::min(
                 options.maxIterations, warmStart ? trustRegion_.roundIterations : trustRegion_.coldRoundIterations);
-            options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
+            if (trustRegion_.warmStart)  // loose inside the sequence, as a polish ends it
+                options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
         }
+        Multipliers warm;
         if (warmStart)
         {
-            warm = carriedMultipliers(previous, previousKeys, keys);
             // The barrier continues where the last round left it: its homotopy is what keeps the iterates off
             // the walls' bad local minima, so a warm round neither restarts it nor skips it.
             const double mu = std::max(barrier, trustRegion_.warmMuInit);
-            // The region moved: a bound multiplier starts on the central path at the new slack (mu / slack), so
-            // that the barrier does not see the old region's active bounds as a complementarity gap.
-            std::vector<double> x(nlp->variableCount()), lower(x.size()), upper(x.size());
-            nlp->initialPoint(x.data());
-            nlp->variableBounds(lower.data(), upper.data());
-            for (std::size_t i = 0; i < x.size(); ++i)
-            {
-                warm.lower[i] = std::isfinite(lower[i]) ? mu / std::max(x[i] - lower[i], 1e-9) : 0.0;
-                warm.upper[i] = std::isfinite(upper[i]) ? mu / std::max(upper[i] - x[i], 1e-9) : 0.0;
-            }
+            warm = warmMultipliers(*nlp, keys, previous, previousKeys, mu);
             options.numericOptions.emplace("mu_init", mu);
             options.numericOptions.emplace("warm_start_bound_push", 1e-6);
             options.numericOptions.emplace("warm_start_bound_frac", 1e-6);
