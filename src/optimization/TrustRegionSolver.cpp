@@ -80,6 +80,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     double barrier = 0.0, previousViolation = 0.0;
     double violationBefore = std::numeric_limits<double>::infinity();  // the round before the last one's
     std::vector<std::uint64_t> previousKeys;
+    int coldRounds = 0;   // cold rounds so far
     bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
     while (!ptc())
     {
@@ -99,9 +100,12 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         if (sequence && !polish)
         {
             // A round only has to get across its region: a few iterations, then re-centre. A cold round (the first,
-            // or a restart out of rounds that stopped restoring feasibility) gets more: it runs a barrier homotopy.
-            options.maxIterations = std::min(
-                options.maxIterations, warmStart ? trustRegion_.roundIterations : trustRegion_.coldRoundIterations);
+            // or a restart out of rounds that stopped restoring feasibility) runs a barrier homotopy, and every cold
+            // round gets twice the budget of the one before, so that a trap the barrier needs long to leave is left.
+            const int cold = trustRegion_.coldRoundIterations << (trustRegion_.warmStart ? std::min(coldRounds, 4) : 0);
+            options.maxIterations = std::min(options.maxIterations, warmStart ? trustRegion_.roundIterations : cold);
+            if (!warmStart)
+                ++coldRounds;
             if (trustRegion_.warmStart)  // loose inside the sequence, as a polish ends it
                 options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
         }

@@ -15,9 +15,9 @@ namespace ompl_ip
             inside its region before it is re-centred; warm-started, the next round continues from there. */
         int roundIterations{10};
 
-        /** \brief Ipopt iterations of a cold round: the first, and a restart after rounds that stopped restoring
-            feasibility (it runs a barrier homotopy). */
-        int coldRoundIterations{20};
+        /** \brief Ipopt iterations of the first cold round (the first round); each later cold round (a restart
+            after rounds that stopped restoring feasibility) gets twice the last one's, up to 16 times this. */
+        int coldRoundIterations{10};
 
         /** \brief A round continues the last one warm when that ended with at most this constraint violation, or
             at least halved the violation of the round before. */
