@@ -372,7 +372,7 @@ void ompl_ip::InteriorPoint::setup()
         }
         catch (const ompl::Exception &e)  // solve() tries again and reports it as an invalid goal
         {
-            OMPL_ERROR("%s: no heat method for the geodesic field: %s", getName().c_str(), e.what());
+            OMPL_ERROR("%s: no geodesic field in setup (solve() tries again): %s", getName().c_str(), e.what());
         }
     }
 }
