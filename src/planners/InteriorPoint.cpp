@@ -515,7 +515,6 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     bestPath_.reset();
     solves_ = 0;
     rounds_ = 0;
-    optimizationTime_ = evaluationTime_ = 0.0;
     breakdown_ = TimeBreakdown();
     iterations_ = 0;
     bestCost_ = std::numeric_limits<double>::infinity();
@@ -581,8 +580,6 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         Trajectory result = trajectory;
         lastResult_ = optimizeTrajectory(result, settings, goal, ptc, anchor);
         ++solves_;
-        optimizationTime_ += lastResult_.time;
-        evaluationTime_ += lastResult_.evaluationTime;
         breakdown_.optimization += lastResult_.time;
         breakdown_.evaluation += lastResult_.evaluationTime;
         breakdown_.linearSolver += lastResult_.linearSolverTime;

@@ -212,7 +212,7 @@ namespace ompl_ip
         const OptimizationResult &lastResult() const { return lastResult_; }
 
         /** \brief Seconds the last solve() call spent in Ipopt, and of those in our evaluation callbacks. */
-        std::pair<double, double> optimizationTime() const { return {optimizationTime_, evaluationTime_}; }
+        std::pair<double, double> optimizationTime() const { return {breakdown_.optimization, breakdown_.evaluation}; }
 
         /** \brief Where the last solve() call's time went, s: in Ipopt's solves (optimization), of that in our
             callbacks (evaluation) and in MUMPS (linearSolver), and outside them building the NLPs (build). */
@@ -368,7 +368,6 @@ namespace ompl_ip
         bool lastPathValid_{false}, lastPathReached_{false};
         OptimizationResult lastResult_;
         unsigned int solves_{0};
-        double optimizationTime_{0.0}, evaluationTime_{0.0};
         TimeBreakdown breakdown_;
         std::unique_ptr<ompl::RNG> rng_;
 
