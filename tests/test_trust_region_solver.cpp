@@ -188,6 +188,47 @@ TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
     }
 }
 
+TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)
+{
+    // planar_narrow's sequence: round 3 ends feasible on its iteration limit (its 33rd progress call: Ipopt reports
+    // iteration 0 too), round 4 converges. A termination condition that fires in round 4 leaves the sequence STOPPED;
+    // the kept feasible round end is offered to accept and is the result when accepted, and the stopped iterate when
+    // not.
+    const NarrowProblem narrow;
+    const IpoptOptions options;
+    for (const bool accepting : {true, false})
+    {
+        SCOPED_TRACE(accepting ? "accepting" : "refusing");
+        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, options);
+        unsigned int iterations = 0;
+        const ompl::base::PlannerTerminationCondition ptc([&iterations] { return iterations >= 36; });
+        std::vector<Trajectory> offered;
+        const auto accept = [&](const Trajectory &candidate)
+        {
+            offered.push_back(candidate);
+            return accepting;
+        };
+        Trajectory trajectory = narrow.initial;
+        const OptimizationResult result = solver.solve(
+            trajectory, ptc, [&iterations](unsigned int, double, double) { ++iterations; }, {}, accept);
+        ASSERT_GE(solver.rounds(), 4u);
+        ASSERT_FALSE(offered.empty());
+        EXPECT_LE(offered.size(), accepting ? 1u : TrustRegionSolver::kFallbackChecks);
+        if (accepting)
+        {
+            EXPECT_EQ(result.status, OptimizationStatus::FEASIBLE);
+            EXPECT_TRUE(solver.fellBack());
+            EXPECT_LE(result.constraintViolation, options.constraintTolerance);
+            EXPECT_TRUE(trajectory.configurations().isApprox(offered.front().configurations()));
+        }
+        else
+        {
+            EXPECT_EQ(result.status, OptimizationStatus::STOPPED);
+            EXPECT_FALSE(solver.fellBack());
+        }
+    }
+}
+
 TEST(InteriorPoint, FlowInitializationTurnsTheBarOneWay)
 {
     // The bar starts and ends upright and the flow is across it: turning "the nearer end" at every step alone would

@@ -54,9 +54,17 @@ ompl_ip::TrustRegionSolver::TrustRegionSolver(ScenePtr scene, MotionProblemSetti
 ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajectory,
                                                               const ompl::base::PlannerTerminationCondition &ptc,
                                                               const TrajectoryOptimizer::Progress &progress,
-                                                              const Anchor &anchor) const
+                                                              const Anchor &anchor, const Accept &accept) const
 {
     rounds_ = 0;
+    fellBack_ = false;
+    // The feasible round ends so far, for when the sequence ends worse than one of them.
+    struct FeasibleEnd
+    {
+        double objective, violation;
+        Trajectory trajectory;
+    };
+    std::vector<FeasibleEnd> feasibleEnds;
     OptimizationResult total;
     const unsigned int d = scene_->dimension();
     // The trust region protects the linearized collision constraints; without obstacles there are none.
@@ -147,6 +155,8 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                                       scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
         result.rebase();
         trajectory = result;
+        if (accept && sequence && total.constraintViolation <= options_.constraintTolerance)
+            feasibleEnds.push_back({total.objective, total.constraintViolation, trajectory});
         OMPL_DEBUG(
             "TrustRegionSolver: round %u (radius %g, %s, %zu rows): %s after %u iterations, moved %g, "
             "objective %g, violation %g",
@@ -176,5 +186,26 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             roundSettings.trustRadius = std::min(trustRegion_.growth * roundSettings.trustRadius, largestRadius);
     }
     total.multipliers = Multipliers();
+    const bool lost = total.status == OptimizationStatus::STOPPED || total.status == OptimizationStatus::FAILED ||
+                      total.constraintViolation > options_.constraintTolerance;
+    if (accept && lost && !feasibleEnds.empty())
+    {
+        std::stable_sort(feasibleEnds.begin(), feasibleEnds.end(),
+                         [](const FeasibleEnd &a, const FeasibleEnd &b) { return a.objective < b.objective; });
+        for (std::size_t i = 0; i < feasibleEnds.size() && i < kFallbackChecks; ++i)
+            if (accept(feasibleEnds[i].trajectory))
+            {
+                OMPL_DEBUG(
+                    "TrustRegionSolver: the sequence ended %s (violation %g); returning a feasible round end "
+                    "(objective %g)",
+                    toString(total.status), total.constraintViolation, feasibleEnds[i].objective);
+                trajectory = feasibleEnds[i].trajectory;
+                total.status = OptimizationStatus::FEASIBLE;
+                total.objective = feasibleEnds[i].objective;
+                total.constraintViolation = feasibleEnds[i].violation;
+                fellBack_ = true;
+                break;
+            }
+    }
     return total;
 }

@@ -451,7 +451,8 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
                                                                        const MotionProblemSettings &settings,
                                                                        const MotionGoal &goal,
                                                                        const ob::PlannerTerminationCondition &ptc,
-                                                                       const std::function<void(Trajectory &)> &anchor)
+                                                                       const TrustRegionSolver::Anchor &anchor,
+                                                                       const TrustRegionSolver::Accept &accept)
 {
     const auto progress = [this](unsigned int, double, double violation)
     {
@@ -459,7 +460,7 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
         constraintViolation_ = violation;
     };
     const TrustRegionSolver solver(scene_, settings, goal, ipopt_, trustRegion_);
-    OptimizationResult result = solver.solve(trajectory, ptc, progress, anchor);
+    OptimizationResult result = solver.solve(trajectory, ptc, progress, anchor, accept);
     rounds_ += solver.rounds();
     return result;
 }
@@ -574,11 +575,35 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
                                          : initialTrajectory(startPose, goalPose, goal, false);
     anchor(trajectory);
 
+    // A trajectory as the path OMPL gets (ending exactly at a goal state), whether it reaches the goal (and how
+    // far from it it ends) and whether it is valid (and if not, why).
+    struct Check
+    {
+        og::PathGeometric path;
+        bool reached{false}, valid{false};
+        double distance{0.0};
+        std::string reason;
+    };
+    auto check = [&](const Trajectory &result)
+    {
+        Check c{result.toPath(si_), false, false, 0.0, std::string()};
+        if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
+            rigid_body::poseToState(goalPose, c.path.getState(c.path.getStateCount() - 1), d);
+        c.reached = pdef_->getGoal()->isSatisfied(c.path.getState(c.path.getStateCount() - 1), &c.distance);
+        c.valid = pathIsValid(c.path, c.reason);
+        return c;
+    };
+    const auto accept = [&](const Trajectory &result)
+    {
+        const Check c = check(result);
+        return c.reached && c.valid;
+    };
+
     unsigned int restarts = 0;
     while (!ptc())
     {
         Trajectory result = trajectory;
-        lastResult_ = optimizeTrajectory(result, settings, goal, ptc, anchor);
+        lastResult_ = optimizeTrajectory(result, settings, goal, ptc, anchor, accept);
         ++solves_;
         breakdown_.optimization += lastResult_.time;
         breakdown_.evaluation += lastResult_.evaluationTime;
@@ -589,14 +614,12 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         // (the check would run past the time limit).
         if (lastResult_.status == OptimizationStatus::STOPPED && ptc())
             break;
-        og::PathGeometric path = result.toPath(si_);
-        if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
-            rigid_body::poseToState(goalPose, path.getState(path.getStateCount() - 1), d);
-        double distance = 0.0;
-        const bool reached = pdef_->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1), &distance);
-        std::string reason;
+        Check c = check(result);
+        og::PathGeometric &path = c.path;
+        const bool reached = c.reached, valid = c.valid;
+        const double distance = c.distance;
+        const std::string &reason = c.reason;
         const bool converged = endsAtUsableIterate(lastResult_.status);
-        const bool valid = pathIsValid(path, reason);
         lastPath_ = path;
         lastPathValid_ = valid;
         lastPathReached_ = reached;

@@ -56,15 +56,30 @@ namespace ompl_ip
         /** \brief Re-centres the goal's chart of a trajectory before each round. */
         using Anchor = std::function<void(Trajectory &)>;
 
+        /** \brief Whether a trajectory is one the caller would keep as a solution (e.g. a valid path to the goal). */
+        using Accept = std::function<bool(const Trajectory &)>;
+
         /** \brief A solver for the problem of \e scene, \e settings and \e goal, with Ipopt's \e options. */
         TrustRegionSolver(ScenePtr scene, MotionProblemSettings settings, MotionGoal goal, IpoptOptions options,
                           TrustRegionSettings trustRegion = TrustRegionSettings());
 
         /** \brief Optimizes \e trajectory (replaced by the result, rebased): the iterations, times and the last
-            round's status. */
+            round's status.
+
+            With \e accept: a round is stopped by its iteration budget, so an inner round can end feasible and a
+            later one lose that again (a warm round is not a feasible-path method). The feasible round ends are
+            kept; when the sequence ends infeasible or stopped, the kept ones are offered to \e accept in the order
+            of their objective (at most kFallbackChecks of them), and the first accepted is the result (status
+            FEASIBLE, its objective and violation). */
         OptimizationResult solve(Trajectory &trajectory, const ompl::base::PlannerTerminationCondition &ptc,
                                  const TrajectoryOptimizer::Progress &progress = TrajectoryOptimizer::Progress(),
-                                 const Anchor &anchor = Anchor()) const;
+                                 const Anchor &anchor = Anchor(), const Accept &accept = Accept()) const;
+
+        /** \brief How many kept feasible round ends solve() offers to its \e accept at most. */
+        static constexpr unsigned int kFallbackChecks = 3;
+
+        /** \brief Whether the result of the last solve() is a kept feasible round end, not the last round's. */
+        bool fellBack() const { return fellBack_; }
 
         /** \brief Rounds of the last solve(). */
         unsigned int rounds() const { return rounds_; }
@@ -87,6 +102,9 @@ namespace ompl_ip
 
         /** \brief Rounds of the last solve. */
         mutable unsigned int rounds_{0};
+
+        /** \brief Whether the last solve's result is a kept feasible round end. */
+        mutable bool fellBack_{false};
     };
 }  // namespace ompl_ip
 

@@ -324,11 +324,13 @@ namespace ompl_ip
                                                  const MotionGoal &goal);
 
         /** \brief Optimizes \e trajectory (replaced by the result, rebased) under \e settings: one Ipopt solve, or
-            the trust-region sequence (setTrustRegion()); \e anchor re-centres the goal chart before each solve. */
+            the trust-region sequence (setTrustRegion()); \e anchor re-centres the goal chart before each solve;
+            \e accept tells a solution (TrustRegionSolver::solve()'s fallback to a feasible round end). */
         OptimizationResult optimizeTrajectory(Trajectory &trajectory, const MotionProblemSettings &settings,
                                               const MotionGoal &goal,
                                               const ompl::base::PlannerTerminationCondition &ptc,
-                                              const std::function<void(Trajectory &)> &anchor);
+                                              const TrustRegionSolver::Anchor &anchor,
+                                              const TrustRegionSolver::Accept &accept);
 
         /** \brief The time steps for a trajectory along \e path: time_steps, or more (up to max_time_steps) so
             that no keypoint moves more than twice its diameter in one step. */
