@@ -5,6 +5,7 @@
 
 #include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/BoxSignedDistance.h"
+#include "ompl_ip/geometry/SegmentSignedDistance.h"
 #include "ompl_ip/util/Exception.h"
 #include "ompl_ip/geometry/Softmin.h"
 #include "ompl_ip/geometry/WorkspaceGeometryMap.h"
@@ -85,6 +86,32 @@ namespace
                                                            Eigen::Vector3d::Constant(1.5), 16);
              },
              1.7},
+            {"SegmentSignedDistance box 2D",
+             []
+             {
+                 return std::make_shared<SegmentSignedDistance>(
+                     std::make_shared<BoxSignedDistance>(OrientedBox::planar(0.2, -0.1, 1.0, 0.4, 0.3)), 2);
+             },
+             1.5},
+            {"SegmentSignedDistance box 3D",
+             []
+             {
+                 return std::make_shared<SegmentSignedDistance>(
+                     std::make_shared<BoxSignedDistance>(OrientedBox::spatial(
+                         Eigen::Vector3d(0.1, 0.2, -0.3), Eigen::Vector3d(0.8, 0.5, 0.3), 0.4, -0.2, 1.1)),
+                     3);
+             },
+             1.5},
+            {"SegmentSignedDistance mesh grid 3D",
+             []
+             {
+                 const TriangleMesh mesh = TriangleMesh::box(Eigen::Vector3d(0.8, 0.5, 0.6));
+                 return std::make_shared<SegmentSignedDistance>(
+                     std::make_shared<MeshDistanceGrid>(mesh, 3, Eigen::Vector3d::Constant(-1.5),
+                                                        Eigen::Vector3d::Constant(1.5), 16),
+                     3);
+             },
+             1.2},
             {"Softmin cold", [] { return std::make_shared<Softmin>(6, 2.0); }, 1.0},
             {"Softmin hot", [] { return std::make_shared<Softmin>(10, 50.0); }, 0.1},
             {"KeypointKinematics SE(2)", [] { return std::make_shared<KeypointKinematics>(lShapedRobot(2)); }, 4.0},

@@ -34,6 +34,10 @@ namespace ompl_ip
         double compute(const Eigen::Vector3d &p, Eigen::Vector3d *gradient = nullptr,
                        Eigen::Matrix3d *hessian = nullptr) const override;
 
+        /** \brief True: the signed distance to a box is convex (outside, the distance to a convex set; inside, the
+            largest of the faces' signed distances, a maximum of linear functions). */
+        bool isConvex() const override { return true; }
+
         /** \brief The box. */
         const OrientedBox &box() const { return box_; }
 

@@ -30,6 +30,10 @@ namespace ompl_ip
             cannot hold a body between two opposite walls of the same field. False for a single box. */
         virtual bool coversManyObstacles() const { return false; }
 
+        /** \brief Whether the field is a convex function of the point (the signed distance to one convex obstacle),
+            so that its minimum along a segment is its only local minimum there (SegmentSignedDistance). */
+        virtual bool isConvex() const { return false; }
+
         /** \brief A bound on the error of compute()'s value: where |value| exceeds it, its sign is certain. 0 for
             exact fields (boxes), the grid spacing for an interpolated grid. */
         virtual double errorBound() const { return 0.0; }
