@@ -288,6 +288,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"constraint_curvature", "1"},
                                                        {"max_step", "0.3"},
                                                        {"collision_per_obstacle", "1"},
+                                                       {"collision_sampling", "steps"},
                                                        {"trust_region", "0.2"},
                                                        {"round_iterations", "15"},
                                                        {"cold_round_iterations", "40"},
@@ -324,6 +325,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_DOUBLE_EQ(ip->getMargin(), 0.02);
     EXPECT_EQ(ip->getHessianMode(), "limited_memory");
     EXPECT_FALSE(ip->getCollisionMidpoints());
+    EXPECT_EQ(ip->getCollisionSampling(), "steps");
     EXPECT_EQ(ip->getRoundIterations(), 15);
     EXPECT_EQ(ip->getColdRoundIterations(), 40);
     EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);

@@ -86,7 +86,11 @@ TEST(InteriorPointSimplifier, FallsBackToOmplsShortcutWhenTheOptimizerFails)
     const og::PathGeometric seed = rrtConnectPath(si, problem);
     og::PathGeometric path = seed;
     InteriorPointSimplifier refiner(si);
-    refiner.optimizer().setMaxIterations(1);  // stops far from a solution: the optimizer gives nothing valid
+    // Four steps along the seed's way through the slot, and one iteration: the optimizer's path cuts the slot's
+    // corners (the seed's own states at four times are not connected by free motions), nothing valid comes out.
+    refiner.optimizer().setMaxIterations(1);
+    refiner.optimizer().setTimeSteps(4);
+    refiner.optimizer().setMaxTimeSteps(4);
     ASSERT_TRUE(refiner.refine(path, 30.0)) << refiner.lastResult().reason;
     const RefinementResult &result = refiner.lastResult();
     EXPECT_TRUE(result.refined);

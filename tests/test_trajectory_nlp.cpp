@@ -32,6 +32,7 @@ namespace
         bool riemannian{false};   //!< with the geodesic and flow terms
         bool perObstacle{false};  //!< collision rows per step and obstacle
         bool production{false};   //!< InteriorPoint's settings: softmin temperature, step bound, rows per obstacle
+        CollisionSampling sampling{CollisionSampling::MIDPOINTS};  //!< where collisions are constrained
     };
 
     /** A random trajectory near the straight line of \e problem, T = 8, with random chart centres. */
@@ -60,6 +61,7 @@ namespace
         settings.softminTemperature = 20.0;  // smooth enough for central differences
         settings.attractor = c.attractor;
         settings.collisionPerObstacle = c.perObstacle;
+        settings.collisionSampling = c.sampling;
         if (c.production)
         {
             // What InteriorPoint solves with (its defaults in the problem's units): the temperature of a nearly
@@ -182,14 +184,23 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true},
                       Case{"planar_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true, true},
                       Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true, true},
-                      Case{"cartesian_maze.cfg", MotionGoal::Type::KEYPOINT, Attractor::EUCLIDEAN, false, true, true}),
+                      Case{"cartesian_maze.cfg", MotionGoal::Type::KEYPOINT, Attractor::EUCLIDEAN, false, true, true},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::POSE, Attractor::EUCLIDEAN, false, false, false,
+                           CollisionSampling::SWEPT},
+                      Case{"cartesian_maze.cfg", MotionGoal::Type::KEYPOINT, Attractor::EUCLIDEAN, false, true, false,
+                           CollisionSampling::SWEPT},
+                      Case{"planar_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true, true,
+                           CollisionSampling::SWEPT},
+                      Case{"cartesian_narrow.cfg", MotionGoal::Type::POSE, Attractor::GEODESIC, true, true, true,
+                           CollisionSampling::SWEPT}),
     [](const ::testing::TestParamInfo<Case> &info)
     {
         std::string name = info.param.file.substr(0, info.param.file.find('.'));
         name += info.param.goal == MotionGoal::Type::POSE ? "_pose" : "_keypoint";
         name += "_" + toString(info.param.attractor);
         return name + (info.param.riemannian ? "_riemannian" : "") + (info.param.perObstacle ? "_per_obstacle" : "") +
-               (info.param.production ? "_production" : "");
+               (info.param.production ? "_production" : "") +
+               (info.param.sampling == CollisionSampling::SWEPT ? "_swept" : "");
     });
 
 TEST(CollisionConstraint, SoftminCurvatureMatchesFiniteDifferencesAtTheProductionTemperature)
@@ -223,8 +234,9 @@ TEST(CollisionConstraint, SoftminCurvatureMatchesFiniteDifferencesAtTheProductio
         const double beta = 1000.0 / (2.0 * problem.scene->robot().boundingRadius());
         TrajectoryNlp nlp(problem.scene->robot(), initial, Eigen::VectorXd::Constant(3, -10.0),
                           Eigen::VectorXd::Constant(3, 10.0));
-        nlp.addConstraint(
-            std::make_shared<CollisionConstraint>(problem.scene, nlp.evaluation(), 0.01, beta, midpoints, true, false));
+        nlp.addConstraint(std::make_shared<CollisionConstraint>(
+            problem.scene, nlp.evaluation(), 0.01, beta,
+            midpoints ? CollisionSampling::MIDPOINTS : CollisionSampling::STEPS, true, false));
         nlp.setup();
         std::vector<double> lambda(nlp.constraintCount());
         for (double &l : lambda)
@@ -273,7 +285,7 @@ TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)
     ASSERT_EQ(M, 4u);
 
     // One row per step: the four walls' pulls cancel, the linearization sees no wall at all.
-    const CollisionConstraint single(problem.scene, evaluation, 0.0, 1000.0, false, false, false);
+    const CollisionConstraint single(problem.scene, evaluation, 0.0, 1000.0, CollisionSampling::STEPS, false, false);
     ASSERT_EQ(single.rowCount(), T);
     Eigen::VectorXd values(single.rowCount()), jacobian(single.rowCount() * n);
     single.evaluate(evaluation, values.data(), jacobian.data());
@@ -283,7 +295,8 @@ TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)
     EXPECT_LT(jacobian.head(3).norm(), 0.05);
 
     // One row per step and obstacle: each wall keeps its own half-space.
-    const CollisionConstraint perObstacle(problem.scene, evaluation, 0.0, 1000.0, false, false, true);
+    const CollisionConstraint perObstacle(problem.scene, evaluation, 0.0, 1000.0, CollisionSampling::STEPS, false,
+                                          true);
     ASSERT_EQ(perObstacle.rowCount(), T * M);
     values.resize(perObstacle.rowCount());
     jacobian.resize(perObstacle.rowCount() * n);
@@ -342,12 +355,14 @@ TEST(CollisionConstraint, RowsBeyondReachAreLeftOut)
     TrajectoryEvaluation evaluation(problem.scene->robot(), resting);
     const double clearance = problem.scene->keypointClearance(problem.start);
     ASSERT_GT(clearance, 0.5);
-    const CollisionConstraint all(problem.scene, evaluation, 0.0, 1000.0, true, false, true);
+    const CollisionConstraint all(problem.scene, evaluation, 0.0, 1000.0, CollisionSampling::MIDPOINTS, false, true);
     EXPECT_EQ(all.rowCount(), 2u * 5u * 4u);
-    const CollisionConstraint near(problem.scene, evaluation, 0.0, 1000.0, true, false, true, clearance - 0.01);
+    const CollisionConstraint near(problem.scene, evaluation, 0.0, 1000.0, CollisionSampling::MIDPOINTS, false, true,
+                                   clearance - 0.01);
     EXPECT_EQ(near.rowCount(), 0u);
     // Just past the nearest clearance: the rows of the nearest slab only, every step and midpoint.
-    const CollisionConstraint reached(problem.scene, evaluation, 0.0, 1000.0, true, false, true, clearance + 1e-6);
+    const CollisionConstraint reached(problem.scene, evaluation, 0.0, 1000.0, CollisionSampling::MIDPOINTS, false, true,
+                                      clearance + 1e-6);
     EXPECT_GE(reached.rowCount(), 10u);
     EXPECT_LT(reached.rowCount(), all.rowCount());
 }

@@ -67,7 +67,7 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
             nlp->addConstraint(std::make_shared<MeshClearanceConstraint>(settings.meshClearance, evaluation,
                                                                          settings.margin, meshSteps));
         auto collision = std::make_shared<CollisionConstraint>(
-            scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionMidpoints,
+            scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
             settings.constraintCurvature, settings.collisionPerObstacle, reach, onMesh);
         if (collision->rowCount() > 0)
             nlp->addConstraint(collision);

@@ -58,6 +58,10 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     // between opposite walls, and trust-region solves, so that Newton steps stay where the linearized
     // constraints hold.
     settings_.collisionPerObstacle = true;
+    // Swept rows (issue 13): the keypoints' whole motion between steps keeps the margin, so no converged path
+    // passes through a wall thinner than a step (cartesian_maze's baffles), and no solve is repeated with twice
+    // the steps for it.
+    settings_.collisionSampling = CollisionSampling::SWEPT;
     settings_.trustRadius = 0.2;
 
     using P = InteriorPoint;
@@ -71,6 +75,8 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<double>("softmin_temperature", this, &P::setSoftminTemperature, &P::getSoftminTemperature,
                          "10.:10.:2000.");
     declareParam<bool>("collision_midpoints", this, &P::setCollisionMidpoints, &P::getCollisionMidpoints, "0,1");
+    declareParam<std::string>("collision_sampling", this, &P::setCollisionSampling, &P::getCollisionSampling,
+                              "steps,midpoints,swept");
     declareParam<bool>("constraint_curvature", this, &P::setConstraintCurvature, &P::getConstraintCurvature, "0,1");
     declareParam<double>("max_step", this, &P::setMaxStep, &P::getMaxStep, "-1.:0.05:1.");
     declareParam<bool>("collision_per_obstacle", this, &P::setCollisionPerObstacle, &P::getCollisionPerObstacle, "0,1");
@@ -599,11 +605,23 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         return c.reached && c.valid;
     };
 
+    // With swept rows, every other restart solves their relaxation, the rows at the steps and midpoints: the swept
+    // rows' barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
+    // inside a passage (wall_hole_L's L) can get stuck on that where the relaxation reaches a path the independent
+    // check accepts. The first restart is the relaxation from the first trajectory, the later ones perturbed.
+    const Trajectory first = trajectory;
+    const auto sampling = [&](unsigned int restart)
+    {
+        MotionProblemSettings s = settings;
+        if (settings.collisionSampling == CollisionSampling::SWEPT && restart % 2 == 1)
+            s.collisionSampling = CollisionSampling::MIDPOINTS;
+        return s;
+    };
     unsigned int restarts = 0;
     while (!ptc())
     {
         Trajectory result = trajectory;
-        lastResult_ = optimizeTrajectory(result, settings, goal, ptc, anchor, accept);
+        lastResult_ = optimizeTrajectory(result, sampling(restarts), goal, ptc, anchor, accept);
         ++solves_;
         breakdown_.optimization += lastResult_.time;
         breakdown_.evaluation += lastResult_.evaluationTime;
@@ -651,7 +669,9 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         if (restarts >= restarts_)
             break;
         ++restarts;
-        trajectory = initialTrajectory(startPose, goalPose, goal, true);
+        trajectory = restarts == 1 && settings.collisionSampling == CollisionSampling::SWEPT
+                         ? first
+                         : initialTrajectory(startPose, goalPose, goal, true);
         anchor(trajectory);
     }
 

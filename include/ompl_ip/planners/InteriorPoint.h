@@ -97,10 +97,21 @@ namespace ompl_ip
         void setSoftminTemperature(double temperature);
         /** \brief Softmin temperature. */
         double getSoftminTemperature() const { return settings_.softminTemperature; }
-        /** \brief Whether midpoints between steps are constrained too. */
-        void setCollisionMidpoints(bool midpoints) { settings_.collisionMidpoints = midpoints; }
-        /** \brief Whether midpoints between steps are constrained too. */
-        bool getCollisionMidpoints() const { return settings_.collisionMidpoints; }
+        /** \brief Where collisions are constrained: "steps", "midpoints" (steps and midpoints between them) or
+            "swept" (the keypoints' whole motion between steps; CollisionConstraint). */
+        void setCollisionSampling(const std::string &sampling)
+        {
+            settings_.collisionSampling = collisionSamplingFromString(sampling);
+        }
+        /** \brief Where collisions are constrained. */
+        std::string getCollisionSampling() const { return toString(settings_.collisionSampling); }
+        /** \brief The older switch between "midpoints" (true) and "steps" (false). */
+        void setCollisionMidpoints(bool midpoints)
+        {
+            settings_.collisionSampling = midpoints ? CollisionSampling::MIDPOINTS : CollisionSampling::STEPS;
+        }
+        /** \brief Whether anything between the steps is constrained (midpoints or swept). */
+        bool getCollisionMidpoints() const { return settings_.collisionSampling != CollisionSampling::STEPS; }
         /** \brief Add the softmin's curvature to the Hessian of the Lagrangian. */
         void setConstraintCurvature(bool curvature) { settings_.constraintCurvature = curvature; }
         /** \brief Whether the softmin's curvature is added. */

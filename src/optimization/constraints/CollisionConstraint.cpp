@@ -1,20 +1,73 @@
 #include "ompl_ip/optimization/constraints/CollisionConstraint.h"
+#include "ompl_ip/geometry/SegmentSignedDistance.h"
 #include "ompl_ip/geometry/Softmin.h"
+#include "ompl_ip/robot/Rotation.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <algorithm>
 #include <limits>
 
+namespace
+{
+    /** phi^2 = |log(R_{t-1}^T R_t)|^2, the squared angle OMPL's interpolation turns the body by between steps t - 1
+        and t, and its gradients with respect to q_{t-1} and q_t (zero on the positions). */
+    double squaredTurn(const ompl_ip::TrajectoryEvaluation &evaluation, unsigned int t, Eigen::VectorXd &previous,
+                       Eigen::VectorXd &next)
+    {
+        const unsigned int n = evaluation.configurationSize(), d = evaluation.dimension();
+        const Eigen::Vector3d v =
+            ompl_ip::rotation::log(evaluation.rotation(t - 1).transpose() * evaluation.rotation(t));
+        previous.setZero(n);
+        next.setZero(n);
+        if (d == 2)
+        {
+            next[2] = 2.0 * v.z();
+            previous[2] = -2.0 * v.z();
+        }
+        else
+        {
+            next.tail<3>() = 2.0 * evaluation.rightJacobian(t).transpose() * v;
+            previous.tail<3>() = -2.0 * evaluation.rightJacobian(t - 1).transpose() * v;
+        }
+        return v.squaredNorm();
+    }
+}  // namespace
+
+const char *ompl_ip::toString(CollisionSampling sampling)
+{
+    switch (sampling)
+    {
+        case CollisionSampling::STEPS:
+            return "steps";
+        case CollisionSampling::MIDPOINTS:
+            return "midpoints";
+        case CollisionSampling::SWEPT:
+        default:
+            return "swept";
+    }
+}
+
+ompl_ip::CollisionSampling ompl_ip::collisionSamplingFromString(const std::string &name)
+{
+    for (CollisionSampling sampling :
+         {CollisionSampling::STEPS, CollisionSampling::MIDPOINTS, CollisionSampling::SWEPT})
+        if (name == toString(sampling))
+            return sampling;
+    OMPL_IP_THROW("collision sampling is steps, midpoints or swept, not " + name);
+}
+
 ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation,
-                                                  double margin, double temperature, bool midpoints, bool curvature,
-                                                  bool perObstacle, double reach, const std::vector<bool> &skippedSteps)
+                                                  double margin, double temperature, CollisionSampling sampling,
+                                                  bool curvature, bool perObstacle, double reach,
+                                                  const std::vector<bool> &skippedSteps)
     : ConstraintTerm("collision"),
       scene_(scene),
       steps_(evaluation.steps()),
       n_(evaluation.configurationSize()),
       margin_(margin),
       temperature_(temperature),
-      midpoints_(midpoints),
+      sampling_(sampling),
+      between_(sampling != CollisionSampling::STEPS),
       curvature_(curvature)
 {
     OMPL_IP_REQUIRE(!!scene->hasObstacles(), "A collision constraint needs obstacles");
@@ -45,15 +98,21 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     points_.resize(K);
     gradients_.resize(K);
     pairQ_.resize(2 * n_, static_cast<Eigen::Index>(pairs));
+    turnPrevious_.resize(n_);
+    turnNext_.resize(n_);
     block_.resize(2 * n_, 2 * n_);
 
     const auto &keypoints = scene->robot().keypoints();
+    for (const Keypoint &keypoint : keypoints)
+        sagitta_.push_back(keypoint.position.norm() / 8.0);
     auto skipped = [&](unsigned int t) { return t < skippedSteps.size() && skippedSteps[t]; };
-    for (unsigned int base = 0; base < (midpoints_ ? 2 * steps_ : steps_); ++base)
+    const bool swept = sampling_ == CollisionSampling::SWEPT;
+    for (unsigned int base = swept ? steps_ : 0; base < (between_ ? 2 * steps_ : steps_); ++base)
     {
         if (base < steps_ ? skipped(base + 1) : (skipped(base - steps_) || skipped(base - steps_ + 1)))
             continue;
         basePoints(evaluation, base);
+        const unsigned int t = base - steps_ + 1;  // the interval (t - 1, t) of a swept row
         for (std::size_t g = 0; g < groups_.size(); ++g)
         {
             bool near = !(reach < std::numeric_limits<double>::infinity());
@@ -61,7 +120,12 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
                 for (std::size_t j : groups_[g].obstacles)
                 {
                     const unsigned int k = groups_[g].keypoints[a];
-                    if (sdfs[j]->compute(points_[k]) - keypoints[k].radius <= reach)
+                    const double distance =
+                        swept ? SegmentSignedDistance::compute(*sdfs[j], evaluation.keypoint(t - 1, k),
+                                                               evaluation.keypoint(t, k))
+                                    .value
+                              : sdfs[j]->compute(points_[k]);
+                    if (distance - keypoints[k].radius <= reach)
                     {
                         near = true;
                         break;
@@ -126,28 +190,31 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
     const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
 
     // Pair distances and their gradients with respect to the row's variables.
-    for (std::size_t a = 0; a < K; ++a)
-    {
-        const unsigned int k = members[a];
-        const Eigen::Vector3d point =
-            midpoint ? Eigen::Vector3d(0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k)))
-                     : evaluation.keypoint(t, k);
-        for (std::size_t j = 0; j < M; ++j)
+    if (sampling_ == CollisionSampling::SWEPT)
+        sweptPairs(evaluation, row);
+    else
+        for (std::size_t a = 0; a < K; ++a)
         {
-            const Eigen::Index p = static_cast<Eigen::Index>(a * M + j);
-            Eigen::Vector3d gradient;
-            values_[p] = sdfs[group[j]]->compute(point, &gradient) - keypoints[k].radius;
-            auto column = pairQ_.col(p).head(width);
-            if (!midpoint)
-                column = evaluation.keypointJacobian(t, k).transpose() * gradient;
-            else
+            const unsigned int k = members[a];
+            const Eigen::Vector3d point =
+                midpoint ? Eigen::Vector3d(0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k)))
+                         : evaluation.keypoint(t, k);
+            for (std::size_t j = 0; j < M; ++j)
             {
-                Eigen::Index offset = 0;
-                for (unsigned int s = first; s <= last; ++s, offset += n_)
-                    column.segment(offset, n_) = 0.5 * evaluation.keypointJacobian(s, k).transpose() * gradient;
+                const Eigen::Index p = static_cast<Eigen::Index>(a * M + j);
+                Eigen::Vector3d gradient;
+                values_[p] = sdfs[group[j]]->compute(point, &gradient) - keypoints[k].radius;
+                auto column = pairQ_.col(p).head(width);
+                if (!midpoint)
+                    column = evaluation.keypointJacobian(t, k).transpose() * gradient;
+                else
+                {
+                    Eigen::Index offset = 0;
+                    for (unsigned int s = first; s <= last; ++s, offset += n_)
+                        column.segment(offset, n_) = 0.5 * evaluation.keypointJacobian(s, k).transpose() * gradient;
+                }
             }
         }
-    }
     const Eigen::Index pairs = static_cast<Eigen::Index>(K * M);
     Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
     Softmin::compute(values_.head(pairs), temperature_, &w);
@@ -160,6 +227,43 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
             block.topLeftCorner(width, width).noalias() += weights_[p] * deviation * deviation.transpose();
         }
     block.topLeftCorner(width, width) *= -temperature_;
+}
+
+Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row) const
+{
+    const auto &keypoints = scene_->robot().keypoints();
+    const auto &sdfs = scene_->obstacleDistances();
+    const std::vector<std::size_t> &group = groups_[rows_[row].group].obstacles;
+    const std::vector<unsigned int> &members = groups_[rows_[row].group].keypoints;
+    const std::size_t K = members.size(), M = group.size();
+    const unsigned int t = rows_[row].base - steps_ + 1;  // the interval (t - 1, t)
+    const double turn = squaredTurn(evaluation, t, turnPrevious_, turnNext_);
+    const Eigen::Index n = static_cast<Eigen::Index>(n_);
+    for (std::size_t a = 0; a < K; ++a)
+    {
+        const unsigned int k = members[a];
+        for (std::size_t j = 0; j < M; ++j)
+        {
+            const Eigen::Index p = static_cast<Eigen::Index>(a * M + j);
+            const SegmentSignedDistance::Minimum minimum = SegmentSignedDistance::compute(
+                *sdfs[group[j]], evaluation.keypoint(t - 1, k), evaluation.keypoint(t, k));
+            values_[p] = minimum.value - keypoints[k].radius - sagitta_[k] * turn;
+            // Step t - 1's block first (absent for t = 1: q_0 is fixed), then step t's.
+            auto column = pairQ_.col(p);
+            Eigen::Index offset = 0;
+            if (t > 1)
+            {
+                column.head(n) =
+                    (1.0 - minimum.parameter) * evaluation.keypointJacobian(t - 1, k).transpose() * minimum.gradient -
+                    sagitta_[k] * turnPrevious_;
+                offset = n;
+            }
+            column.segment(offset, n) =
+                minimum.parameter * evaluation.keypointJacobian(t, k).transpose() * minimum.gradient -
+                sagitta_[k] * turnNext_;
+        }
+    }
+    return static_cast<Eigen::Index>(K * M);
 }
 
 void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
@@ -245,6 +349,20 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
     unsigned int current = std::numeric_limits<unsigned int>::max();
     for (std::size_t row = 0; row < rows_.size(); ++row)
     {
+        if (sampling_ == CollisionSampling::SWEPT)
+        {
+            const Eigen::Index pairs = sweptPairs(evaluation, static_cast<unsigned int>(row));
+            Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
+            values[row] = Softmin::compute(values_.head(pairs), temperature_, jacobian ? &w : nullptr);
+            if (!jacobian)
+                continue;
+            const auto [first, last] = rowSteps(static_cast<unsigned int>(row));
+            const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
+            Eigen::Map<Eigen::VectorXd>(jacobian + entry, width).noalias() =
+                pairQ_.topLeftCorner(width, pairs) * weights_.head(pairs);
+            entry += static_cast<std::size_t>(width);
+            continue;
+        }
         if (rows_[row].base != current)
         {
             current = rows_[row].base;

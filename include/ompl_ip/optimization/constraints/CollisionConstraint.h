@@ -8,12 +8,39 @@
 
 namespace ompl_ip
 {
+    /** \brief Where CollisionConstraint keeps the robot's keypoints off the obstacles. */
+    enum class CollisionSampling
+    {
+        STEPS,      //!< at the time steps only (the paper's constraint)
+        MIDPOINTS,  //!< at the time steps and at the midpoints between them
+        SWEPT       //!< along the whole motion between steps: every keypoint's swept segment (no wall is tunnelled)
+    };
+
+    /** \brief "steps", "midpoints" or "swept". */
+    const char *toString(CollisionSampling sampling);
+
+    /** \brief The sampling named \e name (toString()'s names); throws ompl::Exception naming it otherwise. */
+    CollisionSampling collisionSamplingFromString(const std::string &name);
+
     /** \brief One collision inequality per time step (paper, Table II):
         \f[ g_t = \mathrm{softmin}_\beta \{ \sigma_j(x_k(q_t)) - r_k \}_{k, j} \ge m , \quad t = 1..T, \f]
         over every keypoint k (radius \f$ r_k \f$) and obstacle j (exact signed distance \f$ \sigma_j \f$), with
         the numerically stable Softmin. Optionally also one row per interval (t - 1, t) at the keypoints'
         midpoints \f$ \tfrac12 (x_k(q_{t-1}) + x_k(q_t)) \f$, so that the optimum cannot clip a corner between
         time steps.
+
+        Swept (CollisionSampling::SWEPT): instead, one row per interval (t - 1, t) over the keypoints' whole motion
+        between the steps, with the clearance of keypoint k from obstacle j
+        \f[ d_{kj} = D_j(x_k(q_{t-1}), x_k(q_t)) - r_k - \tfrac18 |b_k| \varphi_t^2 , \f]
+        where \f$ D_j \f$ is the swept distance along the segment (SegmentSignedDistance: exact for boxes), and the
+        last term bounds how far the keypoint's true path bends away from its chord: OMPL interpolates the body's
+        origin linearly and its rotation along the geodesic, by the angle \f$ \varphi_t = |\log(R_{t-1}^T R_t)| \f$,
+        so a keypoint at \f$ b_k \f$ in the body frame runs on an arc that is never farther than
+        \f$ |b_k| \varphi_t^2 / 8 \f$ from the point of the chord with the same parameter (the sagitta). Hence a
+        row \f$ \ge m \f$ keeps the margin m along the whole interpolated motion, at the steps included (the
+        segments' ends), so no optimum passes through a wall thinner than a step. With
+        \f$ v = \log(R_{t-1}^T R_t) \f$: \f$ \partial \varphi^2 / \partial \omega_t = 2 v^T J_r(\omega_t) \f$ and
+        \f$ \partial \varphi^2 / \partial \omega_{t-1} = -2 v^T J_r(\omega_{t-1}) \f$.
 
         Per obstacle (optional): one row per step (and midpoint) and obstacle j, the softmin over the keypoints
         only. One scalar per step cannot hold a body between opposite walls (inside a hole the closest pairs
@@ -27,8 +54,8 @@ namespace ompl_ip
         to them.
 
         Rows: up to G T (plus G T with midpoints), G = 1 or the obstacle count; step rows first (t major, obstacle
-        minor), then midpoint rows. Jacobian: n entries per step row, 2n per midpoint row (n for the first,
-        whose q_0 is fixed); the pattern does not depend on which pair is closest.
+        minor), then midpoint rows; swept: G T interval rows. Jacobian: n entries per step row, 2n per midpoint or
+        interval row (n for the first, whose q_0 is fixed); the pattern does not depend on which pair is closest.
 
         Curvature (optional): with pair distances \f$ d_p \f$, softmin weights \f$ w_p \f$ and
         \f$ \nabla g = \sum_p w_p \nabla d_p \f$, the Hessian is
@@ -43,8 +70,8 @@ namespace ompl_ip
         /** \brief The constraint for the obstacles of \e scene, margin \e margin, softmin temperature
             \e temperature, for trajectories shaped like \e evaluation's. */
         CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation, double margin,
-                            double temperature, bool midpoints, bool curvature = true, bool perObstacle = false,
-                            double reach = std::numeric_limits<double>::infinity(),
+                            double temperature, CollisionSampling sampling, bool curvature = true,
+                            bool perObstacle = false, double reach = std::numeric_limits<double>::infinity(),
                             const std::vector<bool> &skippedSteps = {});
 
         unsigned int rowCount() const override;
@@ -83,8 +110,14 @@ namespace ompl_ip
         /** \brief Softmin temperature. */
         double temperature_;
 
-        /** \brief Whether midpoint rows exist. */
-        bool midpoints_;
+        /** \brief Where the rows are. */
+        CollisionSampling sampling_;
+
+        /** \brief Whether rows between steps (midpoint or interval rows) exist. */
+        bool between_;
+
+        /** \brief |b_k| / 8 per keypoint: the sagitta bound's factor of swept rows. */
+        std::vector<double> sagitta_;
 
         /** \brief Whether curvature() contributes. */
         bool curvature_;
@@ -100,8 +133,8 @@ namespace ompl_ip
             that cover many obstacles). */
         std::vector<Group> groups_;
 
-        /** \brief A row: its base (step t - 1 for t = 1..T, then T + t - 1 for the midpoint of (t - 1, t)) and its
-            obstacle group. */
+        /** \brief A row: its base (step t - 1 for t = 1..T, then T + t - 1 for the midpoint of (t - 1, t) or, swept,
+            the interval (t - 1, t)) and its obstacle group. */
         struct Row
         {
             unsigned int base;
@@ -117,11 +150,18 @@ namespace ompl_ip
         /** \brief The variable steps a row depends on (first, last; first = last for step rows). */
         std::pair<unsigned int, unsigned int> rowSteps(unsigned int row) const;
 
+        /** \brief The pair values of swept row \e row into values_ and their gradients with respect to the row's
+            variables into the columns of pairQ_ (width as rowSteps()); the number of pairs. */
+        Eigen::Index sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row) const;
+
         /** \brief Add the softmin curvature of one row (points at the given steps and factors) into \e block. */
         void rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row, Eigen::MatrixXd &block) const;
 
         /** \brief Scratch of curvature(): per-pair gradients in configuration space. */
         mutable Eigen::MatrixXd pairQ_;
+
+        /** \brief Scratch of swept rows: d phi^2 / d q_{t-1} and d phi^2 / d q_t. */
+        mutable Eigen::VectorXd turnPrevious_, turnNext_;
         mutable Eigen::MatrixXd block_;
 
         /** \brief Scratch: pair values, softmin weights, keypoint points and gradients. */
