@@ -5,9 +5,11 @@
 // reached and the whole path passes the independent check.
 //
 //   ablation_benchmark [TIME_LIMIT=5] [SHARD=0] [SHARDS=1] [--scene S]... [--attractor A]...
-//                      [--initialization straight|stationary|flow] > rows.csv
+//                      [--initialization straight|stationary|flow] [--optimizer ours|paper] > rows.csv
 //
-// (default: the three scenes, the three attractors, the straight-line initialization, as in Table III)
+// (default: the three scenes, the three attractors, the straight-line initialization, as in Table III; the
+// optimizer: InteriorPoint's defaults, or the paper's: one softmin row per step and midpoint over every obstacle,
+// no trust region)
 // Prints one CSV line per run: scene,attractor,geodesic_weight,flow_weight,goal,success,collision_free,
 // goal_reached,time. benchmarks/run_ablation.sh runs two shards on two cores and makes the table.
 
@@ -23,17 +25,30 @@
 #include <ompl/util/Time.h>
 
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
 int main(int argc, char **argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const double limit = argc > 1 ? std::stod(argv[1]) : 5.0;
-    const int shard = argc > 2 ? std::stoi(argv[2]) : 0;
-    const int shards = argc > 3 ? std::stoi(argv[3]) : 1;
+    double limit = 5.0;
+    int shard = 0, shards = 1;
+    try
+    {
+        limit = argc > 1 ? std::stod(argv[1]) : 5.0;
+        shard = argc > 2 ? std::stoi(argv[2]) : 0;
+        shards = argc > 3 ? std::stoi(argv[3]) : 1;
+    }
+    catch (const std::exception &)
+    {
+        std::fprintf(stderr,
+                     "usage: ablation_benchmark [TIME_LIMIT] [SHARD] [SHARDS] [--scene S]... [--attractor A]... "
+                     "[--initialization I] [--optimizer ours|paper]\n");
+        return 2;
+    }
     std::vector<std::string> scenes, attractors;
-    std::string initialization = "straight";
+    std::string initialization = "straight", optimizer = "ours";
     for (int i = 4; i + 1 < argc; i += 2)
     {
         const std::string flag = argv[i];
@@ -43,6 +58,8 @@ int main(int argc, char **argv)
             attractors.push_back(argv[i + 1]);
         else if (flag == "--initialization")
             initialization = argv[i + 1];
+        else if (flag == "--optimizer" && (std::string(argv[i + 1]) == "ours" || std::string(argv[i + 1]) == "paper"))
+            optimizer = argv[i + 1];
         else
         {
             std::fprintf(stderr, "ablation_benchmark: unknown option %s\n", flag.c_str());
@@ -76,6 +93,12 @@ int main(int argc, char **argv)
                     planner.setFlowWeight(flow);
                     planner.setRestarts(0);
                     planner.setInitialization(initialization);
+                    if (optimizer == "paper")
+                    {
+                        planner.setCollisionPerObstacle(false);
+                        planner.setTrustRegion(0.0);
+                        planner.setCollisionSampling("midpoints");
+                    }
                     for (std::size_t g = 0; g < problem.goalSet.size(); ++g)
                     {
                         if (run++ % shards != shard)

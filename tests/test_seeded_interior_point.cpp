@@ -220,7 +220,11 @@ TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressF
     const ompl::time::point begin = ompl::time::now();
     const ob::PlannerStatus status = planner->solve(0.05);
     EXPECT_LT(ompl::time::seconds(ompl::time::now() - begin), 0.5);
-    EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+    // InteriorPoint alone may solve the maze in that time (the portfolio's direct side); whatever is exact passes
+    // the independent check.
+    const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+    EXPECT_TRUE(!exact ||
+                PathVerifier(si, problem.scene).verify(*pdef->getSolutionPath()->as<og::PathGeometric>()).valid);
 
     // An easy problem, solved while another thread polls the progress properties; then clear and again.
     const Problem easy = loadProblem(problems + "planar_narrow.cfg");
@@ -253,6 +257,34 @@ TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressF
             EXPECT_EQ(seeded->getPlannerProgressProperties().count(name), 1u) << name;
         EXPECT_TRUE(
             PathVerifier(easySi, easy.scene).verify(*easyPdef->getSolutionPath()->as<og::PathGeometric>()).valid);
+    }
+}
+
+TEST(SeededInteriorPoint, ThePortfolioSolvesWhatTheSeedPlannerCannot)
+{
+    // A seed planner that cannot get through the slot in the time (steps of a thousandth of the scene): alone, the
+    // seed side finds nothing; with the portfolio, InteriorPoint's own solve is the answer, and it is valid.
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    for (const bool portfolio : {false, true})
+    {
+        SCOPED_TRACE(portfolio ? "portfolio" : "seed only");
+        SeededInteriorPoint planner(si);
+        planner.setSeedPlanner("RRTConnect[range=0.005]");
+        planner.setPortfolio(portfolio);
+        auto pdef = definition(si, problem);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        const ob::PlannerStatus status = planner.ob::Planner::solve(3.0);
+        if (!portfolio)
+        {
+            EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_EQ(planner.lastSource(), "");
+            continue;
+        }
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(planner.lastSource(), "direct");
+        EXPECT_TRUE(PathVerifier(si, problem.scene).verify(*pdef->getSolutionPath()->as<og::PathGeometric>()).valid);
     }
 }
 

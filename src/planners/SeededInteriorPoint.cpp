@@ -12,6 +12,8 @@
 #include <ompl/util/Time.h>
 
 #include <limits>
+#include <map>
+#include <thread>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -39,6 +41,7 @@ ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr 
     using P = SeededInteriorPoint;
     declareParam<std::string>("seed_planner", this, &P::setSeedPlanner, &P::getSeedPlanner);
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
+    declareParam<bool>("portfolio", this, &P::setPortfolio, &P::getPortfolio, "0,1");
 
     const ob::Planner::PlannerProgressProperties &inner = refiner_->optimizer().getPlannerProgressProperties();
     for (const char *name : {"iterations INTEGER", "constraint violation REAL"})
@@ -64,6 +67,53 @@ void ompl_ip::SeededInteriorPoint::setup()
     PlannerRegistry::instance().create(PlannerSpec::parse(seedPlanner_), si_);
     if (!refiner_->optimizer().isSetup())
         refiner_->optimizer().setup();
+    if (portfolio_ && pdef_)
+        prepareDirect();
+}
+
+void ompl_ip::SeededInteriorPoint::prepareDirect()
+{
+    if (!direct_)
+        direct_ = std::make_shared<InteriorPoint>(si_, scene_);
+    // The refinement's parameters (the user's knobs), but InteriorPoint's own attractor and restarts: the direct
+    // solve has no path to follow.
+    std::map<std::string, std::string> values;
+    refiner_->optimizer().params().getParams(values);
+    const InteriorPoint defaults(si_, scene_);
+    for (const auto &[key, value] : values)
+        if (key == "attractor" || key == "restarts")
+            direct_->params().setParam(key, defaults.params().getParam(key)->getValue());
+        else
+            direct_->params().setParam(key, value);
+    direct_->setName(getName() + " (direct)");
+    directProblem_ = pdef_->clone();
+    directProblem_->clearSolutionPaths();
+    directSource_ = pdef_.get();
+    direct_->clear();
+    direct_->setProblemDefinition(directProblem_);
+    // Set up once (the heat method's factorization, and the field to the first problem's goal); for a later
+    // problem's goal, solve() computes the field inside its time, as InteriorPoint itself does.
+    if (!direct_->isSetup())
+        direct_->setup();
+}
+
+bool ompl_ip::SeededInteriorPoint::offer(const std::shared_ptr<og::PathGeometric> &path, double cost,
+                                         const std::string &source)
+{
+    const std::lock_guard<std::mutex> lock(bestMutex_);
+    if (bestPath_ && !refiner_->better(cost, bestCost_))
+        return false;
+    bestPath_ = path;
+    bestCost_ = cost;
+    source_ = source;
+    pdef_->addSolutionPath(path, false, 0.0, source == "refinement" ? getName() : getName() + " (" + source + ")");
+    return true;
+}
+
+std::string ompl_ip::SeededInteriorPoint::lastSource() const
+{
+    const std::lock_guard<std::mutex> lock(bestMutex_);
+    return source_;
 }
 
 void ompl_ip::SeededInteriorPoint::clear()
@@ -72,6 +122,9 @@ void ompl_ip::SeededInteriorPoint::clear()
     bestPath_.reset();
     bestCost_ = std::numeric_limits<double>::infinity();
     seedTime_ = refineTime_ = 0.0;
+    source_.clear();
+    if (direct_)
+        direct_->clear();
 }
 
 void ompl_ip::SeededInteriorPoint::getPlannerData(ob::PlannerData &data) const
@@ -84,17 +137,67 @@ void ompl_ip::SeededInteriorPoint::getPlannerData(ob::PlannerData &data) const
 ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    bestPath_.reset();
-    bestCost_ = std::numeric_limits<double>::infinity();
+    {
+        const std::lock_guard<std::mutex> lock(bestMutex_);
+        bestPath_.reset();
+        bestCost_ = std::numeric_limits<double>::infinity();
+        source_.clear();
+    }
     seedTime_ = refineTime_ = 0.0;
     const ob::OptimizationObjectivePtr objective = pdef_->getOptimizationObjective();
     refiner_->setObjective(objective);
     refiner_->setGoal(pdef_->getGoal());
 
+    // The portfolio: InteriorPoint alone in a thread of its own; without anytime, the first path found by either
+    // side ends both.
+    std::atomic<bool> found{false}, quit{false};
+    const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(
+        ptc,
+        ob::PlannerTerminationCondition([this, &found, &quit] { return quit.load() || (!anytime_ && found.load()); }));
+    std::thread direct;
+    std::atomic<bool> directFound{false};
+    if (portfolio_)
+    {
+        if (!direct_ || directSource_ != pdef_.get())
+            prepareDirect();
+        direct_->clear();
+        directProblem_->clearSolutionPaths();
+        direct = std::thread(
+            [this, &stop, &found, &directFound]
+            {
+                try
+                {
+                    if (direct_->solve(stop) == ob::PlannerStatus::EXACT_SOLUTION && directProblem_->getSolutionPath())
+                    {
+                        auto path = std::make_shared<og::PathGeometric>(
+                            *directProblem_->getSolutionPath()->as<og::PathGeometric>());
+                        offer(path, refiner_->cost(*path), "direct");
+                        directFound = true;
+                        found = true;
+                    }
+                }
+                catch (const std::exception &e)
+                {
+                    OMPL_ERROR("%s: InteriorPoint alone failed: %s", getName().c_str(), e.what());
+                }
+            });
+    }
+    struct Joiner  // the direct solve ends with this call, whichever way it returns
+    {
+        std::thread &thread;
+        std::atomic<bool> &quit;
+        ~Joiner()
+        {
+            quit = true;
+            if (thread.joinable())
+                thread.join();
+        }
+    } joiner{direct, quit};
+
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     bool seeded = false;
     double approximateDifference = std::numeric_limits<double>::infinity();
-    while (!ptc())
+    while (!stop())
     {
         // The seed, on a clone of the problem (the inner planner's solutions must not land in ours).
         ob::PlannerPtr seeder;
@@ -112,7 +215,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         seeder->setProblemDefinition(clone);
         seeder->setup();
         const ompl::time::point seedBegin = ompl::time::now();
-        const ob::PlannerStatus seedStatus = seeder->solve(ptc);
+        const ob::PlannerStatus seedStatus = seeder->solve(stop);
         seedTime_ = seedTime_ + ompl::time::seconds(ompl::time::now() - seedBegin);
         if (seedStatus == ob::PlannerStatus::INVALID_START || seedStatus == ob::PlannerStatus::INVALID_GOAL ||
             seedStatus == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
@@ -138,7 +241,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                 else
                     status = seedStatus;
             }
-            if (!anytime_ || ptc())
+            if (!anytime_ || stop())
                 break;
             continue;
         }
@@ -150,18 +253,12 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
         shortcutter.reduceVertices(*seed);
         shortcutter.shortcutPath(*seed);
-        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return ptc; }).valid;
+        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return stop; }).valid;
         if (seedValid)
         {
             seeded = true;
             status = ob::PlannerStatus::EXACT_SOLUTION;
-            const double seedCost = refiner_->cost(*seed);
-            if (!bestPath_ || refiner_->better(seedCost, bestCost_))
-            {
-                bestPath_ = seed;
-                bestCost_ = seedCost;
-                pdef_->addSolutionPath(seed, false, 0.0, getName() + " (seed)");
-            }
+            offer(seed, refiner_->cost(*seed), "seed");
         }
         else
             OMPL_DEBUG("%s: the seed clips an obstacle and could not be repaired; refining it", getName().c_str());
@@ -169,22 +266,26 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         // The refinement of the seed.
         auto refined = std::make_shared<og::PathGeometric>(*seed);
         const ompl::time::point refineBegin = ompl::time::now();
-        const bool improved = refiner_->refine(*refined, ptc);
+        const bool improved = refiner_->refine(*refined, stop);
         refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
-        if (improved && (!bestPath_ || refiner_->better(refiner_->lastResult().costAfter, bestCost_)))
+        if (improved && offer(refined, refiner_->lastResult().costAfter, "refinement"))
         {
-            bestPath_ = refined;
-            bestCost_ = refiner_->lastResult().costAfter;
-            pdef_->addSolutionPath(refined, false, 0.0, getName());
             seeded = true;
             status = ob::PlannerStatus::EXACT_SOLUTION;
         }
         else if (!improved)
             OMPL_DEBUG("%s: refinement kept the seed: %s", getName().c_str(), refiner_->lastResult().reason.c_str());
-        if (!anytime_ && bestPath_)
+        if (seeded)
+            found = true;
+        if (!anytime_ && seeded)
             break;  // without a valid path yet, another seed gets the time that is left
     }
-    if (!bestPath_ && status == ob::PlannerStatus::EXACT_SOLUTION)
+    if (direct.joinable())
+        direct.join();
+    const std::lock_guard<std::mutex> lock(bestMutex_);
+    if (bestPath_)
+        return ob::PlannerStatus::EXACT_SOLUTION;  // the direct solve's path, or the seed's side's
+    if (status == ob::PlannerStatus::EXACT_SOLUTION)
         status = ob::PlannerStatus::TIMEOUT;
     return status;
 }

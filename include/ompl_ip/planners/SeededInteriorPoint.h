@@ -10,6 +10,7 @@
 #include <atomic>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace ompl_ip
@@ -27,6 +28,13 @@ namespace ompl_ip
        spends the remaining time on further seeds and refinements, keeping the best. Every InteriorPoint parameter is a
        parameter of this planner too, by the same name (they configure the refinement); unknown names are rejected by
        OMPL's ParamSet.
+
+        Portfolio (parameter `portfolio`, on by default): beside the seed and its refinement, in a thread of its own
+        and within the same termination condition, InteriorPoint alone solves the problem from the geodesic field's
+        route (on a clone of the problem definition; the same parameters as the refinement, with InteriorPoint's own
+        attractor and restarts). Whichever path passes the checks is a solution; without `anytime` the first one
+        ends both, and the path kept is the best in the problem's objective (path length by default) of those
+        found, so that SeededInteriorPoint solves what either of its parts solves alone.
 
         Progress properties: "iterations INTEGER", "best cost REAL", "constraint violation REAL" (the
         refinement's), "seed time REAL" (seconds the seed planner took, summed over seeds). */
@@ -53,6 +61,14 @@ namespace ompl_ip
         /** \brief Whether solve() continues after the first refinement. */
         bool getAnytime() const { return anytime_; }
 
+        /** \brief Run InteriorPoint alone beside the seed and refinement (see the class description). */
+        void setPortfolio(bool portfolio) { portfolio_ = portfolio; }
+        /** \brief Whether InteriorPoint alone runs beside the seed and refinement. */
+        bool getPortfolio() const { return portfolio_; }
+
+        /** \brief Which part found the path kept by the last solve(): "seed", "refinement", "direct" or "". */
+        std::string lastSource() const;
+
         /** \brief The refiner (its optimizer's parameters are this planner's too). */
         InteriorPointSimplifier &refiner() { return *refiner_; }
 
@@ -71,6 +87,27 @@ namespace ompl_ip
         std::atomic<double> seedTime_{0.0}, refineTime_{0.0};
         std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
         std::shared_ptr<ompl::geometric::PathGeometric> bestPath_;
+
+        /** \brief Whether InteriorPoint alone runs beside the seed. */
+        bool portfolio_{true};
+
+        /** \brief InteriorPoint alone, on directProblem_ (a clone of the problem definition it was set up for). */
+        std::shared_ptr<InteriorPoint> direct_;
+        ompl::base::ProblemDefinitionPtr directProblem_;
+        const ompl::base::ProblemDefinition *directSource_{nullptr};
+
+        /** \brief Guards bestPath_, bestCost_, source_ and additions to the problem definition during solve(). */
+        mutable std::mutex bestMutex_;
+
+        /** \brief Which part found bestPath_. */
+        std::string source_;
+
+        /** \brief Keep \e path (found by \e source) when it is the best so far in the objective, and add it as a
+            solution: whether it was kept. Thread-safe. */
+        bool offer(const std::shared_ptr<ompl::geometric::PathGeometric> &path, double cost, const std::string &source);
+
+        /** \brief direct_ on a clone of the current problem definition, set up (the geodesic field to its goal). */
+        void prepareDirect();
     };
 }  // namespace ompl_ip
 
