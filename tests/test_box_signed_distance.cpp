@@ -1,3 +1,5 @@
+#include "FclReference.h"
+
 #include "ompl_ip/geometry/BoxSignedDistance.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -17,21 +19,9 @@ namespace
     double fclPointDistance(const OrientedBox &box, const Eigen::Vector3d &p)
     {
         const double radius = 1e-3;
-        Eigen::Vector3d sides = box.extents;
-        if (box.dimension == 2)
-            sides.z() = 100.0;
-        fcl::Boxd shape(sides);
-        fcl::Sphered sphere(radius);
-        fcl::Transform3d tfBox = fcl::Transform3d::Identity();
-        tfBox.linear() = box.rotation;
-        tfBox.translation() = box.center;
-        fcl::Transform3d tfSphere = fcl::Transform3d::Identity();
-        tfSphere.translation() = p;
-        fcl::DistanceRequestd request;
-        request.gjk_solver_type = fcl::GST_INDEP;
-        fcl::DistanceResultd result;
-        fcl::distance(&shape, tfBox, &sphere, tfSphere, request, result);
-        return result.min_distance + radius;
+        fcl::Transform3d pose = fcl::Transform3d::Identity();
+        pose.translation() = p;
+        return test::fclDistanceToBox(box, fcl::Sphered(radius), pose) + radius;
     }
 }  // namespace
 

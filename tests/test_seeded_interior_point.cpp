@@ -283,7 +283,7 @@ TEST(SeededInteriorPoint, ThePortfolioSolvesWhatTheSeedPlannerCannot)
             continue;
         }
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_EQ(planner.lastSource(), "direct");
+        EXPECT_EQ(planner.lastSource().rfind("direct", 0), 0u) << planner.lastSource();
         EXPECT_TRUE(PathVerifier(si, problem.scene).verify(*pdef->getSolutionPath()->as<og::PathGeometric>()).valid);
     }
 }

@@ -2,13 +2,13 @@
 // outside, the known values of a segment through a thin wall (both ends clear, the sweep not), and the same wall
 // as a mesh distance grid.
 
+#include "FclReference.h"
+
 #include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/BoxSignedDistance.h"
 #include "ompl_ip/geometry/SegmentSignedDistance.h"
 
-#include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
-#include <fcl/narrowphase/distance.h>
 
 #include <gtest/gtest.h>
 
@@ -23,20 +23,10 @@ namespace
     double fclSegmentDistance(const OrientedBox &box, const Eigen::Vector3d &a, const Eigen::Vector3d &b)
     {
         const double radius = 1e-4;
-        fcl::Boxd shape(box.extents);
-        fcl::Capsuled capsule(radius, (b - a).norm());
-        fcl::Transform3d tfBox = fcl::Transform3d::Identity();
-        tfBox.linear() = box.rotation;
-        tfBox.translation() = box.center;
-        fcl::Transform3d tfCapsule = fcl::Transform3d::Identity();  // FCL's capsule lies along its z axis
-        tfCapsule.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
-        tfCapsule.translation() = 0.5 * (a + b);
-        fcl::DistanceRequestd request;
-        request.gjk_solver_type = fcl::GST_INDEP;
-        request.distance_tolerance = 1e-9;
-        fcl::DistanceResultd result;
-        fcl::distance(&shape, tfBox, &capsule, tfCapsule, request, result);
-        return result.min_distance + radius;
+        fcl::Transform3d pose = fcl::Transform3d::Identity();  // FCL's capsule lies along its z axis
+        pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
+        pose.translation() = 0.5 * (a + b);
+        return test::fclDistanceToBox(box, fcl::Capsuled(radius, (b - a).norm()), pose, 1e-9) + radius;
     }
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
@@ -110,6 +111,14 @@ bool ompl_ip::SeededInteriorPoint::offer(const std::shared_ptr<og::PathGeometric
     return true;
 }
 
+bool ompl_ip::SeededInteriorPoint::isValidPath(const og::PathGeometric &path) const
+{
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        if (!si_->isValid(path.getState(i + 1)) || !si_->checkMotion(path.getState(i), path.getState(i + 1)))
+            return false;
+    return si_->isValid(path.getState(0)) && PathVerifier(si_, scene_).verify(path).valid;
+}
+
 std::string ompl_ip::SeededInteriorPoint::lastSource() const
 {
     const std::lock_guard<std::mutex> lock(bestMutex_);
@@ -174,6 +183,17 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                         offer(path, refiner_->cost(*path), "direct");
                         directFound = true;
                         found = true;
+                        // The optimizer's path is smooth, not shortest: OMPL's shortcut of it is offered too, and
+                        // kept when it passes the checks and is better in the objective (length without one).
+                        if (refiner_->getShortcut())
+                        {
+                            auto shortcut = std::make_shared<og::PathGeometric>(*path);
+                            og::PathSimplifier simplifier(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
+                            simplifier.reduceVertices(*shortcut);
+                            simplifier.shortcutPath(*shortcut);
+                            if (isValidPath(*shortcut))
+                                offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
+                        }
                     }
                 }
                 catch (const std::exception &e)

@@ -32,7 +32,8 @@ namespace ompl_ip
         Portfolio (parameter `portfolio`, on by default): beside the seed and its refinement, in a thread of its own
         and within the same termination condition, InteriorPoint alone solves the problem from the geodesic field's
         route (on a clone of the problem definition; the same parameters as the refinement, with InteriorPoint's own
-        attractor and restarts). Whichever path passes the checks is a solution; without `anytime` the first one
+        attractor and restarts); its path, and OMPL's shortcut of it, are offered. Whichever path passes the checks
+        is a solution; without `anytime` the first one
         ends both, and the path kept is the best in the problem's objective (path length by default) of those
         found, so that SeededInteriorPoint solves what either of its parts solves alone.
 
@@ -66,7 +67,8 @@ namespace ompl_ip
         /** \brief Whether InteriorPoint alone runs beside the seed and refinement. */
         bool getPortfolio() const { return portfolio_; }
 
-        /** \brief Which part found the path kept by the last solve(): "seed", "refinement", "direct" or "". */
+        /** \brief Which part found the path kept by the last solve(): "seed", "refinement", "direct",
+            "direct, shortcut" (OMPL's shortcut of the direct path) or "". */
         std::string lastSource() const;
 
         /** \brief The refiner (its optimizer's parameters are this planner's too). */
@@ -105,6 +107,9 @@ namespace ompl_ip
         /** \brief Keep \e path (found by \e source) when it is the best so far in the objective, and add it as a
             solution: whether it was kept. Thread-safe. */
         bool offer(const std::shared_ptr<ompl::geometric::PathGeometric> &path, double cost, const std::string &source);
+
+        /** \brief Whether \e path passes OMPL's motion validator and the independent check (PathVerifier). */
+        bool isValidPath(const ompl::geometric::PathGeometric &path) const;
 
         /** \brief direct_ on a clone of the current problem definition, set up (the geodesic field to its goal). */
         void prepareDirect();
