@@ -140,6 +140,25 @@ TEST(InteriorPoint, SolvesThePaperNarrowPassagesFromTheStraightLine)
     }
 }
 
+TEST(InteriorPoint, TwoPlannersSolveAtOnceInTwoThreads)
+{
+    // Two planners of one process solving at the same time (as SeededInteriorPoint's portfolio does): MUMPS keeps
+    // process-wide state, and overlapping Ipopt solves used to end the process with a Fortran runtime error.
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    Harness first = plannerFor(problem, problem.goal), second = plannerFor(problem, problem.goal);
+    ob::PlannerStatus firstStatus, secondStatus;
+    for (int repeat = 0; repeat < 3; ++repeat)
+    {
+        first.planner->clear();
+        second.planner->clear();
+        std::thread other([&] { secondStatus = second.planner->solve(ob::plannerNonTerminatingCondition()); });
+        firstStatus = first.planner->solve(ob::plannerNonTerminatingCondition());
+        other.join();
+        expectValidExact(first, firstStatus);
+        expectValidExact(second, secondStatus);
+    }
+}
+
 TEST(InteriorPoint, PlanarAnglesDoNotJumpAtPi)
 {
     // From yaw 3.0 to yaw -3.0: 0.28 rad the short way, across +-pi.

@@ -99,6 +99,11 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
                                                                    const Progress &progress,
                                                                    const Multipliers *warmStart)
 {
+    // MUMPS as Debian builds it (sequential, with its MPI stub) keeps module-level state (its load balancing), so
+    // two solves at once in one process corrupt it (a Fortran runtime error ends the process): Ipopt solves are
+    // serialized process-wide, from the application's creation to its destruction (the lock outlives `app`).
+    static std::mutex mumpsMutex;
+    const std::lock_guard<std::mutex> lock(mumpsMutex);
     keepAllocatorWorkspace();
     auto it = options.stringOptions.find("linear_solver");
     if (it != options.stringOptions.end() && it->second != "mumps")

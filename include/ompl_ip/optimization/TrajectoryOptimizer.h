@@ -70,7 +70,11 @@ namespace ompl_ip
         The termination condition is polled from Ipopt's intermediate callback after every iteration, so a
         planner's time limit stops a solve within one iteration (about a millisecond at T = 50). On return the
         NLP is at the final point (its trajectory() is the result). Only the options given are used: Ipopt's
-        option file (ipopt.opt in the working directory) is never read. Ipopt's headers stay inside the library. */
+        option file (ipopt.opt in the working directory) is never read. Ipopt's headers stay inside the library.
+
+        Thread safety: optimize() may be called from several threads (two planners solving at once,
+        SeededInteriorPoint's portfolio), but the solves run one at a time: MUMPS, Ipopt's linear solver on this
+        stack, keeps process-wide state and crashes when two solves overlap. */
     class TrajectoryOptimizer
     {
     public:
