@@ -43,6 +43,7 @@ ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr 
     declareParam<std::string>("seed_planner", this, &P::setSeedPlanner, &P::getSeedPlanner);
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
     declareParam<bool>("portfolio", this, &P::setPortfolio, &P::getPortfolio, "0,1");
+    declareParam<double>("seed_patience", this, &P::setSeedPatience, &P::getSeedPatience, "0.:0.5:60.");
 
     const ob::Planner::PlannerProgressProperties &inner = refiner_->optimizer().getPlannerProgressProperties();
     for (const char *name : {"iterations INTEGER", "constraint violation REAL"})
@@ -102,6 +103,7 @@ bool ompl_ip::SeededInteriorPoint::offer(const std::shared_ptr<og::PathGeometric
                                          const std::string &source)
 {
     const std::lock_guard<std::mutex> lock(bestMutex_);
+    OMPL_DEBUG("%s: %s path of cost %g (best so far %g)", getName().c_str(), source.c_str(), cost, bestCost_.load());
     if (bestPath_ && !refiner_->better(cost, bestCost_))
         return false;
     bestPath_ = path;
@@ -157,12 +159,21 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
     refiner_->setObjective(objective);
     refiner_->setGoal(pdef_->getGoal());
 
-    // The portfolio: InteriorPoint alone in a thread of its own; without anytime, the first path found by either
-    // side ends both.
+    // The portfolio: InteriorPoint alone in a thread of its own. Without anytime, a refined seed ends the direct
+    // solve; a direct path leaves the seed side seed_patience more to find a shorter path (the seed, shortcut,
+    // not refined), and then ends it too.
     std::atomic<bool> found{false}, quit{false};
+    std::atomic<double> directTime{std::numeric_limits<double>::infinity()};
+    const ompl::time::point begin = ompl::time::now();
     const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(
         ptc,
         ob::PlannerTerminationCondition([this, &found, &quit] { return quit.load() || (!anytime_ && found.load()); }));
+    const ob::PlannerTerminationCondition seedStop = ob::plannerOrTerminationCondition(
+        ptc, ob::PlannerTerminationCondition(
+                 [this, &quit, &directTime, begin] {
+                     return quit.load() ||
+                            (!anytime_ && ompl::time::seconds(ompl::time::now() - begin) > directTime + seedPatience_);
+                 }));
     std::thread direct;
     std::atomic<bool> directFound{false};
     if (portfolio_)
@@ -172,7 +183,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         direct_->clear();
         directProblem_->clearSolutionPaths();
         direct = std::thread(
-            [this, &stop, &found, &directFound]
+            [this, &stop, &directFound, &directTime, begin]
             {
                 try
                 {
@@ -182,15 +193,15 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                             *directProblem_->getSolutionPath()->as<og::PathGeometric>());
                         offer(path, refiner_->cost(*path), "direct");
                         directFound = true;
-                        found = true;
+                        directTime = ompl::time::seconds(ompl::time::now() - begin);
                         // The optimizer's path is smooth, not shortest: OMPL's shortcut of it is offered too, and
                         // kept when it passes the checks and is better in the objective (length without one).
                         if (refiner_->getShortcut())
                         {
                             auto shortcut = std::make_shared<og::PathGeometric>(*path);
                             og::PathSimplifier simplifier(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
-                            simplifier.reduceVertices(*shortcut);
-                            simplifier.shortcutPath(*shortcut);
+                            simplifier.simplify(*shortcut, ob::plannerOrTerminationCondition(
+                                                               stop, ob::timedPlannerTerminationCondition(0.5)));
                             if (isValidPath(*shortcut))
                                 offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
                         }
@@ -217,7 +228,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     bool seeded = false;
     double approximateDifference = std::numeric_limits<double>::infinity();
-    while (!stop())
+    while (!seedStop())
     {
         // The seed, on a clone of the problem (the inner planner's solutions must not land in ours).
         ob::PlannerPtr seeder;
@@ -235,7 +246,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         seeder->setProblemDefinition(clone);
         seeder->setup();
         const ompl::time::point seedBegin = ompl::time::now();
-        const ob::PlannerStatus seedStatus = seeder->solve(stop);
+        const ob::PlannerStatus seedStatus = seeder->solve(seedStop);
         seedTime_ = seedTime_ + ompl::time::seconds(ompl::time::now() - seedBegin);
         if (seedStatus == ob::PlannerStatus::INVALID_START || seedStatus == ob::PlannerStatus::INVALID_GOAL ||
             seedStatus == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
@@ -261,7 +272,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                 else
                     status = seedStatus;
             }
-            if (!anytime_ || stop())
+            if (!anytime_ || seedStop())
                 break;
             continue;
         }
@@ -271,9 +282,17 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         // counts as a solution (never a path the independent check refuses).
         const og::PathGeometric unsimplified = *seed;
         og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
-        shortcutter.reduceVertices(*seed);
-        shortcutter.shortcutPath(*seed);
-        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return stop; }).valid;
+        if (!anytime_ && directFound)
+            // Not to be refined (a direct path exists): OMPL's whole simplifier, as a user runs it on RRTConnect's
+            // path (at most 1 s).
+            shortcutter.simplify(*seed,
+                                 ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(1.0)));
+        else
+        {
+            shortcutter.reduceVertices(*seed);
+            shortcutter.shortcutPath(*seed);
+        }
+        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return seedStop; }).valid;
         if (seedValid)
         {
             seeded = true;
@@ -283,10 +302,13 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         else
             OMPL_DEBUG("%s: the seed clips an obstacle and could not be repaired; refining it", getName().c_str());
 
+        // After a direct path (without anytime), the shortcut seed was the seed side's last chance to be shorter.
+        if (!anytime_ && directFound)
+            break;
         // The refinement of the seed.
         auto refined = std::make_shared<og::PathGeometric>(*seed);
         const ompl::time::point refineBegin = ompl::time::now();
-        const bool improved = refiner_->refine(*refined, stop);
+        const bool improved = refiner_->refine(*refined, seedStop);
         refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
         if (improved && offer(refined, refiner_->lastResult().costAfter, "refinement"))
         {
@@ -308,4 +330,11 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
     if (status == ob::PlannerStatus::EXACT_SOLUTION)
         status = ob::PlannerStatus::TIMEOUT;
     return status;
+}
+
+void ompl_ip::SeededInteriorPoint::setSeedPatience(double seconds)
+{
+    if (!(seconds >= 0.0))
+        throw InputError("SeededInteriorPoint: seed_patience must be >= 0 seconds, not " + std::to_string(seconds));
+    seedPatience_ = seconds;
 }

@@ -33,9 +33,11 @@ namespace ompl_ip
         and within the same termination condition, InteriorPoint alone solves the problem from the geodesic field's
         route (on a clone of the problem definition; the same parameters as the refinement, with InteriorPoint's own
         attractor and restarts); its path, and OMPL's shortcut of it, are offered. Whichever path passes the checks
-        is a solution; without `anytime` the first one
-        ends both, and the path kept is the best in the problem's objective (path length by default) of those
-        found, so that SeededInteriorPoint solves what either of its parts solves alone.
+        is a solution. Without `anytime`, a refined seed ends the direct solve, and a direct path leaves the seed
+        planner `seed_patience` seconds (1) to find a shorter path (shortcut, not refined) before the seed side ends
+        too; the path kept is the best in the problem's objective (path length by default) of those found, so that
+        SeededInteriorPoint solves what either of its parts solves alone, and no longer than the shortcut seed when
+        there is one in that time. The Ipopt solves of the two sides take turns (TrajectoryOptimizer).
 
         Progress properties: "iterations INTEGER", "best cost REAL", "constraint violation REAL" (the
         refinement's), "seed time REAL" (seconds the seed planner took, summed over seeds). */
@@ -67,6 +69,12 @@ namespace ompl_ip
         /** \brief Whether InteriorPoint alone runs beside the seed and refinement. */
         bool getPortfolio() const { return portfolio_; }
 
+        /** \brief Seconds the seed planner may still look for a shorter path after InteriorPoint alone found one
+            (portfolio, without anytime; default 1). */
+        void setSeedPatience(double seconds);
+        /** \brief The seed patience, seconds. */
+        double getSeedPatience() const { return seedPatience_; }
+
         /** \brief Which part found the path kept by the last solve(): "seed", "refinement", "direct",
             "direct, shortcut" (OMPL's shortcut of the direct path) or "". */
         std::string lastSource() const;
@@ -92,6 +100,9 @@ namespace ompl_ip
 
         /** \brief Whether InteriorPoint alone runs beside the seed. */
         bool portfolio_{true};
+
+        /** \brief Seconds the seed side goes on after a direct path. */
+        double seedPatience_{1.0};
 
         /** \brief InteriorPoint alone, on directProblem_ (a clone of the problem definition it was set up for). */
         std::shared_ptr<InteriorPoint> direct_;

@@ -1,0 +1,122 @@
+// How well InteriorPoint's geodesic field (the heat method on its automatic grid, obstacles grown by heat_inflation)
+// follows the true shortest paths on real maps: against Dijkstra on a grid twice as fine (reach 3 in 2D, 2 in 3D)
+// through the free space of the same grown obstacles, from the goal's end effector. Reported over the fine nodes
+// that coincide with the field's own nodes (its node values, before interpolation) and are farther than four of
+// its spacings from the goal: the relative
+// error |phi - D| / D (mean, 90th percentile), the share of nodes where the field is shorter than 0.8 D (it would
+// lead through a wall: a leak), and the share Dijkstra reaches but the field does not.
+//
+//   field_accuracy_benchmark FILE.cfg...        (e.g. $OMPLAPP_RESOURCES/2D/Maze_planar.cfg)
+
+#include "ompl_ip/geodesic/GeodesicField.h"
+#include "ompl_ip/geodesic/GridShortestPaths.h"
+#include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/robot/RigidBodyState.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+#include <vector>
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    if (argc < 2)
+    {
+        std::fprintf(stderr, "usage: field_accuracy_benchmark FILE.cfg...\n");
+        return 2;
+    }
+    std::printf(
+        "| problem | d | field nodes | spacing | setup (s) | Dijkstra nodes | Dijkstra (s) | compared | mean "
+        "error | 90th pct error | leaks | unreached |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int a = 1; a < argc; ++a)
+    {
+        try
+        {
+            const ompl_ip::Problem problem = ompl_ip::loadProblem(argv[a]);
+            const unsigned int d = problem.scene->dimension();
+            auto si = ompl_ip::createSpaceInformation(problem.scene);
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            ompl::base::ScopedState<> start(si), goal(si);
+            ompl_ip::rigid_body::poseToState(problem.start, start.get(), d);
+            ompl_ip::rigid_body::poseToState(problem.goal, goal.get(), d);
+            pdef->setStartAndGoalStates(start, goal);
+            ompl_ip::InteriorPoint planner(si, problem.scene);
+            planner.setProblemDefinition(pdef);
+            const ompl::time::point setupBegin = ompl::time::now();
+            planner.setup();
+            const double setupTime = ompl::time::seconds(ompl::time::now() - setupBegin);
+            const ompl_ip::GeodesicFieldPtr field = planner.problemField();
+            if (!field)
+                throw std::runtime_error("no geodesic field");
+            const ompl_ip::RegularGrid &coarse = field->interpolation().grid();
+
+            // The reference grid: half the spacing, over the same box; free where the grown obstacles are not.
+            ompl_ip::RegularGrid fine = coarse;
+            fine.spacing = coarse.spacing / 2.0;
+            for (unsigned int i = 0; i < d; ++i)
+                fine.counts[i] = 2 * (coarse.counts[i] - 1) + 1;
+            const double inflation = planner.getHeatInflation() * problem.scene->robot().minRadius();
+            std::vector<std::uint8_t> free(fine.size());
+            for (int k = 0; k < fine.counts[2]; ++k)
+                for (int j = 0; j < fine.counts[1]; ++j)
+                    for (int i = 0; i < fine.counts[0]; ++i)
+                        free[fine.index(i, j, k)] =
+                            problem.scene->signedDistance(fine.position(i, j, k)) > inflation ? 1 : 0;
+            const ompl::time::point dijkstraBegin = ompl::time::now();
+            const ompl_ip::GridShortestPaths reference(fine, free, d == 2 ? 3 : 2);
+            const Eigen::VectorXd D = reference.distance(field->goal());
+            const double dijkstraTime = ompl::time::seconds(ompl::time::now() - dijkstraBegin);
+
+            std::vector<double> errors;
+            std::size_t leaks = 0, unreached = 0;
+            for (int k = 0; k < fine.counts[2]; k += 2)
+                for (int j = 0; j < fine.counts[1]; j += 2)
+                    for (int i = 0; i < fine.counts[0]; i += 2)
+                    {
+                        const double exact = D[static_cast<Eigen::Index>(fine.index(i, j, k))];
+                        if (!std::isfinite(exact) || exact < 4.0 * coarse.spacing)
+                            continue;
+                        const std::size_t node = coarse.index(i / 2, j / 2, k / 2);
+                        if (!field->reachedNodes()[node])
+                        {
+                            ++unreached;
+                            continue;
+                        }
+                        const double phi = field->nodeDistances()[static_cast<Eigen::Index>(node)];
+                        errors.push_back(std::abs(phi - exact) / exact);
+                        leaks += phi < 0.8 * exact;
+                    }
+            const std::size_t compared = errors.size();
+            double mean = 0.0, p90 = 0.0;
+            if (compared > 0)
+            {
+                for (double e : errors)
+                    mean += e / compared;
+                std::nth_element(errors.begin(), errors.begin() + static_cast<long>(0.9 * (compared - 1)),
+                                 errors.end());
+                p90 = errors[static_cast<std::size_t>(0.9 * (compared - 1))];
+            }
+            std::printf("| %s | %u | %zu | %.4g | %.2f | %zu | %.2f | %zu | %.1f %% | %.1f %% | %.2f %% | %.2f %% |\n",
+                        problem.name.c_str(), d, coarse.size(), coarse.spacing, setupTime, fine.size(), dijkstraTime,
+                        compared, 100.0 * mean, 100.0 * p90, compared ? 100.0 * leaks / compared : 0.0,
+                        100.0 * unreached / std::max<std::size_t>(1, compared + unreached));
+            std::fflush(stdout);
+        }
+        catch (const std::exception &e)
+        {
+            std::fprintf(stderr, "%s: %s\n", argv[a], e.what());
+            return 2;
+        }
+    }
+    return 0;
+}
