@@ -308,7 +308,11 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         // The refinement of the seed.
         auto refined = std::make_shared<og::PathGeometric>(*seed);
         const ompl::time::point refineBegin = ompl::time::now();
-        const bool improved = refiner_->refine(*refined, seedStop);
+        // A direct path ends a refinement under way (the patience is for finding a seed, not for refining it).
+        const bool improved = refiner_->refine(
+            *refined, ob::plannerOrTerminationCondition(
+                          seedStop, ob::PlannerTerminationCondition([this, &directFound]
+                                                                    { return !anytime_ && directFound.load(); })));
         refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
         if (improved && offer(refined, refiner_->lastResult().costAfter, "refinement"))
         {
