@@ -6,7 +6,8 @@
 // error |phi - D| / D (mean, 90th percentile), the share of nodes where the field is shorter than 0.8 D (it would
 // lead through a wall: a leak), and the share Dijkstra reaches but the field does not.
 //
-//   field_accuracy_benchmark FILE.cfg...        (e.g. $OMPLAPP_RESOURCES/2D/Maze_planar.cfg)
+//   field_accuracy_benchmark [--resolution N] FILE.cfg...   (e.g. $OMPLAPP_RESOURCES/2D/Maze_planar.cfg; N: the
+//                                                            planner's heat_resolution, 0 = automatic)
 
 #include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/geodesic/GridShortestPaths.h"
@@ -25,6 +26,7 @@
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 int main(int argc, char **argv)
@@ -38,8 +40,14 @@ int main(int argc, char **argv)
     std::printf(
         "| problem | d | field nodes | spacing | setup (s) | Dijkstra nodes | Dijkstra (s) | compared | mean "
         "error | 90th pct error | leaks | unreached |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    unsigned int resolution = 0;
     for (int a = 1; a < argc; ++a)
     {
+        if (std::string(argv[a]) == "--resolution" && a + 1 < argc)
+        {
+            resolution = static_cast<unsigned int>(std::stoul(argv[++a]));
+            continue;
+        }
         try
         {
             const ompl_ip::Problem problem = ompl_ip::loadProblem(argv[a]);
@@ -51,6 +59,7 @@ int main(int argc, char **argv)
             ompl_ip::rigid_body::poseToState(problem.goal, goal.get(), d);
             pdef->setStartAndGoalStates(start, goal);
             ompl_ip::InteriorPoint planner(si, problem.scene);
+            planner.setHeatResolution(resolution);
             planner.setProblemDefinition(pdef);
             const ompl::time::point setupBegin = ompl::time::now();
             planner.setup();
