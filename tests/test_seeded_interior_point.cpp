@@ -188,6 +188,9 @@ TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndARefinedPath
     rigid_body::poseToState(problem.goal, goal.get(), 2);
     setup.setStartAndGoalStates(start, goal, 1e-6);
     auto planner = std::make_shared<SeededInteriorPoint>(si);
+    // The seed and its refinement alone: with the portfolio, InteriorPoint's own path may come first or be the
+    // best (ThePortfolioSolvesWhatTheSeedPlannerCannot tests that side).
+    planner->setPortfolio(false);
     setup.setPlanner(planner);
     ASSERT_EQ(setup.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
     const auto solutions = setup.getProblemDefinition()->getSolutions();
