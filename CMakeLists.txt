@@ -60,7 +60,19 @@ install(TARGETS ompl_ip EXPORT ompl_ipTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS ompl_ip_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The installed programs find the installed library relative to themselves, in whatever prefix they are installed
+# or moved to, with no LD_LIBRARY_PATH (the build tree keeps CMake's absolute build RPATH).
+file(RELATIVE_PATH OMPL_IP_BIN_TO_LIB "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set(OMPL_IP_PROGRAMS ompl_ip_cli)
+foreach(demo ${OMPL_IP_DEMOS})
+    get_filename_component(name ${demo} NAME_WE)
+    list(APPEND OMPL_IP_PROGRAMS demo_${name})
+endforeach()
+set_target_properties(${OMPL_IP_PROGRAMS} PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_IP_BIN_TO_LIB}")
+install(TARGETS ${OMPL_IP_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The project's problem files (box worlds and its own generated meshes), for the demo and the CLI.
+install(DIRECTORY benchmarks/problems/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_ip/problems
+    FILES_MATCHING PATTERN "*.cfg" PATTERN "*.dae" PATTERN "*.obj" PATTERN "*.stl" PATTERN "*.ply" PATTERN "*.off")
 install(DIRECTORY include/ompl_ip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(OMPL_IP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ip)
 install(EXPORT ompl_ipTargets NAMESPACE ompl_ip:: DESTINATION ${OMPL_IP_CMAKE_DIR})

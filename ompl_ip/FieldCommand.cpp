@@ -2,8 +2,8 @@
 #include "Commands.h"
 
 #include "ompl_ip/geodesic/GeodesicField.h"
-#include "ompl_ip/io/FieldSvg.h"
-#include "ompl_ip/io/PathFile.h"
+#include "ompl_ip/viz/FieldSvg.h"
+#include "ompl_ip/io/AtomicFile.h"
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/util/Exception.h"
 

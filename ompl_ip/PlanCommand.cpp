@@ -6,7 +6,7 @@
 #include "ompl_ip/io/JsonObject.h"
 #include "ompl_ip/io/PathFile.h"
 #include "ompl_ip/io/ProblemFile.h"
-#include "ompl_ip/io/SvgWriter.h"
+#include "ompl_ip/viz/SvgWriter.h"
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/SeededInteriorPoint.h"
@@ -24,6 +24,7 @@
 #include <boost/program_options.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 
@@ -31,6 +32,30 @@ namespace po = boost::program_options;
 
 namespace
 {
+    const char *const kPlannerHelp =
+        "planner, NAME or NAME[key=value,...]: OMPL's geometric planners and ours (InteriorPoint, "
+        "SeededInteriorPoint). The default, SeededInteriorPoint, solved every problem either InteriorPoint or "
+        "RRTConnect solved in the project's benchmarks (OMPL.app's 15 problems: 12 solved at least once, InteriorPoint "
+        "alone "
+        "5, RRTConnect 11) with paths no longer than RRTConnect's simplified ones; InteriorPoint alone is faster where "
+        "it "
+        "succeeds (narrow passages: 0.1-0.3 s)";
+
+    /** The geodesic field for a picture of \e planner's problem: InteriorPoint's own when it has one, else the one an
+        InteriorPoint set up on the same problem computes (its grid, inflation and resolution rule). */
+    ompl_ip::GeodesicFieldPtr pictureField(const ompl::base::PlannerPtr &planner, const ompl_ip::ScenePtr &scene)
+    {
+        if (auto interiorPoint = std::dynamic_pointer_cast<ompl_ip::InteriorPoint>(planner))
+            if (interiorPoint->problemField())
+                return interiorPoint->problemField();
+        auto builder = std::make_shared<ompl_ip::InteriorPoint>(planner->getSpaceInformation(), scene);
+        builder->setProblemDefinition(planner->getProblemDefinition());
+        builder->setup();
+        if (!builder->problemField())
+            OMPL_WARN("--svg-field: no geodesic field to this goal (see the messages above); the picture has none");
+        return builder->problemField();
+    }
+
     double positiveSeconds(const std::string &option, double value)
     {
         if (!std::isfinite(value) || value <= 0.0)
@@ -65,7 +90,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         ("help,h", "this help")
         ("motion-checking", po::value<std::string>()->default_value("auto"), kMotionCheckingHelp)
         ("problem", po::value<std::string>(), "the problem file (.cfg)")
-        ("planner", po::value<std::string>()->default_value("RRTConnect"), "planner, NAME or NAME[key=value,...]")
+        ("planner", po::value<std::string>()->default_value("SeededInteriorPoint"), kPlannerHelp)
         ("time", po::value<double>()->default_value(10.0), "planning time limit, seconds")
         ("seed", po::value<unsigned long>(), "random seed (default: OMPL picks one)")
         ("goal-index", po::value<int>(), "plan to goal N of the [goal_set] instead of the cfg goal")
@@ -73,6 +98,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         ("repair-time", po::value<double>()->default_value(1.0), "time to repair a path that fails the independent check (detours with exact motion checking), 0 to skip it")
         ("path-out", po::value<std::string>(), "write the path in OMPL.app's path format")
         ("svg", po::value<std::string>(), "write a picture of the scene and the path")
+        ("svg-field", "with --svg: draw the geodesic field to the goal under the path (InteriorPoint's, or one built as InteriorPoint builds it)")
         ("json", "print a JSON summary on stdout")
         ("verbose,v", "print OMPL's informational messages on stderr");
     // clang-format on
@@ -88,6 +114,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     const double simplifyTime = vm["simplify-time"].as<double>();
     if (!std::isfinite(simplifyTime) || simplifyTime < 0.0)
         throw InputError("--simplify-time " + std::to_string(simplifyTime) + ": must be a number of seconds >= 0");
+    if (vm.count("svg-field") && !vm.count("svg"))
+        throw InputError("--svg-field draws under the path of --svg F: give --svg too");
     const double repairTime = vm["repair-time"].as<double>();
     if (!std::isfinite(repairTime) || repairTime < 0.0)
         throw InputError("--repair-time " + std::to_string(repairTime) + ": must be a number of seconds >= 0");
@@ -163,6 +191,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     if (vm.count("svg"))
     {
         SvgDrawing drawing;
+        if (vm.count("svg-field"))
+            drawing.field = pictureField(planner, problem.scene);
         drawing.scene = problem.scene;
         drawing.start = problem.start;
         drawing.goal = goalPose;
@@ -177,7 +207,17 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
         writeSvg(vm["svg"].as<std::string>(), drawing);
     }
 
-    if (vm.count("json"))
+    if (!vm.count("json"))
+        std::printf(
+            "%s: %s, %s; load %.3f s, setup %.3f s (before the limit), solve %.3f s, simplify %.3f s, repair "
+            "%.3f s; length %.4g, minimum clearance %.4g, %zu states\n",
+            problem.name.c_str(), planner->getName().c_str(),
+            valid   ? "exact, independently valid"
+            : exact ? ("exact but INVALID: " + verification.reason).c_str()
+                    : status.asString().c_str(),
+            loadTime, setupTime, solveTime, simplifyDuration, repair.time, path.getStateCount() ? path.length() : NAN,
+            verification.minClearance, path.getStateCount());
+    else
     {
         JsonObject json;
         json.add("problem", problem.name)

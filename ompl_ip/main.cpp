@@ -28,7 +28,8 @@ namespace
     const char *usage =
         "usage: ompl_ip COMMAND [OPTIONS]\n"
         "commands:\n"
-        "  plan FILE.cfg [--planner NAME[key=value,...]] [--time S] [--seed N] [--path-out F] [--svg F] [--json]\n"
+        "  plan FILE.cfg [--planner NAME[key=value,...] (default SeededInteriorPoint)] [--time S] [--seed N] "
+        "[--path-out F] [--svg F [--svg-field]] [--json]\n"
         "  field FILE.cfg --svg F [--diffusion] [--goal-index K] [--resolution N]\n"
         "  benchmark FILE.cfg [--planners A,B[k=v]] [--runs N] [--time S] [--memory MB] [--log F]\n"
         "  refine FILE.cfg --path-in F [--time S] [--path-out F] [--json]\n"

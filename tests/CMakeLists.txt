@@ -27,7 +27,8 @@ foreach(source ${OMPL_IP_TEST_SOURCES})
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 120)
 endforeach()
 
-# find_package(ompl_ip) from a consumer project against the installed tree.
+# find_package(ompl_ip) from a consumer project against the installed tree, and the installed programs run from
+# the prefix without LD_LIBRARY_PATH.
 add_test(NAME InstalledPackage.ConsumerProjectBuildsAndRuns
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

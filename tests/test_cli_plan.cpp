@@ -93,6 +93,54 @@ TEST(CliPlan, SolvesTheEasyProblemAndWritesItsOutputs)
     EXPECT_NEAR(theta, M_PI / 2, 1e-9);
 }
 
+TEST(CliPlan, WithoutAPlannerItPlansWithOursAndPrintsTheSetupApart)
+{
+    const std::string dir = temporaryDirectory();
+    const CliResult json = runCli("plan '" + problems + "planar_easy.cfg' --time 5 --seed 1 --json");
+    ASSERT_EQ(json.exitCode, 0) << json.out << json.err;
+    EXPECT_NE(json.out.find("\"planner\": \"SeededInteriorPoint\""), std::string::npos) << json.out;
+    EXPECT_NE(json.out.find("\"setup_time\":"), std::string::npos) << json.out;
+
+    // Without --json: one line naming the planner, the outcome, and setup and solve times apart.
+    const CliResult text = runCli("plan '" + problems + "planar_easy.cfg' --time 5 --seed 1");
+    ASSERT_EQ(text.exitCode, 0) << text.out << text.err;
+    for (const char *part : {"planar_easy: SeededInteriorPoint, exact, independently valid", "setup ", "solve "})
+        EXPECT_NE(text.out.find(part), std::string::npos) << part << " not in: " << text.out;
+    EXPECT_LT(text.out.find("setup "), text.out.find("solve ")) << text.out;
+}
+
+TEST(CliPlan, SvgFieldDrawsTheGeodesicFieldUnderThePath)
+{
+    const std::string dir = temporaryDirectory();
+    for (const char *planner : {"InteriorPoint", "RRTConnect"})  // the planner's own field, and one built for it
+    {
+        const std::string svg = dir + "/" + planner + ".svg";
+        const CliResult r = runCli("plan '" + problems + "planar_easy.cfg' --planner " + planner +
+                                   " --time 5 --seed 1 --svg '" + svg + "' --svg-field");
+        ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+        const std::string picture = readText(svg);
+        EXPECT_NE(picture.find("class=\"field-underlay\""), std::string::npos) << planner;
+        EXPECT_NE(picture.find("class=\"field-cell\""), std::string::npos) << planner;
+    }
+    // Without --svg-field, no field.
+    const CliResult r = runCli("plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 5 --seed 1 --svg '" +
+                               dir + "/plain.svg'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readText(dir + "/plain.svg").find("field-cell"), std::string::npos);
+}
+
+TEST(CliPlanBadInput, SvgFieldWithoutSvg)
+{
+    const std::string dir = temporaryDirectory();
+    writeText(dir + "/p.cfg", validCfg);
+    const CliResult r = runCli("plan '" + dir + "/p.cfg' --svg-field --path-out '" + dir + "/out.path'");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("--svg-field"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--svg F"), std::string::npos) << r.err;
+    EXPECT_FALSE(fileExists(dir + "/out.path"));
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 TEST(CliPlan, PlannerParametersAreApplied)
 {
     const std::string dir = temporaryDirectory();

@@ -2,7 +2,7 @@
 // document is well-formed, has one colour cell per grid node of each slice, the colours follow the distance
 // (cool at the goal, hot far away, grey where blocked) and the arrows follow the field's flow.
 
-#include "ompl_ip/io/FieldSvg.h"
+#include "ompl_ip/viz/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include "ompl_ip/io/SvgWriter.h"
-#include "ompl_ip/io/FieldSvg.h"
+#include "ompl_ip/viz/SvgWriter.h"
+#include "ompl_ip/viz/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <gtest/gtest.h>
@@ -258,6 +258,38 @@ TEST(SvgWriter, TheNumberOfDrawnPosesFollowsThePathAndTheTraceCount)
     EXPECT_EQ(withClass(tags(svg, "circle"), "keypoint").size(), 10u);
     EXPECT_TRUE(withClass(tags(svg, "path"), "end-effector").empty());
     EXPECT_TRUE(wellFormed(svg));
+}
+
+TEST(SvgWriter, ComparedPathsAreDrawnInTheirColoursAndNamedInTheLegend)
+{
+    SvgDrawing d = drawing(planarScene());
+    const std::size_t ownCircles = withClass(tags(renderSvg(d), "circle"), "keypoint").size();
+    d.comparedPaths.push_back(
+        {"InteriorPoint <ours>", "#1f77b4", {pose(-1, -1, 0, 0), pose(0, 0.5, 0, 1), pose(1, 1, 0, 0)}});
+    d.comparedPaths.push_back({"RRTConnect", "#d62728", {pose(-1, 1, 0, 0), pose(1, -1, 0, 0)}});
+    d.comparedPaths.push_back({"too short to draw", "#00ff00", {pose(0, 0, 0, 0)}});
+    d.comparedTraceCount = 4;
+    const std::string svg = renderSvg(d);
+    EXPECT_TRUE(wellFormed(svg));
+
+    const std::vector<std::string> polylines = withClass(tags(svg, "polyline"), "path");
+    ASSERT_EQ(polylines.size(), 3u);  // the main path and two compared ones; the one-pose path is not drawn
+    EXPECT_EQ(count(svg, "stroke=\"#1f77b4\" stroke-width=\"2.5\""), 2u);  // its polyline and its legend key
+    EXPECT_EQ(count(svg, "stroke=\"#d62728\" stroke-width=\"2.5\""), 2u);
+    EXPECT_EQ(count(svg, "#00ff00"), 0u);
+    // Each drawn compared path shows the 10 keypoints at comparedTraceCount poses, its first and last included.
+    EXPECT_EQ(withClass(tags(svg, "circle"), "keypoint").size(), ownCircles + 2u * 4u * 10u);
+    EXPECT_EQ(withClass(tags(svg, "g"), "robot compared").size(), 2u * 4u);
+    // Compared paths lie below the main path: drawn first, in their order.
+    EXPECT_EQ(points(polylines[0]).size(), 3u);
+    EXPECT_EQ(points(polylines[1]).size(), 2u);
+    EXPECT_EQ(points(polylines[2]).size(), d.path.size());
+    // Labels are escaped in the legend.
+    EXPECT_NE(svg.find(">InteriorPoint &lt;ours&gt;</text>"), std::string::npos);
+    EXPECT_NE(svg.find(">RRTConnect</text>"), std::string::npos);
+
+    d.comparedPaths[1].poses[1].translation().y() = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(renderSvg(d), ompl_ip::Exception);
 }
 
 TEST(SvgWriter, TitleIsEscaped)

@@ -1,4 +1,5 @@
 #include "ompl_ip/io/PathFile.h"
+#include "ompl_ip/io/AtomicFile.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -11,29 +12,6 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-
-void ompl_ip::writeFileAtomically(const std::string &file, const std::string &text)
-{
-    const std::string temporary = file + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw InputError(file + ": cannot write (" + std::strerror(errno) + ")");
-        out << text;
-        out.close();
-        if (!out)
-        {
-            std::remove(temporary.c_str());
-            throw InputError(file + ": writing failed");
-        }
-    }
-    if (std::rename(temporary.c_str(), file.c_str()) != 0)
-    {
-        const std::string reason = std::strerror(errno);
-        std::remove(temporary.c_str());
-        throw InputError(file + ": cannot write (" + reason + ")");
-    }
-}
 
 std::string ompl_ip::path_file::format(const ompl::geometric::PathGeometric &path, unsigned int dimension)
 {

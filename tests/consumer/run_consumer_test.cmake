@@ -1,14 +1,30 @@
 # Installs the build tree into a fresh prefix, configures and builds tests/consumer against it with
-# find_package(ompl_ip), and runs the result. Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# find_package(ompl_ip), and runs the result; then runs the installed `ompl_ip plan` and demo from the prefix with
+# LD_LIBRARY_PATH unset (they must find the installed library through their relative RPATH) on the installed
+# problem files. Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
 file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/install")
+set(run "${CMAKE_COMMAND};-E;env;--unset=LD_LIBRARY_PATH")
+set(problems "${prefix}/share/ompl_ip/problems")
 foreach(step
-        "${CMAKE_COMMAND};--install;${BUILD_DIR};--prefix;${WORK_DIR}/install"
-        "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/consumer;-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${WORK_DIR}/install;-DCMAKE_BUILD_TYPE=Release"
+        "${CMAKE_COMMAND};--install;${BUILD_DIR};--prefix;${prefix}"
+        "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/consumer;-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${prefix};-DCMAKE_BUILD_TYPE=Release"
         "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
-        "${WORK_DIR}/build/consumer")
+        "${WORK_DIR}/build/consumer"
+        "${run};${prefix}/bin/ompl_ip;plan;${problems}/planar_easy.cfg;--planner;RRTConnect;--time;5;--seed;1"
+        "${run};${prefix}/bin/demo_PlanNarrowPassage;${problems}/planar_easy.cfg;${WORK_DIR}/demo.svg;5")
     execute_process(COMMAND ${step} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
     if(NOT result EQUAL 0)
         message(FATAL_ERROR "consumer test: `${step}` failed (${result}):\n${out}\n${err}")
     endif()
+    message(STATUS "consumer test: ${step}: ${out}")
 endforeach()
-message(STATUS "consumer test: ${out}")
+# What the installed programs printed: the plan's outcome, and the demo's three planners and its picture.
+execute_process(COMMAND ${run} ${prefix}/bin/ompl_ip plan ${problems}/planar_easy.cfg --planner RRTConnect --time 5
+                        --seed 1 OUTPUT_VARIABLE planned RESULT_VARIABLE result)
+if(NOT result EQUAL 0 OR NOT planned MATCHES "planar_easy: RRTConnect, exact, independently valid")
+    message(FATAL_ERROR "consumer test: the installed ompl_ip plan printed:\n${planned}")
+endif()
+if(NOT EXISTS "${WORK_DIR}/demo.svg")
+    message(FATAL_ERROR "consumer test: the installed demo wrote no picture")
+endif()

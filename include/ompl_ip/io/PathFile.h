@@ -1,6 +1,8 @@
 #ifndef OMPL_IP_IO_PATH_FILE_
 #define OMPL_IP_IO_PATH_FILE_
 
+#include "ompl_ip/io/AtomicFile.h"
+
 #include <ompl/geometric/PathGeometric.h>
 
 #include <string>
@@ -23,9 +25,6 @@ namespace ompl_ip
                                             unsigned int dimension);
     }  // namespace path_file
 
-    /** \brief Write \e text to \e file through a temporary file renamed into place; throws InputError naming
-        the file when that fails. Every output file of the project is written this way. */
-    void writeFileAtomically(const std::string &file, const std::string &text);
 }  // namespace ompl_ip
 
 #endif

@@ -1,5 +1,5 @@
-#ifndef OMPL_IP_SRC_IO_SVG_TEXT_
-#define OMPL_IP_SRC_IO_SVG_TEXT_
+#ifndef OMPL_IP_SRC_VIZ_SVG_TEXT_
+#define OMPL_IP_SRC_VIZ_SVG_TEXT_
 
 // Private to the library: the text primitives every SVG writer of the project shares.
 

@@ -1,5 +1,5 @@
-#ifndef OMPL_IP_IO_SVG_WRITER_
-#define OMPL_IP_IO_SVG_WRITER_
+#ifndef OMPL_IP_VIZ_SVG_WRITER_
+#define OMPL_IP_VIZ_SVG_WRITER_
 
 #include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/geometry/Scene.h"
@@ -12,6 +12,19 @@
 
 namespace ompl_ip
 {
+    /** \brief One more path in a picture that compares planners: drawn in its own colour and named in the legend. */
+    struct SvgComparedPath
+    {
+        /** \brief The legend's text for it (e.g. "InteriorPoint, 0.15 s, length 4.05"). */
+        std::string label;
+
+        /** \brief Its colour, an SVG colour ("#1f77b4"). */
+        std::string colour;
+
+        /** \brief The robot's origin poses along the path, in order (at least two to be drawn). */
+        std::vector<Eigen::Isometry3d> poses;
+    };
+
     /** \brief What to draw in an SVG picture of a scene and a motion.
 
         Poses are 3D isometries (world from body) of the robot's origin; planar ones lie in z = 0 and turn about
@@ -26,6 +39,14 @@ namespace ompl_ip
         /** \brief The robot's origin poses along the path, in order (may be empty). The origin is drawn as a
             polyline through all of them and the robot as a motion trace (see traceCount). */
         std::vector<Eigen::Isometry3d> path;
+
+        /** \brief Further paths to compare with (e.g. one per planner): each the polyline of its origin in its
+            colour, with the robot's outline at comparedTraceCount poses along it (spaced as the trace), and a legend
+            entry of its label. Drawn above the field and the obstacles, below the main path's trace. */
+        std::vector<SvgComparedPath> comparedPaths;
+
+        /** \brief How many robot outlines each compared path shows (0: none). */
+        unsigned int comparedTraceCount{5};
 
         /** \brief The start pose, drawn highlighted in blue (the paper's "strong blue"). */
         std::optional<Eigen::Isometry3d> start;

@@ -1,6 +1,7 @@
 #include "SvgText.h"
-#include "ompl_ip/io/SvgWriter.h"
-#include "ompl_ip/io/FieldSvg.h"
+#include "ompl_ip/viz/SvgWriter.h"
+#include "ompl_ip/viz/FieldSvg.h"
+#include "ompl_ip/io/AtomicFile.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <algorithm>
@@ -358,6 +359,8 @@ namespace
                      << meshPath(*world, Eigen::Isometry3d::Identity(), panel) << "\" fill=\"" << OBSTACLE_FILL
                      << "\" fill-opacity=\"" << (scene_.dimension() == 2 ? "1" : "0.35") << "\" stroke=\"none\"/>\n";
 
+            for (const ompl_ip::SvgComparedPath &compared : drawing_.comparedPaths)
+                drawComparedPath(panel, compared);
             for (std::size_t k = 0; k < trace.size(); ++k)
             {
                 const double t = trace.size() > 1 ? static_cast<double>(k) / (trace.size() - 1) : 1.0;
@@ -388,6 +391,25 @@ namespace
             out_ << "<rect class=\"frame\" x=\"" << num(panel.left) << "\" y=\"" << num(panel.top) << "\" width=\""
                  << num(panel.width()) << "\" height=\"" << num(panel.height())
                  << "\" fill=\"none\" stroke=\"#505050\" stroke-width=\"1\"/>\n";
+            out_ << "</g>\n";
+        }
+
+        /** \brief A compared path: its robot (faint, in its colour) and the polyline of its origin. */
+        void drawComparedPath(const Panel &panel, const ompl_ip::SvgComparedPath &compared)
+        {
+            if (compared.poses.size() < 2)
+                return;
+            out_ << "<g class=\"compared-path\">\n";
+            for (const Eigen::Isometry3d &pose :
+                 tracePoses(compared.poses, drawing_.comparedTraceCount, scene_.robot().leverArm()))
+                drawRobot(panel, pose, compared.colour, compared.colour, 0.3, "robot compared", false);
+            std::vector<Eigen::Vector2d> points;
+            points.reserve(compared.poses.size());
+            for (const Eigen::Isometry3d &pose : compared.poses)
+                points.push_back(panel.project(pose.translation()));
+            out_ << "<polyline class=\"path\" points=\"" << pointList(points) << "\" fill=\"none\" stroke=\""
+                 << escapeXml(compared.colour)
+                 << "\" stroke-width=\"2.5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
             out_ << "</g>\n";
         }
 
@@ -562,6 +584,17 @@ namespace
                                               "h24\" stroke=\"#202020\" stroke-width=\"1.5\"/>\n";
                                    },
                                    "path of the origin"});
+            for (const ompl_ip::SvgComparedPath &compared : drawing_.comparedPaths)
+                if (compared.poses.size() >= 2)
+                {
+                    const std::string colour = escapeXml(compared.colour);
+                    entries.push_back({24.0,
+                                       [colour](double x, double y) {
+                                           return "<path d=\"M" + num(x) + ',' + num(y) + "h24\" stroke=\"" + colour +
+                                                  "\" stroke-width=\"2.5\"/>\n";
+                                       },
+                                       compared.label});
+                }
             if (!drawing_.path.empty() && drawing_.traceCount > 0)
             {
                 std::vector<std::array<std::string, 3>> styles;
@@ -637,16 +670,6 @@ namespace
             OMPL_IP_REQUIRE(pose.matrix().allFinite(),
                             std::string("renderSvg: a pose of the ") + what + " is not finite");
     }
-
-    /** \brief 16 random hexadecimal digits. */
-    std::string randomSuffix()
-    {
-        std::random_device device;
-        const std::uint64_t value = (static_cast<std::uint64_t>(device()) << 32) ^ device();
-        std::ostringstream os;
-        os << std::hex << std::setw(16) << std::setfill('0') << value;
-        return os.str();
-    }
 }  // namespace
 
 std::string ompl_ip::renderSvg(const SvgDrawing &drawing)
@@ -654,6 +677,8 @@ std::string ompl_ip::renderSvg(const SvgDrawing &drawing)
     OMPL_IP_REQUIRE(drawing.scene, "renderSvg needs a scene");
     requireFinite(drawing.path, "path");
     requireFinite(drawing.goalSet, "goal set");
+    for (const SvgComparedPath &compared : drawing.comparedPaths)
+        requireFinite(compared.poses, "compared path");
     OMPL_IP_REQUIRE(!drawing.start || drawing.start->matrix().allFinite(), "renderSvg: the start is not finite");
     OMPL_IP_REQUIRE(!drawing.goal || drawing.goal->matrix().allFinite(), "renderSvg: the goal is not finite");
     OMPL_IP_REQUIRE(!drawing.field || drawing.field->interpolation().grid().dimension == drawing.scene->dimension(),
@@ -663,35 +688,5 @@ std::string ompl_ip::renderSvg(const SvgDrawing &drawing)
 
 void ompl_ip::writeSvg(const std::string &file, const SvgDrawing &drawing)
 {
-    namespace fs = std::filesystem;
-    const std::string document = renderSvg(drawing);  // misuse is reported before the disk is touched
-    const fs::path target(file);
-    if (target.filename().empty())
-        throw InputError("Cannot write the SVG file '" + file + "': not a file name");
-    fs::path temporary = target;
-    temporary.replace_filename("." + target.filename().string() + ".tmp-" + randomSuffix());
-
-    errno = 0;
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-    {
-        const int error = errno;
-        throw InputError("Cannot write the SVG file '" + file +
-                         "': " + (error != 0 ? std::strerror(error) : "cannot create a file there"));
-    }
-    out << document;
-    out.close();
-    std::error_code ignored;
-    if (!out)
-    {
-        fs::remove(temporary, ignored);
-        throw InputError("Cannot write the SVG file '" + file + "': writing failed");
-    }
-    std::error_code error;
-    fs::rename(temporary, target, error);
-    if (error)
-    {
-        fs::remove(temporary, ignored);
-        throw InputError("Cannot write the SVG file '" + file + "': " + error.message());
-    }
+    writeFileAtomically(file, renderSvg(drawing));  // misuse is reported before the disk is touched
 }

@@ -1,5 +1,5 @@
 #include "SvgText.h"
-#include "ompl_ip/io/FieldSvg.h"
+#include "ompl_ip/viz/FieldSvg.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <algorithm>

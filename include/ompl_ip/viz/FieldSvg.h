@@ -1,5 +1,5 @@
-#ifndef OMPL_IP_IO_FIELD_SVG_
-#define OMPL_IP_IO_FIELD_SVG_
+#ifndef OMPL_IP_VIZ_FIELD_SVG_
+#define OMPL_IP_VIZ_FIELD_SVG_
 
 #include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/geometry/Scene.h"
