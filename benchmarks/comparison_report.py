@@ -1,7 +1,8 @@
 """The comparison's table and pictures from the Planner Arena database that ompl_benchmark_statistics makes of
 `ompl_ip benchmark` logs: one Markdown table (stdout and RESULTS/comparison.md) and, per problem, an SVG with
 the success rate and box plots of time, final length and acceleration cost per planner, like Planner Arena's
-overview.   python3 comparison_report.py DATABASE RESULTS_DIR"""
+overview, drawn with matplotlib (Debian's python3-matplotlib).
+    python3 comparison_report.py DATABASE RESULTS_DIR"""
 import math
 import os
 import sqlite3
@@ -14,17 +15,6 @@ ANYTIME = ("RRTstar", "kBITstar", "BITstar")
 
 def column(cursor, table):
     return {row[1] for row in cursor.execute("PRAGMA table_info(%s)" % table)}
-
-
-def quartiles(values):
-    v = sorted(values)
-    if not v:
-        return None
-    def at(q):
-        i = q * (len(v) - 1)
-        lo, hi = math.floor(i), math.ceil(i)
-        return v[lo] + (v[hi] - v[lo]) * (i - lo)
-    return v[0], at(0.25), at(0.5), at(0.75), v[-1]
 
 
 def median(values):
@@ -75,64 +65,82 @@ def summarize(name, runs, limit):
         "not_strict": sum(1 for r in exact if r["correct_solution_strict"] == 0),
         "samples": {"time": [t for r, t in zip(runs, times) if r in good],
                     "length": [r["final_length"] for r in good],
-                    "acceleration": [math.log10(max(r["acceleration_cost"], 1e-3)) for r in good]},
+                    "acceleration": [max(r["acceleration_cost"], 1e-3) for r in good]},
     }
 
 
-def svg_box_panel(x0, y0, w, h, title, series, log_label=False):
-    """One panel: a box (quartiles) and whiskers (min/max) per planner."""
-    out = ['<g class="panel"><text x="%.1f" y="%.1f" font-size="13" font-weight="bold">%s</text>'
-           % (x0, y0 - 8, title)]
-    values = [v for _, s in series for v in s]
-    if not values:
-        return out + ["</g>"]
-    lo, hi = min(values), max(values)
-    if hi - lo < 1e-12:
-        lo, hi = lo - 1, hi + 1
-    pad = 0.05 * (hi - lo)
-    lo, hi = lo - pad, hi + pad
-    ypos = lambda v: y0 + h - (v - lo) / (hi - lo) * h
-    out.append('<rect x="%.1f" y="%.1f" width="%.1f" height="%.1f" fill="none" stroke="#999"/>' % (x0, y0, w, h))
-    for k in range(5):
-        v = lo + (hi - lo) * k / 4
-        label = ("1e%.1f" % v) if log_label else ("%.3g" % v)
-        out.append('<text x="%.1f" y="%.1f" font-size="10" text-anchor="end">%s</text>' % (x0 - 4, ypos(v) + 3, label))
-    step = w / max(len(series), 1)
-    for i, (name, s) in enumerate(series):
-        cx = x0 + step * (i + 0.5)
-        colour = "#c0392b" if name in OURS else "#2c7fb8"
-        q = quartiles(s)
-        if q:
-            out.append('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" stroke="%s"/>' % (cx, ypos(q[0]), cx, ypos(q[4]), colour))
-            out.append('<rect x="%.1f" y="%.1f" width="%.1f" height="%.1f" fill="%s" fill-opacity="0.3" stroke="%s"/>'
-                       % (cx - step * 0.3, ypos(q[3]), step * 0.6, max(ypos(q[1]) - ypos(q[3]), 1), colour, colour))
-            out.append('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" stroke="%s" stroke-width="2"/>'
-                       % (cx - step * 0.3, ypos(q[2]), cx + step * 0.3, ypos(q[2]), colour))
-        out.append('<text x="%.1f" y="%.1f" font-size="10" text-anchor="end" transform="rotate(-40 %.1f %.1f)">%s</text>'
-                   % (cx, y0 + h + 14, cx, y0 + h + 14, name))
-    return out + ["</g>"]
+def pyplot():
+    """matplotlib's pyplot on the non-interactive Agg backend, or a clear exit naming the Debian package."""
+    try:
+        import matplotlib
+    except ImportError:
+        sys.exit("comparison_report.py draws its plots with matplotlib, which %s cannot import: install Debian's "
+                 "python3-matplotlib (apt-get install python3-matplotlib) and run this with /usr/bin/python3"
+                 % sys.executable)
+    matplotlib.use("Agg")
+    # Deterministic SVG: fixed ids, no date, so that a rerun on the same data leaves the files as they are.
+    matplotlib.rcParams["svg.hashsalt"] = "ompl_ip"
+    import matplotlib.pyplot as plt
+    return plt
 
 
-def svg_bar_panel(x0, y0, w, h, title, bars):
-    out = ['<g class="panel"><text x="%.1f" y="%.1f" font-size="13" font-weight="bold">%s</text>' % (x0, y0 - 8, title),
-           '<rect x="%.1f" y="%.1f" width="%.1f" height="%.1f" fill="none" stroke="#999"/>' % (x0, y0, w, h)]
-    step = w / max(len(bars), 1)
-    for k in range(5):
-        v = k / 4
-        out.append('<text x="%.1f" y="%.1f" font-size="10" text-anchor="end">%.2f</text>' % (x0 - 4, y0 + h - v * h + 3, v))
-    for i, (name, rate) in enumerate(bars):
-        cx = x0 + step * (i + 0.5)
-        colour = "#c0392b" if name in OURS else "#2c7fb8"
-        out.append('<rect class="bar" x="%.1f" y="%.1f" width="%.1f" height="%.1f" fill="%s"/>'
-                   % (cx - step * 0.3, y0 + h - rate * h, step * 0.6, rate * h, colour))
-        out.append('<text x="%.1f" y="%.1f" font-size="10" text-anchor="end" transform="rotate(-40 %.1f %.1f)">%s</text>'
-                   % (cx, y0 + h + 14, cx, y0 + h + 14, name))
-    return out + ["</g>"]
+def colour(name):
+    # Ours in red, also in a variant such as InteriorPoint[trust_region=0].
+    return "#c0392b" if name.split("[")[0] in OURS else "#2c7fb8"
+
+
+def box_panel(ax, title, ylabel, names, series, log=False):
+    """One panel: a box (quartiles, median line) and whiskers (min/max) per planner; no box for a planner without
+    a successful run."""
+    ax.set_title(title, fontsize=11, fontweight="bold")
+    ax.set_ylabel(ylabel)
+    ax.set_xticks(range(1, len(names) + 1), names, rotation=40, ha="right", fontsize=9)
+    ax.set_xlim(0.5, len(names) + 0.5)
+    filled = [(i + 1, n, s) for i, (n, s) in enumerate(zip(names, series)) if s]
+    if log:
+        ax.set_yscale("log")
+        # Label some minor ticks (2, 3, 5 ×10^k) too, so that a range of under two decades has more than one label.
+        from matplotlib.ticker import LogFormatterSciNotation
+        ax.yaxis.set_minor_formatter(LogFormatterSciNotation(labelOnlyBase=False, minor_thresholds=(1.5, 0.5)))
+    if not filled:
+        return
+    boxes = ax.boxplot([s for _, _, s in filled], positions=[i for i, _, _ in filled], whis=(0, 100),
+                       widths=0.6, showfliers=False, patch_artist=True, manage_ticks=False)
+    for k, (_, n, _) in enumerate(filled):
+        c = colour(n)
+        boxes["boxes"][k].set(facecolor=c + "4d", edgecolor=c)
+        boxes["medians"][k].set(color=c, linewidth=2)
+        for line in boxes["whiskers"][2 * k:2 * k + 2] + boxes["caps"][2 * k:2 * k + 2]:
+            line.set(color=c)
+
+
+def plot_problem(plt, path, problem, limit, names, summaries):
+    """Success rate and box plots of time, length and acceleration cost per planner, as Planner Arena's overview."""
+    fig, axes = plt.subplots(1, 4, figsize=(13, 4.4))
+    fig.suptitle("%s: %g-second limit (red: ompl_ip, blue: OMPL)" % (problem, limit), fontsize=13,
+                 fontweight="bold", x=0.01, ha="left")
+    ax = axes[0]
+    ax.set_title("success", fontsize=11, fontweight="bold")
+    ax.set_ylabel("success rate (exact and valid)")
+    ax.bar(range(1, len(names) + 1), [summaries[n]["success"] for n in names], width=0.6,
+           color=[colour(n) for n in names])
+    ax.set_ylim(0, 1)
+    ax.set_xticks(range(1, len(names) + 1), names, rotation=40, ha="right", fontsize=9)
+    ax.set_xlim(0.5, len(names) + 0.5)
+    samples = lambda key: [summaries[n]["samples"][key] for n in names]
+    box_panel(axes[1], "time (successful runs)", "time (s)", names, samples("time"))
+    box_panel(axes[2], "length", "state-space length", names, samples("length"))
+    box_panel(axes[3], "acceleration cost", "acceleration cost, log scale (sum of squared\nC-space accelerations; 0 drawn at 0.001)",
+              names, samples("acceleration"), log=True)
+    fig.tight_layout()
+    fig.savefig(path, format="svg", metadata={"Date": None})
+    plt.close(fig)
 
 
 def main():
     database, results = sys.argv[1], sys.argv[2]
     limit = float(os.environ.get("TIME_LIMIT", "10"))
+    plt = pyplot()
     data = load(database)
     order = ["planar_narrow", "cartesian_narrow", "cartesian_maze", "planar_easy", "planar_bugtrap",
              "cartesian_two_holes"]
@@ -149,20 +157,7 @@ def main():
             lines.append("| %s | %s | %d | %.2f | %.3f | %s | %.3f | %.1f | %.4f | %d | %d |" % (
                 problem, n, s["runs"], s["success"], s["time"], first, s["length"], s["acceleration"],
                 s["clearance"], s["failed_check"], s["not_strict"]))
-        width, height = 1100, 370
-        svg = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif">' % (width, height),
-               '<rect width="100%" height="100%" fill="white"/>',
-               '<text x="10" y="20" font-size="15" font-weight="bold">%s: %d-second limit (red: ompl_ip, blue: OMPL)</text>'
-               % (problem, limit)]
-        panel_w, panel_h, top = 210, 200, 60
-        svg += svg_bar_panel(50, top, panel_w, panel_h, "success", [(n, summaries[n]["success"]) for n in names])
-        svg += svg_box_panel(320, top, panel_w, panel_h, "time (s)", [(n, summaries[n]["samples"]["time"]) for n in names])
-        svg += svg_box_panel(590, top, panel_w, panel_h, "length", [(n, summaries[n]["samples"]["length"]) for n in names])
-        svg += svg_box_panel(860, top, panel_w, panel_h, "acceleration cost (log10)",
-                             [(n, summaries[n]["samples"]["acceleration"]) for n in names], log_label=True)
-        svg.append("</svg>")
-        with open(os.path.join(results, "%s.svg" % problem), "w") as f:
-            f.write("\n".join(svg) + "\n")
+        plot_problem(plt, os.path.join(results, "%s.svg" % problem), problem, limit, names, summaries)
     table = "\n".join(lines) + "\n"
     with open(os.path.join(results, "comparison.md"), "w") as f:
         f.write(table)
