@@ -1,4 +1,4 @@
-#include "SvgText.h"
+#include "SvgCanvas.h"
 #include "ompl_ip/viz/SvgWriter.h"
 #include "ompl_ip/viz/FieldSvg.h"
 #include "ompl_ip/io/AtomicFile.h"
@@ -28,24 +28,15 @@ namespace
     /** \brief Pixels of the longer side of the largest plot area. */
     constexpr double PLOT_SIZE = 800.0;
 
-    /** \brief Room around a plot area for the axis ticks, their labels and the panel's label (pixels). */
-    constexpr double MARGIN_LEFT = 56.0, MARGIN_RIGHT = 24.0, MARGIN_BOTTOM = 46.0, MARGIN_TOP_LABEL = 30.0,
-                     MARGIN_TOP = 12.0;
+    using namespace ompl_ip::svg;
 
-    /** \brief The height of the title line (pixels). */
-    constexpr double TITLE_HEIGHT = 32.0;
+    /** \brief Room above a planar plot area, which has no panel label (pixels). */
+    constexpr double MARGIN_TOP = 12.0;
 
-    /** \brief The legend: height of a line, left and right indent, estimated width of a character (pixels). */
-    constexpr double LEGEND_LINE_HEIGHT = 24.0, LEGEND_INDENT = 12.0, LEGEND_CHAR_WIDTH = 7.2;
-
-    /** \brief The fill and outline colours of the start ("strong blue", as in the paper's figures), of the goal
-        and of the obstacles. */
-    constexpr const char *START_FILL = "#1f5fd6";
+    /** \brief The outline of the start, and the goal's fill and outline (green: the start is blue). */
     constexpr const char *START_STROKE = "#0b2f73";
     constexpr const char *GOAL_FILL = "#2ca02c";
     constexpr const char *GOAL_STROKE = "#145214";
-    constexpr const char *OBSTACLE_FILL = "#8a8a8a";
-    constexpr const char *OBSTACLE_STROKE = "#3c3c3c";
 
     /** \brief The opacity of the geodesic field's underlay: faint, so that the robot stays readable. */
     constexpr const char *FIELD_UNDERLAY_OPACITY = "0.4";
@@ -78,15 +69,8 @@ namespace
     /** \brief "#rrggbb" for \e c, scaled by \e shade (< 1 darkens). */
     std::string hex(const Colour &c, double shade = 1.0)
     {
-        std::ostringstream os;
-        os << '#' << std::hex << std::setfill('0');
-        for (double component : {c.r, c.g, c.b})
-            os << std::setw(2) << static_cast<int>(std::clamp(std::round(component * shade), 0.0, 255.0));
-        return os.str();
+        return hexColour(Eigen::Vector3d(c.r, c.g, c.b) * (shade / 255.0));
     }
-
-    using ompl_ip::svg::escapeXml;
-    using ompl_ip::svg::niceStep;
 
     /** \brief \e value in fixed notation with \e decimals digits, independent of the global locale, with no
         negative zero. */
@@ -96,47 +80,7 @@ namespace
     }
 
     /** \brief One view of the world: world axis \e u to the right, world axis \e v up, at a common scale. */
-    struct Panel
-    {
-        /** \brief The world axes shown horizontally and vertically (0: x, 1: y, 2: z). */
-        int u, v;
-
-        /** \brief The label above the plot area (empty in 2D). */
-        std::string label;
-
-        /** \brief The world window shown. */
-        double uMin, uMax, vMin, vMax;
-
-        /** \brief The pixel position of the plot area's top-left corner. */
-        double left{0.0}, top{0.0};
-
-        /** \brief Pixels per world unit. */
-        double scale{1.0};
-
-        /** \brief The id of the clip path of the plot area. */
-        std::string clipId;
-
-        /** \brief The pixel column of world coordinate \e wu. */
-        double x(double wu) const { return left + (wu - uMin) * scale; }
-
-        /** \brief The pixel row of world coordinate \e wv (y up: the row decreases as \e wv grows). */
-        double y(double wv) const { return top + (vMax - wv) * scale; }
-
-        /** \brief The pixel position of the projection of world point \e p. */
-        Eigen::Vector2d project(const Eigen::Vector3d &p) const { return {x(p[u]), y(p[v])}; }
-
-        /** \brief The width of the plot area in pixels. */
-        double width() const { return (uMax - uMin) * scale; }
-
-        /** \brief The height of the plot area in pixels. */
-        double height() const { return (vMax - vMin) * scale; }
-    };
-
-    /** \brief The name of world axis \e axis. */
-    const char *axisName(int axis)
-    {
-        return axis == 0 ? "x" : axis == 1 ? "y" : "z";
-    }
+    using Panel = PlotArea;
 
     /** \brief "x,y x,y ..." of \e points. */
     std::string pointList(const std::vector<Eigen::Vector2d> &points)
@@ -144,51 +88,12 @@ namespace
         return ompl_ip::svg::pointList(points, 2);
     }
 
-    /** \brief The convex hull of \e points, counter-clockwise, without repeated or collinear points (Andrew's
-        monotone chain). */
-    std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points)
-    {
-        std::sort(points.begin(), points.end(),
-                  [](const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-                  { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-        if (points.size() < 3)
-            return points;
-        double extent = 0.0;
-        for (const Eigen::Vector2d &p : points)
-            extent = std::max(extent, (p - points.front()).cwiseAbs().maxCoeff());
-        const double tolerance = 1e-9 * extent * extent;  // rounding of rotated corners is not a turn
-        auto cross = [](const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-        { return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x()); };
-        std::vector<Eigen::Vector2d> hull(2 * points.size());
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < points.size(); ++i)  // lower hull
-        {
-            while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= tolerance)
-                --k;
-            hull[k++] = points[i];
-        }
-        for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;)  // upper hull
-        {
-            while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= tolerance)
-                --k;
-            hull[k++] = points[i];
-        }
-        hull.resize(k > 1 ? k - 1 : k);  // the last point repeats the first
-        return hull;
-    }
-
     /** \brief The pixel outline of \e box in \e panel: its 4 corners in 2D, the hull of its 8 in 3D. */
     std::vector<Eigen::Vector2d> boxOutline(const OrientedBox &box, const Panel &panel)
     {
-        const Eigen::Vector3d half = box.halfExtents();
         std::vector<Eigen::Vector2d> corners;
-        const int zSigns = box.dimension == 2 ? 1 : 2;
-        for (int i = 0; i < 4 * zSigns; ++i)
-        {
-            const Eigen::Vector3d local((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
-                                        box.dimension == 2 ? 0.0 : ((i & 4) ? half.z() : -half.z()));
-            corners.push_back(panel.project(box.center + box.rotation * local));
-        }
+        for (const Eigen::Vector3d &corner : boxCorners(box))
+            corners.push_back(panel.project(corner));
         return convexHull(std::move(corners));
     }
 
@@ -246,25 +151,12 @@ namespace
         std::string build()
         {
             layout();
-            out_ << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width_, 0)
-                 << "\" height=\"" << num(height_, 0) << "\" viewBox=\"0 0 " << num(width_, 0) << ' ' << num(height_, 0)
-                 << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-            out_ << "<rect x=\"0\" y=\"0\" width=\"" << num(width_, 0) << "\" height=\"" << num(height_, 0)
-                 << "\" fill=\"white\"/>\n";
-            out_ << "<defs>\n";
-            for (const Panel &panel : panels_)
-                out_ << "<clipPath id=\"" << panel.clipId << "\"><rect x=\"" << num(panel.left) << "\" y=\""
-                     << num(panel.top) << "\" width=\"" << num(panel.width()) << "\" height=\"" << num(panel.height())
-                     << "\"/></clipPath>\n";
-            out_ << "</defs>\n";
-            if (!drawing_.title.empty())
-                out_ << "<text class=\"title\" x=\"12\" y=\"22\" font-size=\"16\">" << escapeXml(drawing_.title)
-                     << "</text>\n";
+            writeDocumentStart(out_, width_, height_, panels_, drawing_.title);
             const std::vector<Eigen::Isometry3d> trace =
                 tracePoses(drawing_.path, drawing_.traceCount, scene_.robot().leverArm());
             for (const Panel &panel : panels_)
                 drawPanel(panel, trace);
-            drawLegend();
+            writeLegend(out_, legend_);
             out_ << "</svg>\n";
             return out_.str();
         }
@@ -322,25 +214,16 @@ namespace
         void drawPanel(const Panel &panel, const std::vector<Eigen::Isometry3d> &trace)
         {
             out_ << "<g class=\"panel\">\n";
-            if (!panel.label.empty())
-                out_ << "<text class=\"panel-label\" x=\"" << num(panel.left) << "\" y=\"" << num(panel.top - 10.0)
-                     << "\" font-size=\"15\" font-weight=\"bold\">" << escapeXml(panel.label) << "</text>\n";
+            writePanelLabel(out_, panel, 15.0);
             out_ << "<rect class=\"workspace\" x=\"" << num(panel.left) << "\" y=\"" << num(panel.top) << "\" width=\""
                  << num(panel.width()) << "\" height=\"" << num(panel.height())
                  << "\" fill=\"#fbfbfb\" stroke=\"none\"/>\n";
-            drawAxes(panel);
+            writeAxes(out_, panel, true);
 
             out_ << "<g clip-path=\"url(#" << panel.clipId << ")\">\n";
             if (drawing_.field)
             {
-                ompl_ip::FieldView view;
-                view.u = panel.u;
-                view.v = panel.v;
-                view.uMin = panel.uMin;
-                view.vMax = panel.vMax;
-                view.left = panel.left;
-                view.top = panel.top;
-                view.scale = panel.scale;
+                const ompl_ip::FieldView view = panel.view();
                 // Group opacity: the cells are composited once, so their shared edges leave no seams.
                 out_ << "<g class=\"field-underlay\" opacity=\"" << FIELD_UNDERLAY_OPACITY
                      << "\" shape-rendering=\"crispEdges\">\n"
@@ -388,9 +271,7 @@ namespace
                 drawRobot(panel, *drawing_.goal, GOAL_FILL, GOAL_STROKE, 0.9, "robot goal", true);
             out_ << "</g>\n";
 
-            out_ << "<rect class=\"frame\" x=\"" << num(panel.left) << "\" y=\"" << num(panel.top) << "\" width=\""
-                 << num(panel.width()) << "\" height=\"" << num(panel.height())
-                 << "\" fill=\"none\" stroke=\"#505050\" stroke-width=\"1\"/>\n";
+            writeFrame(out_, panel);
             out_ << "</g>\n";
         }
 
@@ -410,51 +291,6 @@ namespace
             out_ << "<polyline class=\"path\" points=\"" << pointList(points) << "\" fill=\"none\" stroke=\""
                  << escapeXml(compared.colour)
                  << "\" stroke-width=\"2.5\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n";
-            out_ << "</g>\n";
-        }
-
-        /** \brief A grid, ticks and tick labels along the bottom and left sides of the plot area, and the axis
-            names: the picture's scale. */
-        void drawAxes(const Panel &panel)
-        {
-            const double step = niceStep(std::max(panel.uMax - panel.uMin, panel.vMax - panel.vMin) / 8.0);
-            const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-            std::ostringstream grid, ticks, labels;
-            auto along = [&](double lo, double hi, auto &&emit)
-            {
-                for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0)
-                    emit(k * step);
-            };
-            const double bottom = panel.top + panel.height(), right = panel.left + panel.width();
-            along(panel.uMin, panel.uMax,
-                  [&](double w)
-                  {
-                      const std::string x = num(panel.x(w));
-                      grid << "M" << x << ',' << num(panel.top) << "V" << num(bottom);
-                      ticks << "M" << x << ',' << num(bottom) << "v6";
-                      labels << "<text x=\"" << x << "\" y=\"" << num(bottom + 19.0) << "\" text-anchor=\"middle\">"
-                             << num(w, decimals) << "</text>\n";
-                  });
-            along(panel.vMin, panel.vMax,
-                  [&](double w)
-                  {
-                      const std::string y = num(panel.y(w));
-                      grid << "M" << num(panel.left) << ',' << y << "H" << num(right);
-                      ticks << "M" << num(panel.left) << ',' << y << "h-6";
-                      labels << "<text x=\"" << num(panel.left - 9.0) << "\" y=\"" << num(panel.y(w) + 4.0)
-                             << "\" text-anchor=\"end\">" << num(w, decimals) << "</text>\n";
-                  });
-            out_ << "<path class=\"grid\" d=\"" << grid.str() << "\" fill=\"none\" stroke=\"#e4e4e4\" "
-                 << "stroke-width=\"1\"/>\n";
-            out_ << "<path class=\"ticks\" d=\"" << ticks.str() << "\" fill=\"none\" stroke=\"#505050\" "
-                 << "stroke-width=\"1\"/>\n";
-            out_ << "<g class=\"tick-labels\" font-size=\"12\" fill=\"#303030\">\n" << labels.str();
-            out_ << "<text x=\"" << num(panel.left + 0.5 * panel.width()) << "\" y=\"" << num(bottom + 38.0)
-                 << "\" text-anchor=\"middle\" font-size=\"14\" font-style=\"italic\">" << axisName(panel.u)
-                 << "</text>\n";
-            out_ << "<text x=\"" << num(panel.left - 44.0) << "\" y=\"" << num(panel.top + 0.5 * panel.height())
-                 << "\" text-anchor=\"middle\" font-size=\"14\" font-style=\"italic\">" << axisName(panel.v)
-                 << "</text>\n";
             out_ << "</g>\n";
         }
 
@@ -513,94 +349,36 @@ namespace
                 mesh, pose, [&](const Eigen::Vector3d &p) { return panel.project(p); }, 2);
         }
 
-        /** \brief The path data of an "x" of half size \e size centred at \e c. */
-        static std::string cross(const Eigen::Vector2d &c, double size)
-        {
-            return "M" + num(c.x() - size) + ',' + num(c.y() - size) + "L" + num(c.x() + size) + ',' +
-                   num(c.y() + size) + "M" + num(c.x() - size) + ',' + num(c.y() + size) + "L" + num(c.x() + size) +
-                   ',' + num(c.y() - size);
-        }
-
-        /** \brief An entry of the legend: a key (an SVG snippet drawn from its left end) and a label. */
-        struct LegendEntry
-        {
-            /** \brief The width of the key in pixels. */
-            double keyWidth;
-
-            /** \brief The key's SVG at left end x, middle line y. */
-            std::function<std::string(double x, double y)> key;
-
-            /** \brief The text after the key. */
-            std::string label;
-
-            /** \brief Where the entry starts (left end, middle line), set by layout(). */
-            double x{0.0}, y{0.0};
-        };
-
         /** \brief The legend's entries: only what the picture shows. */
         std::vector<LegendEntry> legendEntries() const
         {
-            auto swatches = [](std::vector<std::array<std::string, 3>> styles)
-            {
-                return [styles](double x, double y)
-                {
-                    std::string svg;
-                    for (const std::array<std::string, 3> &style : styles)
-                    {
-                        svg += "<rect x=\"" + num(x) + "\" y=\"" + num(y - 6.0) +
-                               "\" width=\"12\" height=\"12\" fill=\"" + style[0] + "\" stroke=\"" + style[1] +
-                               "\" opacity=\"" + style[2] + "\"/>\n";
-                        x += 16.0;
-                    }
-                    return svg;
-                };
-            };
-            auto crossKey = [](const std::string &colour, double size, double width)
-            {
-                return [=](double x, double y)
-                {
-                    return "<path d=\"" + cross(Eigen::Vector2d(x + 6.0, y), size) + "\" stroke=\"" + colour +
-                           "\" stroke-width=\"" + num(width, 1) + "\"/>\n";
-                };
-            };
             std::vector<LegendEntry> entries;
             if (drawing_.field)
             {
                 std::vector<std::array<std::string, 3>> styles;
                 for (double t : {0.0, 0.5, 1.0})
                     styles.push_back({ompl_ip::fieldColour(t), "none", FIELD_UNDERLAY_OPACITY});
-                entries.push_back({44.0, swatches(styles), "geodesic distance to the goal, near to far"});
+                entries.push_back({44.0, swatchesKey(styles), "geodesic distance to the goal, near to far"});
             }
             if (!scene_.obstacles().empty())
-                entries.push_back({12.0, swatches({{OBSTACLE_FILL, OBSTACLE_STROKE, "0.9"}}), "obstacle"});
+                entries.push_back({12.0, swatchesKey({{OBSTACLE_FILL, OBSTACLE_STROKE, "0.9"}}), "obstacle"});
             if (drawing_.start)
-                entries.push_back({12.0, swatches({{START_FILL, START_STROKE, "0.9"}}), "start"});
+                entries.push_back({12.0, swatchesKey({{START_FILL, START_STROKE, "0.9"}}), "start"});
             if (drawing_.goal)
-                entries.push_back({12.0, swatches({{GOAL_FILL, GOAL_STROKE, "0.9"}}), "goal"});
+                entries.push_back({12.0, swatchesKey({{GOAL_FILL, GOAL_STROKE, "0.9"}}), "goal"});
             if (drawing_.path.size() >= 2)
-                entries.push_back({24.0,
-                                   [](double x, double y) {
-                                       return "<path d=\"M" + num(x) + ',' + num(y) +
-                                              "h24\" stroke=\"#202020\" stroke-width=\"1.5\"/>\n";
-                                   },
-                                   "path of the origin"});
+                entries.push_back({24.0, lineKey("#202020", 1.5), "path of the origin"});
             for (const ompl_ip::SvgComparedPath &compared : drawing_.comparedPaths)
                 if (compared.poses.size() >= 2)
                 {
-                    const std::string colour = escapeXml(compared.colour);
-                    entries.push_back({24.0,
-                                       [colour](double x, double y) {
-                                           return "<path d=\"M" + num(x) + ',' + num(y) + "h24\" stroke=\"" + colour +
-                                                  "\" stroke-width=\"2.5\"/>\n";
-                                       },
-                                       compared.label});
+                    entries.push_back({24.0, lineKey(compared.colour, 2.5), compared.label});
                 }
             if (!drawing_.path.empty() && drawing_.traceCount > 0)
             {
                 std::vector<std::array<std::string, 3>> styles;
                 for (double t : {0.0, 0.5, 1.0})
                     styles.push_back({hex(traceColour(t)), hex(traceColour(t), 0.55), num(traceOpacity(t))});
-                entries.push_back({44.0, swatches(styles), "robot along the path, early to late"});
+                entries.push_back({44.0, swatchesKey(styles), "robot along the path, early to late"});
             }
             if (drawing_.start || drawing_.goal)
                 entries.push_back({12.0, crossKey("black", 4.0, 1.5), "end effector"});
@@ -614,31 +392,7 @@ namespace
         double layoutLegend()
         {
             legend_ = legendEntries();
-            double x = LEGEND_INDENT;
-            int line = 0;
-            for (LegendEntry &entry : legend_)
-            {
-                const double entryWidth = entry.keyWidth + 6.0 + LEGEND_CHAR_WIDTH * entry.label.size();
-                if (x > LEGEND_INDENT && x + entryWidth > width_ - LEGEND_INDENT)
-                {
-                    x = LEGEND_INDENT;
-                    ++line;
-                }
-                entry.x = x;
-                entry.y = legendTop_ + (line + 0.5) * LEGEND_LINE_HEIGHT;
-                x += entryWidth + 22.0;
-            }
-            return legendTop_ + (legend_.empty() ? 0 : line + 1) * LEGEND_LINE_HEIGHT + 6.0;
-        }
-
-        /** \brief The legend below the panels. */
-        void drawLegend()
-        {
-            out_ << "<g class=\"legend\" font-size=\"13\" fill=\"#202020\">\n";
-            for (const LegendEntry &entry : legend_)
-                out_ << entry.key(entry.x, entry.y) << "<text x=\"" << num(entry.x + entry.keyWidth + 6.0) << "\" y=\""
-                     << num(entry.y + 4.5) << "\">" << escapeXml(entry.label) << "</text>\n";
-            out_ << "</g>\n";
+            return placeLegend(legend_, legendTop_, width_);
         }
 
         /** \brief What to draw. */
