@@ -17,6 +17,26 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(ompl_ipDependencies)   # finds OMPL, FCL, Eigen, Boost, Ipopt with clear messages
 
+# Sanitizers for every target of the project (library, programs, tests, benchmarks): tools/run_sanitizers.sh
+# builds the suite with address,undefined and with thread. Third-party libraries stay uninstrumented.
+set(OMPL_IP_SANITIZE "" CACHE STRING "Sanitizers: a comma-separated list of address, undefined, leak, thread (empty: none)")
+if(OMPL_IP_SANITIZE)
+    string(REPLACE "," ";" OMPL_IP_SANITIZERS "${OMPL_IP_SANITIZE}")
+    foreach(sanitizer ${OMPL_IP_SANITIZERS})
+        if(NOT sanitizer MATCHES "^(address|undefined|leak|thread)$")
+            message(FATAL_ERROR "OMPL_IP_SANITIZE=${OMPL_IP_SANITIZE}: unknown sanitizer '${sanitizer}' "
+                                "(address, undefined, leak, thread)")
+        endif()
+    endforeach()
+    if("thread" IN_LIST OMPL_IP_SANITIZERS AND ("address" IN_LIST OMPL_IP_SANITIZERS OR "leak" IN_LIST OMPL_IP_SANITIZERS))
+        message(FATAL_ERROR "OMPL_IP_SANITIZE=${OMPL_IP_SANITIZE}: thread cannot be combined with address or leak")
+    endif()
+    set(OMPL_IP_SANITIZE_FLAGS -fsanitize=${OMPL_IP_SANITIZE} -fno-omit-frame-pointer -g)
+    add_compile_options(${OMPL_IP_SANITIZE_FLAGS})
+    add_link_options(-fsanitize=${OMPL_IP_SANITIZE})
+    message(STATUS "ompl_ip: sanitizers ${OMPL_IP_SANITIZE}")
+endif()
+
 set(OMPL_IP_WARNING_FLAGS -Wall -Wextra)
 if(OMPL_IP_WARNINGS_AS_ERRORS)
     list(APPEND OMPL_IP_WARNING_FLAGS -Werror)

@@ -54,7 +54,9 @@ TEST(CliBenchmark, WritesALogThatPlannerArenaLoads)
         EXPECT_EQ(solved, 2) << name;
         EXPECT_EQ(valid, 2) << name;
         EXPECT_NEAR(length, 2.4, 0.05) << name;  // the straight line of the easy scene
-        EXPECT_GE(acceleration, 0.0) << name;
+        // Nearly straight paths: OMPL's (shortcut to the line) and ours (the line, eased in and out) accelerate
+        // little; a detour around the scene's obstacles would cost hundreds.
+        EXPECT_TRUE(acceleration >= 0.0 && acceleration < 20.0) << name << ": " << acceleration;
     }
     EXPECT_EQ(planners, 4) << table;  // the two RRTConnect configurations are told apart
     EXPECT_NE(table.find("geometric_RRTConnect[range=0.5]"), std::string::npos) << table;

@@ -209,18 +209,18 @@ TEST(InteriorPoint, ReachesAKeypointGoalWithAFreeOrientation)
     EXPECT_LT((last * ee.position - target).norm(), 1e-3);
 }
 
-TEST(InteriorPoint, HonoursShortTimeLimitsAndSolvesRepeatedly)
+TEST(InteriorPoint, StopsAtItsFirstCheckOfATrueConditionAndSolvesRepeatedly)
 {
     const Problem problem = loadProblem(problems + "cartesian_maze.cfg");
     Harness s = plannerFor(problem, problem.goal);
-    for (double limit : {0.01, 0.001})
+    // A condition that is already true stops the planner at its first check: no solution, no Ipopt iteration,
+    // and the planner can solve again after clear() (how fast it stops is measured in benchmarks/, not here).
+    for (int round = 0; round < 2; ++round)
     {
-        const ompl::time::point begin = ompl::time::now();
-        const ob::PlannerStatus status = s.planner->solve(limit);
-        const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
-        EXPECT_LT(elapsed, 0.06) << "limit " << limit;
-        EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);  // not in that time
-        EXPECT_FALSE(s.pdef->hasExactSolution());
+        const ob::PlannerStatus status = s.planner->solve(ob::plannerAlwaysTerminatingCondition());
+        EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT) << status.asString();
+        EXPECT_FALSE(s.pdef->hasSolution());
+        EXPECT_EQ(s.planner->getPlannerProgressProperties().at("iterations INTEGER")(), "0");
         s.planner->clear();
     }
     // Solve, clear, solve again: the same answer.
@@ -280,16 +280,20 @@ TEST(InteriorPoint, UnreachableGoalEndsWithoutAnExactSolution)
     auto pdef = definition(si, rigid_body::planarPose(-1, 0, 0), rigid_body::planarPose(1, 0, 0), 2);
     InteriorPoint planner(si);
     planner.setProblemDefinition(pdef);
-    const ob::PlannerStatus status = planner.solve(1.0);
+    // A fixed budget, not the clock: the first solve and exactly two restarts, each one Ipopt solve (no trust-region
+    // rounds) of at most 100 iterations.
+    planner.setRestarts(2);
+    planner.setTrustRegion(0.0);
+    planner.setMaxIterations(100);
+    const ob::PlannerStatus status = planner.solve(ob::plannerNonTerminatingCondition());
     EXPECT_NE(status, ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_FALSE(pdef->hasExactSolution());
-    if (pdef->hasSolution())  // an approximate one must still be collision-free
-    {
-        EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
-        const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-        EXPECT_TRUE(PathVerifier(si, scene).verify(path).valid);
-    }
-    EXPECT_GE(planner.solveCount(), 1u);
+    EXPECT_EQ(planner.solveCount(), 3u);
+    // Whatever is reported (nothing, or an approximate solution) is collision-free.
+    if (pdef->hasSolution())
+        EXPECT_TRUE(PathVerifier(si, scene).verify(*pdef->getSolutionPath()->as<og::PathGeometric>()).valid);
+    else  // it gave up on its own, the condition never fired
+        EXPECT_EQ(status, ob::PlannerStatus::ABORT) << status.asString();
 }
 
 TEST(InteriorPoint, EveryParameterIsSettableByName)

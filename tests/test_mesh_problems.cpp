@@ -229,20 +229,30 @@ TEST(MeshProblemBadInput, AStartInsideTheWorldMesh)
     expectBadMeshInput(text, {"start", "in collision", "world mesh"});
 }
 
-TEST(MeshProblemCli, PlanRunsOnEveryMeshProblemWithEveryPlanner)
+TEST(MeshProblemCli, PlanSolvesEveryMeshProblemWithOurPlannersAndItsExitCodeTellsTheOutcome)
 {
     for (const char *name : {"wall_hole_L", "rod_trap", "maze_planar", "bugtrap_planar"})
-        for (const char *planner : {"RRTConnect", "InteriorPoint", "SeededInteriorPoint"})
+        for (const char *planner : {"InteriorPoint", "SeededInteriorPoint", "RRTConnect"})
         {
+            // Ours solved each of these problems in every benchmark run (benchmarks/README.md): they must solve it
+            // here, with a limit far above their times (a solve ends when it has its path). RRTConnect solves two of
+            // them in some runs only: one second, and the exit code must say what happened.
+            const bool ours = std::string(planner) != "RRTConnect";
             const CliResult r = runCli(std::string("plan '") + meshProblems + name + ".cfg' --planner " + planner +
-                                       " --time 1 --seed 3 --json");
-            ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << name << " " << planner << ": " << r.err;
+                                       " --time " + (ours ? "60" : "1") + " --seed 3 --json");
             EXPECT_NE(r.out.find("\"problem\": \"" + std::string(name) + "\""), std::string::npos) << r.out;
-            // An exact solution is always an independently valid one.
-            if (r.out.find("\"exact\": true") != std::string::npos)
+            const bool exact = r.out.find("\"exact\": true") != std::string::npos;
+            const bool valid = r.out.find("\"valid\": true") != std::string::npos;
+            if (ours)
             {
-                EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << name << " " << planner << r.out;
-                EXPECT_EQ(r.exitCode, 0);
+                EXPECT_EQ(r.exitCode, 0) << name << " " << planner << ": " << r.out << r.err;
+                EXPECT_TRUE(exact && valid) << name << " " << planner << ": " << r.out;
+            }
+            else
+            {
+                ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << name << " " << planner << ": " << r.err;
+                EXPECT_EQ(r.exitCode == 0, exact && valid) << name << " " << planner << ": " << r.out;
+                EXPECT_TRUE(!exact || valid) << "an exact path failed the independent check: " << r.out;
             }
         }
 }

@@ -212,7 +212,7 @@ TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndARefinedPath
     EXPECT_EQ(data.numGoalVertices(), 1u);
 }
 
-TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressFromAnotherThread)
+TEST(SeededInteriorPoint, StopsOnATrueConditionSolvesRepeatedlyAndReportsProgressFromAnotherThread)
 {
     const Problem problem = loadProblem(problems + "cartesian_maze.cfg");
     auto si = createSpaceInformation(problem.scene);
@@ -220,14 +220,11 @@ TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressF
     auto pdef = definition(si, problem);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ompl::time::point begin = ompl::time::now();
-    const ob::PlannerStatus status = planner->solve(0.05);
-    EXPECT_LT(ompl::time::seconds(ompl::time::now() - begin), 0.5);
-    // InteriorPoint alone may solve the maze in that time (the portfolio's direct side); whatever is exact passes
-    // the independent check.
-    const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-    EXPECT_TRUE(!exact ||
-                PathVerifier(si, problem.scene).verify(*pdef->getSolutionPath()->as<og::PathGeometric>()).valid);
+    // A condition that is already true: the seed, the refinement and the direct side all stop at their first
+    // check, nothing is reported (how fast is measured in benchmarks/, not here).
+    const ob::PlannerStatus status = planner->solve(ob::plannerAlwaysTerminatingCondition());
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT) << status.asString();
+    EXPECT_FALSE(pdef->hasSolution());
 
     // An easy problem, solved while another thread polls the progress properties; then clear and again.
     const Problem easy = loadProblem(problems + "planar_narrow.cfg");
@@ -240,13 +237,33 @@ TEST(SeededInteriorPoint, HonoursTheTimeLimitSolvesRepeatedlyAndReportsProgressF
         seeded->setProblemDefinition(easyPdef);
         std::atomic<bool> stop{false};
         std::atomic<int> polls{0};
+        long long lastIterations = 0;
         std::thread poller(
             [&]
             {
                 while (!stop)
                 {
                     for (const auto &[name, property] : seeded->getPlannerProgressProperties())
-                        EXPECT_FALSE(property().empty()) << name;
+                    {
+                        // Every property reads as one number while the planner works ("nan" before it has one).
+                        const std::string value = property();
+                        std::size_t used = 0;
+                        try
+                        {
+                            std::stod(value, &used);
+                        }
+                        catch (const std::exception &)
+                        {
+                            used = 0;
+                        }
+                        EXPECT_TRUE(!value.empty() && used == value.size()) << name << " = \"" << value << "\"";
+                        if (name == "iterations INTEGER")  // and the iteration count never goes back
+                        {
+                            const long long iterations = std::stoll(value);
+                            EXPECT_GE(iterations, lastIterations) << name;
+                            lastIterations = iterations;
+                        }
+                    }
                     ++polls;
                     std::this_thread::sleep_for(std::chrono::milliseconds(1));
                 }

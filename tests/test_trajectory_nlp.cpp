@@ -271,6 +271,26 @@ TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurva
     cost->evaluate(evaluation, r.data(), nullptr);
     EXPECT_LT(r.norm(), 1e-12);
     EXPECT_EQ(cost->residualCount(), 11u * 3u);  // T + 1 cliques, rest at both ends
+
+    // Moving from start to goal in a straight line costs the starting and stopping only; the same motion bent
+    // sideways by a bump of height a costs more, and more for a higher bump.
+    const Trajectory line = Trajectory::straightLine(problem.start, problem.goal, 2, 10);
+    TrajectoryEvaluation moving(problem.scene->robot(), line);
+    auto movingCost = CliqueCost::acceleration(1.0, moving, 0.45);
+    auto costOf = [&](double a)
+    {
+        Trajectory bent = line;
+        for (unsigned int t = 1; t < 10; ++t)
+            bent.configurations()(1, t) += a * std::sin(M_PI * t / 10.0);
+        const Eigen::MatrixXd x = bent.configurations().rightCols(10);
+        moving.update(x.data());
+        movingCost->evaluate(moving, r.data(), nullptr);
+        return r.squaredNorm();
+    };
+    const double straight = costOf(0.0), low = costOf(0.2), high = costOf(0.5);
+    EXPECT_GT(straight, 1e-6);
+    EXPECT_GT(low, 1.05 * straight);
+    EXPECT_GT(high, 1.05 * low);
 }
 
 TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)

@@ -1,14 +1,16 @@
 # Installs the build tree into a fresh prefix, configures and builds tests/consumer against it with
 # find_package(ompl_ip), and runs the result; then runs the installed `ompl_ip plan` and demo from the prefix with
 # LD_LIBRARY_PATH unset (they must find the installed library through their relative RPATH) on the installed
-# problem files. Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# problem files. Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DCONSUMER_CXX_FLAGS=...] (the
+# sanitizer flags of a sanitized build, as a ;-list: the consumer is built with the same ones).
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/install")
+string(REPLACE ";" " " consumerFlags "${CONSUMER_CXX_FLAGS}")
 set(run "${CMAKE_COMMAND};-E;env;--unset=LD_LIBRARY_PATH")
 set(problems "${prefix}/share/ompl_ip/problems")
 foreach(step
         "${CMAKE_COMMAND};--install;${BUILD_DIR};--prefix;${prefix}"
-        "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/consumer;-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${prefix};-DCMAKE_BUILD_TYPE=Release"
+        "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/consumer;-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${prefix};-DCMAKE_BUILD_TYPE=Release;-DCMAKE_CXX_FLAGS=${consumerFlags};-DCMAKE_EXE_LINKER_FLAGS=${consumerFlags}"
         "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
         "${WORK_DIR}/build/consumer"
         "${run};${prefix}/bin/ompl_ip;plan;${problems}/planar_easy.cfg;--planner;RRTConnect;--time;5;--seed;1"
