@@ -5,6 +5,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/PathMetrics.h"
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/planners/IsolatedBenchmark.h"
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/planners/SeededInteriorPoint.h"
@@ -149,7 +150,8 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     if (const ompl::base::OptimizationObjectivePtr objective = problemObjective(problem, si))
         setup.setOptimizationObjective(objective);
 
-    ompl::tools::Benchmark benchmark(setup, problem.name);
+    // Every run in a child process of its own: a planner that crashes loses that run only, recorded as crashed.
+    IsolatedBenchmark benchmark(setup, problem.name);
     for (const PlannerSpec &spec : specs)
     {
         ompl::base::PlannerPtr planner = PlannerRegistry::instance().create(spec, si);
@@ -161,17 +163,16 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     // Progress on the terminal, and our run properties after every run: OMPL's planners get OMPL's simplifier
     // (as OMPL.app does) unless --simplify 0; ours refine themselves. Then the same metrics for every planner.
     const std::size_t total = specs.size() * runs;
-    std::size_t done = 0;
     benchmark.setPreRunEvent(
         [&](const ompl::base::PlannerPtr &planner)
         {
-            std::fprintf(stderr, "\r[%zu/%zu] %s                    ", done + 1, total, planner->getName().c_str());
+            std::fprintf(stderr, "\r[%zu/%zu] %s                    ", benchmark.completedRuns() + 1, total,
+                         planner->getName().c_str());
             std::fflush(stderr);
         });
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
         {
-            ++done;
             const ompl::base::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
             const bool exact = pdef->hasExactSolution();
             run["independently valid BOOLEAN"] = "0";
@@ -217,6 +218,8 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     std::fprintf(stderr, "\n");
     if (!benchmark.saveResultsToFile(log.c_str()))
         throw InputError(log + ": cannot write the benchmark log");
+    if (benchmark.crashedRuns() > 0)
+        std::cerr << benchmark.crashedRuns() << " of " << total << " runs crashed (status Crash in the log)\n";
     std::cerr << "wrote " << log << " (" << total << " runs); ompl_benchmark_statistics " << log
               << " -d results.db makes the Planner Arena database\n";
     return SUCCESS;
