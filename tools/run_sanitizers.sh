@@ -36,6 +36,17 @@ if [[ $which == asan || $which == all ]]; then
     reports=$(grep -c -E "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$dir.test.log" || true)
     echo "asan+ubsan: tests in $(( $(date +%s) - t0 )) s, sanitizer reports: $reports (log: $dir.test.log)" >&2
     [[ $reports == 0 ]] || status=1
+    # Stress under the leak checker: 1000 solve/clear cycles per planner at 1 ms and 10 ms, re-setup after
+    # parameter changes, limits that stop every phase (benchmarks/stress_benchmark.cpp); LeakSanitizer at exit.
+    t0=$(date +%s)
+    if "$dir/bin/stress_benchmark" "${STRESS_CYCLES:-1000}" "$here/benchmarks/problems/planar_narrow.cfg" 100 \
+        > "$dir.stress.log" 2>&1; then
+        echo "stress under asan: $(( $(date +%s) - t0 )) s, no leak, no error (log: $dir.stress.log)" >&2
+    else
+        status=1
+        echo "stress under asan: FAILED after $(( $(date +%s) - t0 )) s (log: $dir.stress.log)" >&2
+    fi
+    cat "$dir.stress.log" >&2
     unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 fi
 if [[ $which == tsan || $which == all ]]; then
