@@ -178,7 +178,7 @@ TEST(SeededInteriorPoint, EveryParameterIsSettableByNameAndUnknownOnesAreRejecte
         PlannerSpec::parse("SeededInteriorPoint[seed_planner=RRT,time_steps=30]"), si));
 }
 
-TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndARefinedPathAfter)
+TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndItsRefinementAfterWhenShorter)
 {
     const Problem problem = loadProblem(problems + "planar_narrow.cfg");
     auto si = createSpaceInformation(problem.scene);
@@ -198,13 +198,22 @@ TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndARefinedPath
     const og::PathGeometric &best = *setup.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
     EXPECT_TRUE(PathVerifier(si, problem.scene).verify(best).valid);
     EXPECT_GT(planner->phaseTimes().first, 0.0);
-    if (planner->lastRefinement().refined)
+    const RefinementResult &refinement = planner->lastRefinement();
+    EXPECT_GT(refinement.iterations, 0u);  // the optimizer ran on the seed
+    if (refinement.refined)
     {
         // The refined path was added after the seed and is the best one.
         EXPECT_GE(solutions.size(), 2u);
-        EXPECT_NEAR(best.length(), planner->lastRefinement().costAfter, 1e-9);
+        EXPECT_NEAR(best.length(), refinement.costAfter, 1e-9);
         EXPECT_LT(accelerationCost(best, *problem.scene),
                   accelerationCost(*solutions.back().path_->as<og::PathGeometric>(), *problem.scene) + 1e-9);
+    }
+    else
+    {
+        // Not shorter than the shortcut seed: the seed stays the answer, and the refinement says why.
+        EXPECT_FALSE(refinement.reason.empty());
+        EXPECT_EQ(solutions.size(), 1u);
+        EXPECT_LE(best.length(), refinement.costAfter + 1e-9);
     }
     ob::PlannerData data(si);
     planner->getPlannerData(data);
