@@ -37,6 +37,15 @@ if(OMPL_IP_SANITIZE)
     message(STATUS "ompl_ip: sanitizers ${OMPL_IP_SANITIZE}")
 endif()
 
+# libFuzzer targets for the readers (fuzz/): clang only; every target gets libFuzzer's coverage instrumentation.
+option(OMPL_IP_FUZZ "Build the libFuzzer targets of the problem, path and mesh readers (clang)" OFF)
+if(OMPL_IP_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "OMPL_IP_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 set(OMPL_IP_WARNING_FLAGS -Wall -Wextra)
 if(OMPL_IP_WARNINGS_AS_ERRORS)
     list(APPEND OMPL_IP_WARNING_FLAGS -Werror)
@@ -103,7 +112,8 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfigVersi
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/ompl_ipConfigVersion.cmake"
     cmake/ompl_ipDependencies.cmake DESTINATION ${OMPL_IP_CMAKE_DIR})
 
-# ---------------------------------------------------------------- tests and benchmarks
+# ---------------------------------------------------------------- tests, fuzzing and benchmarks
+add_subdirectory(fuzz)
 if(OMPL_IP_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

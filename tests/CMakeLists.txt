@@ -24,6 +24,9 @@ foreach(source ${OMPL_IP_TEST_SOURCES})
         OMPL_IP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         OMPL_IP_CLI="$<TARGET_FILE:ompl_ip_cli>"
         OMPLAPP_RESOURCES_DIR="${OMPLAPP_RESOURCES}")
+    if(name STREQUAL "test_fuzz_replay")
+        target_link_libraries(${name} PRIVATE ompl_ip_fuzz_entries)
+    endif()
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 120)
 endforeach()
 

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 using namespace ompl_ip;
@@ -95,6 +96,47 @@ TEST(MeshFile, StlAndColladaRoundTrip)
             EXPECT_LT(MeshDistanceGrid::exactDistance(mesh, v), 1e-6) << extension;
         std::filesystem::remove(file);
     }
+}
+
+TEST(MeshFile, FilesThatMakeAssimpLoopAreInputErrorsWithinTheTimeLimit)
+{
+    // Two of the fuzzers' findings (fuzz/regression/mesh/, a leading byte chose the extension): a PLY header
+    // without end_header (assimp 5.2 loops, allocating) and a Collada number that makes its reader loop.
+    const std::string regression = std::string(OMPL_IP_SOURCE_DIR) + "/fuzz/regression/mesh/";
+    auto copy = [](const std::string &from, const std::string &to)
+    {
+        std::ifstream in(from, std::ios::binary);
+        in.get();  // the selector byte
+        std::ofstream out(to, std::ios::binary);
+        out << in.rdbuf();
+    };
+    const std::string ply = ::testing::TempDir() + "ompl_ip_no_end_header.ply";
+    copy(regression + "finding-ply-header-without-end_header", ply);
+    try
+    {
+        mesh_file::load(ply);
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(ply + ": a PLY file whose header has no end_header"), std::string::npos)
+            << e.what();
+    }
+    const std::string dae = ::testing::TempDir() + "ompl_ip_loops.dae";
+    copy(regression + "finding-collada-number-that-hangs-assimp", dae);
+    try
+    {
+        mesh_file::load(dae, 1.0);  // stopped after 1 s instead of the default 30
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(dae + ": assimp did not finish reading this mesh in 1 s"),
+                  std::string::npos)
+            << e.what();
+    }
+    std::filesystem::remove(ply);
+    std::filesystem::remove(dae);
 }
 
 TEST(MeshFile, BadFilesAreInputErrorsNamingTheFile)

@@ -20,6 +20,12 @@ namespace
     std::atomic<unsigned long> allocations{0};
 }  // namespace
 
+// The replaced global operator new and delete below pair malloc with free; GCC 12 sees through the replacement at
+// -O2 -g and warns of a mismatch that is not one (every new and delete of the program is these).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 void *operator new(std::size_t size)
 {
     if (counting)

@@ -1,6 +1,8 @@
 #include "ompl_ip/io/MeshFile.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <ompl/util/Time.h>
+
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -8,18 +10,54 @@
 
 #include <boost/algorithm/string.hpp>
 
+#include <poll.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 namespace
 {
+    /** Throws unless a file that starts as a PLY file ("ply") ends its header with an `end_header` line within its
+        first 64 kB: assimp 5.2's PLY reader loops forever, allocating, on a header without one (found by
+        fuzz/run_fuzzers.sh; a misspelt `end-header` is enough). */
+    void requireCompletePlyHeader(const std::string &file)
+    {
+        std::ifstream in(file, std::ios::binary);
+        std::string line;
+        if (!std::getline(in, line) || boost::algorithm::trim_copy(line) != "ply")
+            return;
+        std::size_t read = line.size() + 1;
+        while (std::getline(in, line) && read < 65536)
+        {
+            read += line.size() + 1;
+            if (boost::algorithm::trim_copy(line) == "end_header")
+                return;
+        }
+        throw ompl_ip::InputError(file + ": a PLY file whose header has no end_header line (within its first 64 kB)");
+    }
+
     /** Append the vertices and triangles of \e node's meshes and its children's, through \e transform (the
-        product of the ancestors' transforms, as OMPL.app's assimpUtil accumulates it). */
-    void collect(const aiScene *scene, const aiNode *node, aiMatrix4x4 transform, ompl_ip::TriangleMesh &mesh)
+        product of the ancestors' transforms, as OMPL.app's assimpUtil accumulates it). Throws InputError naming
+        \e file on a face that refers to a vertex its mesh does not have. */
+    void collect(const std::string &file, const aiScene *scene, const aiNode *node, aiMatrix4x4 transform,
+                 ompl_ip::TriangleMesh &mesh)
     {
         transform *= node->mTransformation;
         for (unsigned int m = 0; m < node->mNumMeshes; ++m)
         {
+            if (node->mMeshes[m] >= scene->mNumMeshes)
+                throw ompl_ip::InputError(file + ": a node refers to mesh " + std::to_string(node->mMeshes[m]) +
+                                          " of " + std::to_string(scene->mNumMeshes));
             const aiMesh *part = scene->mMeshes[node->mMeshes[m]];
             const int base = static_cast<int>(mesh.vertices.size());
             for (unsigned int v = 0; v < part->mNumVertices; ++v)
@@ -30,6 +68,11 @@ namespace
             for (unsigned int f = 0; f < part->mNumFaces; ++f)
             {
                 const aiFace &face = part->mFaces[f];
+                for (unsigned int i = 0; i < face.mNumIndices; ++i)
+                    if (face.mIndices[i] >= part->mNumVertices)
+                        throw ompl_ip::InputError(file + ": a face of mesh " + std::to_string(node->mMeshes[m]) +
+                                                  " refers to vertex " + std::to_string(face.mIndices[i]) + " of " +
+                                                  std::to_string(part->mNumVertices));
                 if (face.mNumIndices == 3)
                     mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
                                                 base + static_cast<int>(face.mIndices[1]),
@@ -37,28 +80,184 @@ namespace
             }
         }
         for (unsigned int c = 0; c < node->mNumChildren; ++c)
-            collect(scene, node->mChildren[c], transform, mesh);
+            collect(file, scene, node->mChildren[c], transform, mesh);
+    }
+    /** One importer for the process, made before the first fork: making one registers every reader and
+        post-processing step of assimp (about 10 ms), which each reading child then inherits ready-made. */
+    Assimp::Importer &sharedImporter()
+    {
+        static Assimp::Importer importer;
+        return importer;
+    }
+
+    /** The triangles of \e file read by assimp in this process (see mesh_file::load()). */
+    ompl_ip::TriangleMesh readWithAssimp(const std::string &file)
+    {
+        Assimp::Importer &importer = sharedImporter();
+        const aiScene *scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                           aiProcess_SortByPType | aiProcess_OptimizeGraph);
+        if (scene == nullptr || scene->mRootNode == nullptr)
+            throw ompl_ip::InputError(file +
+                                      ": assimp cannot read this mesh: " + std::string(importer.GetErrorString()));
+        ompl_ip::TriangleMesh mesh;
+        mesh.source = file;
+        collect(file, scene, scene->mRootNode, aiMatrix4x4(), mesh);
+        if (mesh.triangles.empty())
+            throw ompl_ip::InputError(file + ": the mesh has no triangles");
+        for (const Eigen::Vector3d &v : mesh.vertices)
+            if (!v.allFinite())
+                throw ompl_ip::InputError(file + ": the mesh has a vertex that is not a finite number");
+        return mesh;
+    }
+
+    /** What the reading child sends its parent: a status byte (0: the mesh, 1: an InputError's message), then the
+        mesh's vertices and triangles, or the message. */
+    std::string encode(const ompl_ip::TriangleMesh &mesh)
+    {
+        std::string out(1, '\0');
+        const std::uint64_t counts[2] = {mesh.vertices.size(), mesh.triangles.size()};
+        out.append(reinterpret_cast<const char *>(counts), sizeof(counts));
+        for (const Eigen::Vector3d &v : mesh.vertices)
+            out.append(reinterpret_cast<const char *>(v.data()), 3 * sizeof(double));
+        for (const Eigen::Vector3i &t : mesh.triangles)
+            out.append(reinterpret_cast<const char *>(t.data()), 3 * sizeof(int));
+        return out;
+    }
+
+    /** The mesh encode() made, or false when \e data is not one. */
+    bool decode(const std::string &data, ompl_ip::TriangleMesh &mesh)
+    {
+        std::uint64_t counts[2];
+        if (data.size() < 1 + sizeof(counts) || data[0] != '\0')
+            return false;
+        std::memcpy(counts, data.data() + 1, sizeof(counts));
+        const std::size_t vertexBytes = 3 * sizeof(double), triangleBytes = 3 * sizeof(int);
+        if (counts[0] > data.size() / vertexBytes || counts[1] > data.size() / triangleBytes ||
+            data.size() != 1 + sizeof(counts) + counts[0] * vertexBytes + counts[1] * triangleBytes)
+            return false;
+        const char *at = data.data() + 1 + sizeof(counts);
+        mesh.vertices.resize(counts[0]);
+        for (Eigen::Vector3d &v : mesh.vertices)
+        {
+            std::memcpy(v.data(), at, vertexBytes);
+            at += vertexBytes;
+        }
+        mesh.triangles.resize(counts[1]);
+        for (Eigen::Vector3i &t : mesh.triangles)
+        {
+            std::memcpy(t.data(), at, triangleBytes);
+            at += triangleBytes;
+        }
+        return true;
+    }
+
+    /** Everything written to \e fd until it is closed, or until \e deadline (then \e late is set). */
+    std::string readUntil(int fd, const ompl::time::point &deadline, bool &late)
+    {
+        std::string data;
+        char buffer[65536];
+        late = false;
+        for (;;)
+        {
+            const double left = ompl::time::seconds(deadline - ompl::time::now());
+            if (left <= 0.0)
+            {
+                late = true;
+                return data;
+            }
+            pollfd ready{fd, POLLIN, 0};
+            const int polled = ::poll(&ready, 1, static_cast<int>(std::ceil(1e3 * left)));
+            if (polled < 0 && errno == EINTR)
+                continue;
+            if (polled <= 0)
+                continue;
+            const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0)
+                return data;
+            data.append(buffer, static_cast<std::size_t>(n));
+        }
+    }
+
+    /** All of \e data to \e fd. */
+    void writeAll(int fd, const std::string &data)
+    {
+        for (std::size_t written = 0; written < data.size();)
+        {
+            const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0)
+                return;
+            written += static_cast<std::size_t>(n);
+        }
     }
 }  // namespace
 
-ompl_ip::TriangleMesh ompl_ip::mesh_file::load(const std::string &file)
+ompl_ip::TriangleMesh ompl_ip::mesh_file::load(const std::string &file, double timeLimit)
 {
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error))
         throw InputError(file + ": no such mesh file");
-    Assimp::Importer importer;
-    const aiScene *scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                       aiProcess_SortByPType | aiProcess_OptimizeGraph);
-    if (scene == nullptr || scene->mRootNode == nullptr)
-        throw InputError(file + ": assimp cannot read this mesh: " + std::string(importer.GetErrorString()));
+    requireCompletePlyHeader(file);
+    OMPL_IP_REQUIRE(timeLimit > 0.0, "mesh_file::load: the time limit must be positive");
+
+    // assimp reads in a child process: a malformed file that makes one of its readers loop, exhaust memory or
+    // crash (found by fuzz/run_fuzzers.sh in its PLY and Collada readers) ends in an InputError, not in a hang.
+    sharedImporter();
+    int fds[2];
+    if (::pipe(fds) != 0)
+        throw Exception(std::string("mesh_file::load: pipe() failed: ") + std::strerror(errno));
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0)
+    {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw Exception(std::string("mesh_file::load: fork() failed: ") + std::strerror(errno));
+    }
+    if (pid == 0)
+    {
+        ::close(fds[0]);
+        std::string reply;
+        try
+        {
+            reply = encode(readWithAssimp(file));
+        }
+        catch (const std::exception &e)
+        {
+            reply = std::string(1, '\1') + e.what();
+        }
+        writeAll(fds[1], reply);
+        ::close(fds[1]);
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    bool late = false;
+    const std::string reply = readUntil(fds[0], ompl::time::now() + ompl::time::seconds(timeLimit), late);
+    ::close(fds[0]);
+    if (late)
+        ::kill(pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        ;
+    char limit[32];
+    std::snprintf(limit, sizeof(limit), "%g", timeLimit);
+    if (late)
+        throw InputError(file + ": assimp did not finish reading this mesh in " + limit +
+                         " s (a malformed file makes some of its readers loop)");
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw InputError(file + ": assimp crashed reading this mesh (" +
+                         (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                              : "exit status " + std::to_string(WEXITSTATUS(status))) +
+                         ")");
+    if (!reply.empty() && reply[0] == '\1')
+        throw InputError(reply.substr(1));
     TriangleMesh mesh;
+    if (!decode(reply, mesh))
+        throw InputError(file + ": the mesh reader's reply was cut short");
     mesh.source = file;
-    collect(scene, scene->mRootNode, aiMatrix4x4(), mesh);
-    if (mesh.triangles.empty())
-        throw InputError(file + ": the mesh has no triangles");
-    for (const Eigen::Vector3d &v : mesh.vertices)
-        if (!v.allFinite())
-            throw InputError(file + ": the mesh has a vertex that is not a finite number");
     return mesh;
 }
 

@@ -1,0 +1,15 @@
+# The readers' fuzz entries, shared by the libFuzzer targets and the replay test (tests/test_fuzz_replay.cpp).
+add_library(ompl_ip_fuzz_entries STATIC FuzzEntries.cpp)
+target_include_directories(ompl_ip_fuzz_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_ip_fuzz_entries PUBLIC ompl_ip)
+target_compile_options(ompl_ip_fuzz_entries PRIVATE ${OMPL_IP_WARNING_FLAGS})
+
+# The libFuzzer targets (clang only): fuzz/run_fuzzers.sh builds and runs them.
+if(OMPL_IP_FUZZ)
+    foreach(reader problem path mesh)
+        add_executable(fuzz_${reader}_file fuzz_${reader}_file.cpp)
+        target_link_libraries(fuzz_${reader}_file PRIVATE ompl_ip_fuzz_entries)
+        target_link_options(fuzz_${reader}_file PRIVATE -fsanitize=fuzzer)
+        set_target_properties(fuzz_${reader}_file PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+    endforeach()
+endif()
