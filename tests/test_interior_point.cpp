@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <atomic>
 #include <cmath>
 #include <thread>
@@ -294,6 +296,24 @@ TEST(InteriorPoint, UnreachableGoalEndsWithoutAnExactSolution)
         EXPECT_TRUE(PathVerifier(si, scene).verify(*pdef->getSolutionPath()->as<og::PathGeometric>()).valid);
     else  // it gave up on its own, the condition never fired
         EXPECT_EQ(status, ob::PlannerStatus::ABORT) << status.asString();
+}
+
+TEST(InteriorPoint, TheFieldSetUpIsKeptWhenItsParametersAreSetToTheSameValues)
+{
+    // SeededInteriorPoint sets every parameter of its direct planner again for each problem: the same values must
+    // not throw away the field setup() computed (it was then computed again inside the time limit, 35-95 ms).
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    Harness s = plannerFor(problem, problem.goal);
+    const GeodesicFieldPtr field = s.planner->problemField();
+    ASSERT_TRUE(field);
+    std::map<std::string, std::string> values;
+    s.planner->params().getParams(values);
+    for (const auto &[key, value] : values)
+        ASSERT_TRUE(s.planner->params().setParam(key, value)) << key;
+    EXPECT_EQ(s.planner->problemField(), field);
+    // Another resolution or inflation makes another field.
+    ASSERT_TRUE(s.planner->params().setParam("heat_inflation", "0.25"));
+    EXPECT_FALSE(s.planner->problemField());
 }
 
 TEST(InteriorPoint, EveryParameterIsSettableByName)

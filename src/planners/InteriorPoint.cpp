@@ -261,6 +261,8 @@ void ompl_ip::InteriorPoint::setFlowWeight(double w)
 void ompl_ip::InteriorPoint::setHeatResolution(unsigned int resolution)
 {
     OMPL_IP_REQUIRE(resolution == 0 || resolution >= 4, "heat_resolution must be 0 (automatic) or >= 4");
+    if (resolution == heatResolution_)
+        return;  // the heat method and the field set up for it stay (SeededInteriorPoint sets every parameter again)
     heatResolution_ = resolution;
     heat_.reset();
     field_.reset();
@@ -268,7 +270,10 @@ void ompl_ip::InteriorPoint::setHeatResolution(unsigned int resolution)
 
 void ompl_ip::InteriorPoint::setHeatInflation(double fraction)
 {
-    heatInflation_ = nonNegative("heat_inflation", fraction);
+    const double inflation = nonNegative("heat_inflation", fraction);
+    if (inflation == heatInflation_)
+        return;  // as setHeatResolution()
+    heatInflation_ = inflation;
     heat_.reset();
     field_.reset();
 }
