@@ -15,9 +15,10 @@ start=$(date +%s)
 
 configure_and_build() {
     local dir=$1 sanitize=$2
+    shift 2
     cmake -S "$here" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_IP_SANITIZE="$sanitize" \
         -DOMPL_IP_WARNINGS_AS_ERRORS=ON > "$dir.configure.log"
-    cmake --build "$dir" -j"$jobs" > "$dir.build.log" 2>&1 || { tail -50 "$dir.build.log"; return 1; }
+    cmake --build "$dir" -j"$jobs" "$@" > "$dir.build.log" 2>&1 || { tail -50 "$dir.build.log"; return 1; }
 }
 
 status=0
@@ -53,13 +54,15 @@ if [[ $which == tsan || $which == all ]]; then
     dir="$root/tsan"
     mkdir -p "$dir"
     t0=$(date +%s)
-    configure_and_build "$dir" thread
+    # Only what the threaded tests need: the library, the command-line program and their test programs.
+    configure_and_build "$dir" thread --target ompl_ip_cli test_interior_point test_seeded_interior_point \
+        test_keypoint_goal test_cli_benchmark test_isolated_benchmark
     echo "tsan: built in $(( $(date +%s) - t0 )) s" >&2
     t0=$(date +%s)
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
     # The tests with threads of their own or of OMPL's (solve(double)'s timer thread, Benchmark).
-    threaded='Thread|Progress|Portfolio|TwoPlanners|HonoursTheTimeLimit|CliBenchmark|Benchmark|SeededInteriorPoint'
-    ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 1500 -R "$threaded" > "$dir.test.log" 2>&1 || status=1
+    threaded='Thread|Progress|Portfolio|TwoPlanners|StopsOn|CliBenchmark|Benchmark|SeededInteriorPoint'
+    ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 1500 -R "$threaded" -E NOT_BUILT > "$dir.test.log" 2>&1 || status=1
     tail -3 "$dir.test.log" >&2
     reports=$(grep -c "WARNING: ThreadSanitizer" "$dir.test.log" || true)
     echo "tsan: tests in $(( $(date +%s) - t0 )) s, sanitizer reports: $reports (log: $dir.test.log)" >&2
