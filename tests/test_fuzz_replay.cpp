@@ -63,7 +63,7 @@ TEST(FuzzReplay, PathFiles)
 TEST(FuzzReplay, MeshFiles)
 {
     const auto [accepted, refused] = replay("mesh", ompl_ip::fuzz::meshFile);
-    EXPECT_GT(accepted + refused, 8) << "the corpus is missing";
+    EXPECT_GT(accepted + refused, 20) << "the corpus is missing";
     EXPECT_GT(refused, 0);
     EXPECT_GT(accepted, 0);
 }
