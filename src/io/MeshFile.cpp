@@ -1,7 +1,6 @@
 #include "ompl_ip/io/MeshFile.h"
+#include "ompl_ip/util/ChildProcess.h"
 #include "ompl_ip/util/Exception.h"
-
-#include <ompl/util/Time.h>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
@@ -10,16 +9,8 @@
 
 #include <boost/algorithm/string.hpp>
 
-#include <poll.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -150,49 +141,6 @@ namespace
         }
         return true;
     }
-
-    /** Everything written to \e fd until it is closed, or until \e deadline (then \e late is set). */
-    std::string readUntil(int fd, const ompl::time::point &deadline, bool &late)
-    {
-        std::string data;
-        char buffer[65536];
-        late = false;
-        for (;;)
-        {
-            const double left = ompl::time::seconds(deadline - ompl::time::now());
-            if (left <= 0.0)
-            {
-                late = true;
-                return data;
-            }
-            pollfd ready{fd, POLLIN, 0};
-            const int polled = ::poll(&ready, 1, static_cast<int>(std::ceil(1e3 * left)));
-            if (polled < 0 && errno == EINTR)
-                continue;
-            if (polled <= 0)
-                continue;
-            const ssize_t n = ::read(fd, buffer, sizeof(buffer));
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0)
-                return data;
-            data.append(buffer, static_cast<std::size_t>(n));
-        }
-    }
-
-    /** All of \e data to \e fd. */
-    void writeAll(int fd, const std::string &data)
-    {
-        for (std::size_t written = 0; written < data.size();)
-        {
-            const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0)
-                return;
-            written += static_cast<std::size_t>(n);
-        }
-    }
 }  // namespace
 
 ompl_ip::TriangleMesh ompl_ip::mesh_file::load(const std::string &file, double timeLimit)
@@ -206,52 +154,27 @@ ompl_ip::TriangleMesh ompl_ip::mesh_file::load(const std::string &file, double t
     // assimp reads in a child process: a malformed file that makes one of its readers loop, exhaust memory or
     // crash (found by fuzz/run_fuzzers.sh in its PLY and Collada readers) ends in an InputError, not in a hang.
     sharedImporter();
-    int fds[2];
-    if (::pipe(fds) != 0)
-        throw Exception(std::string("mesh_file::load: pipe() failed: ") + std::strerror(errno));
-    std::fflush(nullptr);
-    const pid_t pid = ::fork();
-    if (pid < 0)
-    {
-        ::close(fds[0]);
-        ::close(fds[1]);
-        throw Exception(std::string("mesh_file::load: fork() failed: ") + std::strerror(errno));
-    }
-    if (pid == 0)
-    {
-        ::close(fds[0]);
-        std::string reply;
-        try
+    const ChildProcessResult child = runInChildProcess(
+        [&]
         {
-            reply = encode(readWithAssimp(file));
-        }
-        catch (const std::exception &e)
-        {
-            reply = std::string(1, '\1') + e.what();
-        }
-        writeAll(fds[1], reply);
-        ::close(fds[1]);
-        ::_exit(0);
-    }
-    ::close(fds[1]);
-    bool late = false;
-    const std::string reply = readUntil(fds[0], ompl::time::now() + ompl::time::seconds(timeLimit), late);
-    ::close(fds[0]);
-    if (late)
-        ::kill(pid, SIGKILL);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-        ;
+            try
+            {
+                return encode(readWithAssimp(file));
+            }
+            catch (const std::exception &e)
+            {
+                return std::string(1, '\1') + e.what();
+            }
+        },
+        timeLimit);
     char limit[32];
     std::snprintf(limit, sizeof(limit), "%g", timeLimit);
-    if (late)
+    if (child.late)
         throw InputError(file + ": assimp did not finish reading this mesh in " + limit +
                          " s (a malformed file makes some of its readers loop)");
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw InputError(file + ": assimp crashed reading this mesh (" +
-                         (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
-                                              : "exit status " + std::to_string(WEXITSTATUS(status))) +
-                         ")");
+    if (!child.completed)
+        throw InputError(file + ": assimp crashed reading this mesh (" + child.ending + ")");
+    const std::string &reply = child.output;
     if (!reply.empty() && reply[0] == '\1')
         throw InputError(reply.substr(1));
     TriangleMesh mesh;

@@ -1,4 +1,5 @@
 #include "ompl_ip/planners/IsolatedBenchmark.h"
+#include "ompl_ip/util/ChildProcess.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/base/PlannerStatus.h>
@@ -7,12 +8,6 @@
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
 
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -118,53 +113,6 @@ namespace
                 return false;
         return in.atEnd();
     }
-
-    /** \brief Everything the child writes to \e fd. */
-    bool writeAll(int fd, const std::string &data)
-    {
-        std::size_t written = 0;
-        while (written < data.size())
-        {
-            const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0)
-                return false;
-            written += static_cast<std::size_t>(n);
-        }
-        return true;
-    }
-
-    /** \brief Everything until the child closes \e fd. */
-    std::string readAll(int fd)
-    {
-        std::string data;
-        char buffer[65536];
-        for (;;)
-        {
-            const ssize_t n = ::read(fd, buffer, sizeof(buffer));
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0)
-                break;
-            data.append(buffer, static_cast<std::size_t>(n));
-        }
-        return data;
-    }
-
-    /** \brief How the child ended, in words. */
-    std::string describe(int status)
-    {
-        if (WIFSIGNALED(status))
-        {
-            const int signal = WTERMSIG(status);
-            const char *name = strsignal(signal);
-            return "killed by signal " + std::to_string(signal) + " (" + (name ? name : "?") + ")";
-        }
-        if (WIFEXITED(status))
-            return "exited with status " + std::to_string(WEXITSTATUS(status));
-        return "ended abnormally";
-    }
 }  // namespace
 
 void ompl_ip::IsolatedBenchmark::benchmark(const Request &request)
@@ -202,55 +150,25 @@ void ompl_ip::IsolatedBenchmark::benchmark(const Request &request)
             {
                 ompl::RNG advance;
             }
-            int fds[2];
-            if (::pipe(fds) != 0)
-                throw Exception(std::string("IsolatedBenchmark: pipe() failed: ") + std::strerror(errno));
-            std::fflush(nullptr);
             const ompl::time::point begin = ompl::time::now();
-            const pid_t pid = ::fork();
-            if (pid < 0)
-            {
-                ::close(fds[0]);
-                ::close(fds[1]);
-                throw Exception(std::string("IsolatedBenchmark: fork() failed: ") + std::strerror(errno));
-            }
-            if (pid == 0)
-            {
-                // The child: OMPL's Benchmark of this planner for one run; its record goes to the parent.
-                ::close(fds[0]);
-                int code = 0;
-                try
+            const ChildProcessResult child = runInChildProcess(
+                [&]
                 {
+                    // The child: OMPL's Benchmark of this planner for one run; its record goes to the parent.
                     Benchmark one(*gsetup_, exp_.name);
                     one.addPlanner(planner);
                     one.setPlannerSwitchEvent(plannerSwitch_);
                     one.setPreRunEvent(preRun_);
                     one.setPostRunEvent(postRun_);
                     one.benchmark(single);
-                    code = writeAll(fds[1], serialize(one.getRecordedExperimentData().planners.at(0))) ? 0 : 3;
-                }
-                catch (const std::exception &e)
-                {
-                    OMPL_ERROR("IsolatedBenchmark: run %u of %s: %s", r + 1, experiment.name.c_str(), e.what());
-                    code = 4;
-                }
-                ::close(fds[1]);
-                std::fflush(nullptr);
-                ::_exit(code);
-            }
-            ::close(fds[1]);
-            const std::string data = readAll(fds[0]);
-            ::close(fds[0]);
-            int status = 0;
-            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
-                ;
+                    return serialize(one.getRecordedExperimentData().planners.at(0));
+                });
             const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
 
             RunProperties run, common;
             std::vector<std::string> progressNames;
             RunProgressData progress;
-            const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
-                            deserialize(data, run, common, progressNames, progress);
+            const bool ok = child.completed && deserialize(child.output, run, common, progressNames, progress);
             if (ok)
             {
                 run["crashed BOOLEAN"] = "0";
@@ -263,7 +181,7 @@ void ompl_ip::IsolatedBenchmark::benchmark(const Request &request)
             {
                 ++crashed_;
                 OMPL_ERROR("IsolatedBenchmark: run %u of %s crashed (%s); recorded as crashed, going on", r + 1,
-                           experiment.name.c_str(), describe(status).c_str());
+                           experiment.name.c_str(), child.ending.c_str());
                 run.clear();
                 run["status ENUM"] = std::to_string(static_cast<int>(ompl::base::PlannerStatus::CRASH));
                 run["solved BOOLEAN"] = "0";
