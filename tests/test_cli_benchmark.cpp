@@ -27,7 +27,7 @@ TEST(CliBenchmark, WritesALogThatPlannerArenaLoads)
 {
     const std::string dir = temporaryDirectory();
     const CliResult r =
-        runCli("benchmark '" + problems + "planar_easy.cfg' --runs 2 --time 5 --seed 3 --log '" + dir +
+        runCli("benchmark '" + problems + "planar_easy.cfg' --runs 2 --time 60 --seed 3 --log '" + dir +
                "/easy.log' --planners 'RRTConnect,InteriorPoint,SeededInteriorPoint,RRTConnect[range=0.5]'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("[8/8]"), std::string::npos) << r.err;  // progress on the terminal

@@ -71,7 +71,7 @@ TEST(CliPlan, SolvesTheEasyProblemAndWritesItsOutputs)
 {
     const std::string dir = temporaryDirectory();
     const CliResult r =
-        runCli("plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 5 --seed 1 --json --svg '" + dir +
+        runCli("plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 60 --seed 1 --json --svg '" + dir +
                "/easy.svg' --path-out '" + dir + "/easy.path'");
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("\"exact\": true"), std::string::npos) << r.out;
@@ -96,13 +96,13 @@ TEST(CliPlan, SolvesTheEasyProblemAndWritesItsOutputs)
 TEST(CliPlan, WithoutAPlannerItPlansWithOursAndPrintsTheSetupApart)
 {
     const std::string dir = temporaryDirectory();
-    const CliResult json = runCli("plan '" + problems + "planar_easy.cfg' --time 5 --seed 1 --json");
+    const CliResult json = runCli("plan '" + problems + "planar_easy.cfg' --time 60 --seed 1 --json");
     ASSERT_EQ(json.exitCode, 0) << json.out << json.err;
     EXPECT_NE(json.out.find("\"planner\": \"SeededInteriorPoint\""), std::string::npos) << json.out;
     EXPECT_NE(json.out.find("\"setup_time\":"), std::string::npos) << json.out;
 
     // Without --json: one line naming the planner, the outcome, and setup and solve times apart.
-    const CliResult text = runCli("plan '" + problems + "planar_easy.cfg' --time 5 --seed 1");
+    const CliResult text = runCli("plan '" + problems + "planar_easy.cfg' --time 60 --seed 1");
     ASSERT_EQ(text.exitCode, 0) << text.out << text.err;
     for (const char *part : {"planar_easy: SeededInteriorPoint, exact, independently valid", "setup ", "solve "})
         EXPECT_NE(text.out.find(part), std::string::npos) << part << " not in: " << text.out;
@@ -116,14 +116,14 @@ TEST(CliPlan, SvgFieldDrawsTheGeodesicFieldUnderThePath)
     {
         const std::string svg = dir + "/" + planner + ".svg";
         const CliResult r = runCli("plan '" + problems + "planar_easy.cfg' --planner " + planner +
-                                   " --time 5 --seed 1 --svg '" + svg + "' --svg-field");
+                                   " --time 60 --seed 1 --svg '" + svg + "' --svg-field");
         ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
         const std::string picture = readText(svg);
         EXPECT_NE(picture.find("class=\"field-underlay\""), std::string::npos) << planner;
         EXPECT_NE(picture.find("class=\"field-cell\""), std::string::npos) << planner;
     }
     // Without --svg-field, no field.
-    const CliResult r = runCli("plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 5 --seed 1 --svg '" +
+    const CliResult r = runCli("plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 60 --seed 1 --svg '" +
                                dir + "/plain.svg'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(readText(dir + "/plain.svg").find("field-cell"), std::string::npos);
@@ -145,7 +145,7 @@ TEST(CliPlan, PlannerParametersAreApplied)
 {
     const std::string dir = temporaryDirectory();
     writeText(dir + "/p.cfg", validCfg);
-    const CliResult r = runCli("plan '" + dir + "/p.cfg' --planner 'RRT[range=0.3,goal_bias=0.2]' --time 5 --json");
+    const CliResult r = runCli("plan '" + dir + "/p.cfg' --planner 'RRT[range=0.3,goal_bias=0.2]' --time 60 --json");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("RRT[goal_bias=0.2,range=0.3]"), std::string::npos) << r.out;
 }

@@ -31,6 +31,9 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    /** \brief A time limit far above what these solves need (they end when they have their path): tests assert on
+        what happened, not on how fast (a sanitized build is several times slower). */
+    constexpr double kLimit = 120.0;
     const std::string problems = std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/";
 
     /** A problem definition from start to goal poses. */
@@ -99,7 +102,7 @@ TEST(InteriorPoint, FreeSpaceOptimumIsTheStraightLineInFewIterations)
             InteriorPoint planner(si);
             EXPECT_EQ(planner.getAttractor(), "geodesic");
             planner.setProblemDefinition(pdef);
-            ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+            ASSERT_EQ(planner.solve(kLimit), ob::PlannerStatus::EXACT_SOLUTION);
             EXPECT_EQ(planner.solveCount(), 1u);
             EXPECT_LE(planner.lastResult().iterations, 20u);
         }
@@ -110,7 +113,7 @@ TEST(InteriorPoint, FreeSpaceOptimumIsTheStraightLineInFewIterations)
         planner.setAttractor("euclidean");
         planner.setGeodesicWeight(0.0);
         planner.setProblemDefinition(pdef);
-        ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(planner.solve(kLimit), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_EQ(planner.solveCount(), 1u);
         EXPECT_LE(planner.lastResult().iterations, 20u);
         // Every state lies on the C-space straight line between start and goal (geodesic in SO(3)).
@@ -169,7 +172,7 @@ TEST(InteriorPoint, PlanarAnglesDoNotJumpAtPi)
     auto pdef = definition(si, rigid_body::planarPose(-1, 0, 3.0), rigid_body::planarPose(1, 0, -3.0), 2);
     InteriorPoint planner(si);
     planner.setProblemDefinition(pdef);
-    ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(planner.solve(kLimit), ob::PlannerStatus::EXACT_SOLUTION);
     const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
     {
@@ -188,7 +191,7 @@ TEST(InteriorPoint, SpatialOrientationsHaveNoGimbalLock)
                            rigid_body::axisAnglePose({1, 0.5, 0}, {0.2, 1, 0.1}, M_PI / 2 + 0.3), 3);
     InteriorPoint planner(si);
     planner.setProblemDefinition(pdef);
-    ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(planner.solve(kLimit), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_LE(planner.lastResult().iterations, 20u);
 }
 
@@ -204,7 +207,7 @@ TEST(InteriorPoint, ReachesAKeypointGoalWithAFreeOrientation)
     pdef->setGoal(std::make_shared<KeypointGoal>(si, problem.scene, target, 1e-3));
     InteriorPoint planner(si);
     planner.setProblemDefinition(pdef);
-    ASSERT_EQ(planner.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(planner.solve(kLimit), ob::PlannerStatus::EXACT_SOLUTION);
     const auto &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     const Eigen::Isometry3d last = rigid_body::stateToPose(path.getState(path.getStateCount() - 1), 2);
     const Keypoint &ee = problem.scene->robot().keypoints()[problem.scene->robot().endEffector()];
@@ -228,11 +231,11 @@ TEST(InteriorPoint, StopsAtItsFirstCheckOfATrueConditionAndSolvesRepeatedly)
     // Solve, clear, solve again: the same answer.
     const Problem easy = loadProblem(problems + "planar_easy.cfg");
     Harness e = plannerFor(easy, easy.goal);
-    expectValidExact(e, e.planner->solve(5.0));
+    expectValidExact(e, e.planner->solve(kLimit));
     const double length = e.pdef->getSolutionPath()->length();
     e.planner->clear();
     e.pdef->clearSolutionPaths();
-    expectValidExact(e, e.planner->solve(5.0));
+    expectValidExact(e, e.planner->solve(kLimit));
     EXPECT_NEAR(e.pdef->getSolutionPath()->length(), length, 1e-9);
     // getPlannerData has the trajectory.
     ob::PlannerData data(e.si);

@@ -19,6 +19,9 @@ using namespace ompl_ip;
 
 namespace
 {
+    /** \brief A time limit far above what these solves need (they end when they have their path): tests assert on
+        what happened, not on how fast (a sanitized build is several times slower). */
+    constexpr double kLimit = 120.0;
     // The bar robot: 10 spheres of radius 0.05 along the body x axis from -0.45 to 0.45; the end effector is
     // sphere 5, at body (0.05, 0, 0).
     const Eigen::Vector3d barEndEffector(0.05, 0.0, 0.0);
@@ -96,7 +99,7 @@ namespace
         pdef->setGoal(goal);
         planner->setProblemDefinition(pdef);
         planner->setup();
-        const ompl::base::PlannerStatus status = planner->solve(5.0);
+        const ompl::base::PlannerStatus status = planner->solve(kLimit);
         ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << planner->getName() << ": " << status.asString();
         ASSERT_TRUE(pdef->hasExactSolution());
         auto *path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();

@@ -277,7 +277,7 @@ TEST(MeshProblemCli, PathFileOfAMeshProblemRoundTripsThroughRefine)
     const std::string dir = temporaryDirectory();
     const std::string cfg = meshProblems + "bugtrap_planar.cfg";
     const CliResult plan =
-        runCli("plan '" + cfg + "' --planner RRTConnect --time 5 --seed 2 --path-out '" + dir + "/seed.path'");
+        runCli("plan '" + cfg + "' --planner RRTConnect --time 60 --seed 2 --path-out '" + dir + "/seed.path'");
     ASSERT_EQ(plan.exitCode, 0) << plan.err;
     // OMPL.app's 2D format: x y theta, one state a line.
     const std::string text = readText(dir + "/seed.path");
@@ -286,7 +286,7 @@ TEST(MeshProblemCli, PathFileOfAMeshProblemRoundTripsThroughRefine)
     ASSERT_GE(lines.size(), 2u);
     boost::algorithm::split(numbers, lines.front(), boost::algorithm::is_space(), boost::algorithm::token_compress_on);
     EXPECT_EQ(numbers.size(), 3u) << lines.front();
-    const CliResult refine = runCli("refine '" + cfg + "' --path-in '" + dir + "/seed.path' --time 5 --path-out '" +
+    const CliResult refine = runCli("refine '" + cfg + "' --path-in '" + dir + "/seed.path' --time 60 --path-out '" +
                                     dir + "/refined.path' --json");
     ASSERT_EQ(refine.exitCode, 0) << refine.err;
     EXPECT_NE(refine.out.find("\"after_valid\": true"), std::string::npos) << refine.out;
