@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -111,24 +112,42 @@ ompl_ip::fuzz::Outcome ompl_ip::fuzz::pathFile(const std::uint8_t *data, std::si
     }
 }
 
+namespace
+{
+    /** \brief \e data as a mesh file read by \e load. */
+    ompl_ip::fuzz::Outcome readMesh(const std::uint8_t *data, std::size_t size, std::string *message,
+                                    const std::function<ompl_ip::TriangleMesh(const std::string &)> &load)
+    {
+        using ompl_ip::fuzz::Outcome;
+        if (size == 0)
+            return Outcome::REFUSED;
+        static const char *const extensions[] = {".stl", ".obj", ".dae", ".ply"};
+        const std::string file = writeInput(data + 1, size - 1, std::string("input") + extensions[data[0] % 4]);
+        try
+        {
+            const ompl_ip::TriangleMesh mesh = load(file);
+            for (const Eigen::Vector3d &vertex : mesh.vertices)
+                requireFinite(vertex.allFinite(), "mesh");
+            for (const Eigen::Vector3i &triangle : mesh.triangles)
+                if ((triangle.array() < 0).any() || (triangle.array() >= static_cast<int>(mesh.vertices.size())).any())
+                    throw std::logic_error("fuzz: a triangle of the mesh read refers to a vertex it does not have");
+            return Outcome::READ;
+        }
+        catch (const ompl_ip::InputError &error)
+        {
+            return refused(error, file, message);
+        }
+    }
+}  // namespace
+
 ompl_ip::fuzz::Outcome ompl_ip::fuzz::meshFile(const std::uint8_t *data, std::size_t size, std::string *message)
 {
-    if (size == 0)
-        return Outcome::REFUSED;
-    static const char *const extensions[] = {".stl", ".obj", ".dae", ".ply"};
-    const std::string file = writeInput(data + 1, size - 1, std::string("input") + extensions[data[0] % 4]);
-    try
-    {
-        const TriangleMesh mesh = mesh_file::load(file, 2.0);  // the fuzzer's own limit is 10 s
-        for (const Eigen::Vector3d &vertex : mesh.vertices)
-            requireFinite(vertex.allFinite(), "mesh");
-        for (const Eigen::Vector3i &triangle : mesh.triangles)
-            if ((triangle.array() < 0).any() || (triangle.array() >= static_cast<int>(mesh.vertices.size())).any())
-                throw std::logic_error("fuzz: a triangle of the mesh read refers to a vertex it does not have");
-        return Outcome::READ;
-    }
-    catch (const InputError &error)
-    {
-        return refused(error, file, message);
-    }
+    // The fuzzer's own limit is 10 s.
+    return readMesh(data, size, message, [](const std::string &file) { return mesh_file::load(file, 2.0); });
+}
+
+ompl_ip::fuzz::Outcome ompl_ip::fuzz::meshFileInThisProcess(const std::uint8_t *data, std::size_t size,
+                                                            std::string *message)
+{
+    return readMesh(data, size, message, mesh_file::loadInThisProcess);
 }

@@ -35,6 +35,11 @@ namespace ompl_ip
         /** \brief \e data as a mesh file: the first byte picks the extension (`.stl`, `.obj`, `.dae`, `.ply`), the
             rest is written to a temporary file and read by mesh_file::load(). As problemFile(). */
         Outcome meshFile(const std::uint8_t *data, std::size_t size, std::string *message = nullptr);
+
+        /** \brief meshFile() through mesh_file::loadInThisProcess(): assimp and our checks without the child
+            process (a fork per input) — the fuzzer's fast way through the reader's parsing, its loops showing as
+            libFuzzer timeouts. */
+        Outcome meshFileInThisProcess(const std::uint8_t *data, std::size_t size, std::string *message = nullptr);
     }  // namespace fuzz
 }  // namespace ompl_ip
 

@@ -98,10 +98,11 @@ TEST(MeshFile, StlAndColladaRoundTrip)
     }
 }
 
-TEST(MeshFile, FilesThatMakeAssimpLoopAreInputErrorsWithinTheTimeLimit)
+TEST(MeshFile, FilesThatMakeAssimpLoopOrAbortAreInputErrorsWithinTheTimeLimit)
 {
-    // Two of the fuzzers' findings (fuzz/regression/mesh/, a leading byte chose the extension): a PLY header
-    // without end_header (assimp 5.2 loops, allocating) and a Collada number that makes its reader loop.
+    // Three of the fuzzers' findings (fuzz/regression/mesh/, a leading byte chose the extension): a PLY header
+    // without end_header (assimp 5.2 loops, allocating), a Collada number that makes its reader loop, and a PLY
+    // file that makes it abort.
     const std::string regression = std::string(OMPL_IP_SOURCE_DIR) + "/fuzz/regression/mesh/";
     auto copy = [](const std::string &from, const std::string &to)
     {
@@ -135,8 +136,23 @@ TEST(MeshFile, FilesThatMakeAssimpLoopAreInputErrorsWithinTheTimeLimit)
                   std::string::npos)
             << e.what();
     }
+    // A PLY face list that makes assimp's triangulation abort (ai_assert): in this process it would end the program.
+    const std::string aborts = ::testing::TempDir() + "ompl_ip_aborts.ply";
+    copy(regression + "finding-assimp-aborts-in-triangulate", aborts);
+    try
+    {
+        mesh_file::load(aborts);
+        ADD_FAILURE() << "no error";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(aborts + ": assimp crashed reading this mesh (killed by signal 6"),
+                  std::string::npos)
+            << e.what();
+    }
     std::filesystem::remove(ply);
     std::filesystem::remove(dae);
+    std::filesystem::remove(aborts);
 }
 
 TEST(MeshFile, BadFilesAreInputErrorsNamingTheFile)

@@ -184,6 +184,17 @@ ompl_ip::TriangleMesh ompl_ip::mesh_file::load(const std::string &file, double t
     return mesh;
 }
 
+ompl_ip::TriangleMesh ompl_ip::mesh_file::loadInThisProcess(const std::string &file)
+{
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error))
+        throw InputError(file + ": no such mesh file");
+    requireCompletePlyHeader(file);
+    TriangleMesh mesh = readWithAssimp(file);
+    mesh.source = file;
+    return mesh;
+}
+
 Eigen::Vector3d ompl_ip::mesh_file::robotCentre(const TriangleMesh &mesh, unsigned int dimension)
 {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();

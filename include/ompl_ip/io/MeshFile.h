@@ -25,6 +25,11 @@ namespace ompl_ip
             file that makes one of its readers loop, exhaust memory or crash costs at most \e timeLimit. */
         TriangleMesh load(const std::string &file, double timeLimit = kMeshReadTimeLimit);
 
+        /** \brief load() without the child process and its time limit: assimp reads in this process, so a file
+            that makes it loop or crash takes this process with it. For callers that isolate themselves (the mesh
+            fuzzer, which runs each input under libFuzzer's own time limit); everything else uses load(). */
+        TriangleMesh loadInThisProcess(const std::string &file);
+
         /** \brief The mean of all loaded vertices, which OMPL.app moves the robot mesh by minus, with its z set
             to 0 for a planar (\e dimension 2) problem. */
         Eigen::Vector3d robotCentre(const TriangleMesh &mesh, unsigned int dimension);
