@@ -21,7 +21,8 @@ build="$work/build"
 t0=$(date +%s)
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_IP_FUZZ=ON \
     -DOMPL_IP_SANITIZE=address,undefined -DOMPL_IP_BUILD_TESTS=OFF -DOMPL_IP_BUILD_BENCHMARKS=OFF > "$work/configure.log"
-cmake --build "$build" -j2 --target fuzz_problem_file fuzz_path_file fuzz_mesh_file > "$work/build.log" 2>&1 ||
+cmake --build "$build" -j2 --target fuzz_problem_file fuzz_path_file fuzz_mesh_file fuzz_mesh_file_in_process \
+    > "$work/build.log" 2>&1 ||
     { tail -40 "$work/build.log"; exit 1; }
 echo "fuzz: built in $(( $(date +%s) - t0 )) s" >&2
 
@@ -75,4 +76,19 @@ for reader in ${READERS:-problem path mesh}; do
         echo "fuzz: $reader: $(ls "$target" | wc -l) files in fuzz/regression/$reader" >&2
     fi
 done
+# The mesh reader's parsing again, in this process (no fork per input, about ten times faster), in libFuzzer's fork
+# mode so that it goes on past assimp's loops and aborts (which load() turns into InputErrors through its child
+# process): their inputs are left in WORK/artifacts_in_process/ and counted, not failures of this script.
+if [[ " ${READERS:-problem path mesh mesh_in_process} " == *" mesh_in_process "* ]]; then
+    corpus="$work/corpus/mesh_in_process"
+    mkdir -p "$corpus" "$work/artifacts_in_process"
+    t0=$(date +%s)
+    "$build/bin/fuzz_mesh_file_in_process" "$corpus" "$seeds/mesh" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 \
+        -ignore_ooms=1 -max_total_time="${IN_PROCESS_SECONDS:-1500}" -timeout="$timeout" -rss_limit_mb=4096 \
+        -max_len="${MAX_LEN:-8192}" -artifact_prefix="$work/artifacts_in_process/" > "$work/mesh_in_process.log" 2>&1 || true
+    last=$(grep -E "^#[0-9]+:" "$work/mesh_in_process.log" | tail -1)
+    echo "fuzz: mesh files in this process: ${last%% cov*} inputs in $(( $(date +%s) - t0 )) s;" \
+        "$(ls "$work/artifacts_in_process" | grep -c '^crash' || true) aborting and" \
+        "$(ls "$work/artifacts_in_process" | grep -c '^timeout' || true) looping inputs (load() refuses them)" >&2
+fi
 exit $status
