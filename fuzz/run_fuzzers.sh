@@ -5,7 +5,7 @@
 # stops that fuzzer and leaves the input in WORK/artifacts/. With --update, a minimized sample of the corpus it
 # grew (at most KEEP files per reader) replaces fuzz/regression/READER/, which tests/test_fuzz_replay.cpp replays
 # on every build.
-#   [READERS="problem path mesh"] fuzz/run_fuzzers.sh [--update] [RUNS=100000] [WORK=build-fuzz] [TIMEOUT=10] [KEEP=150]
+#   [READERS="problem path mesh mesh_in_process"] fuzz/run_fuzzers.sh [--update] [RUNS=100000] [WORK=build-fuzz] [TIMEOUT=10] [KEEP=150]
 set -euo pipefail
 update=0
 if [[ ${1:-} == --update ]]; then update=1; shift; fi
@@ -52,6 +52,7 @@ status=0
 export ASAN_OPTIONS="detect_leaks=0:halt_on_error=1"  # leaks are the stress test's; here crashes and UB
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 for reader in ${READERS:-problem path mesh}; do
+    [[ $reader == mesh_in_process ]] && continue  # below
     corpus="$work/corpus/$reader"
     mkdir -p "$corpus" "$work/artifacts"
     t0=$(date +%s)
