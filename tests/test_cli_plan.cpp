@@ -123,8 +123,8 @@ TEST(CliPlan, SvgFieldDrawsTheGeodesicFieldUnderThePath)
         EXPECT_NE(picture.find("class=\"field-cell\""), std::string::npos) << planner;
     }
     // Without --svg-field, no field.
-    const CliResult r = runCli("plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 60 --seed 1 --svg '" +
-                               dir + "/plain.svg'");
+    const CliResult r = runCli(
+        "plan '" + problems + "planar_easy.cfg' --planner RRTConnect --time 60 --seed 1 --svg '" + dir + "/plain.svg'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(readText(dir + "/plain.svg").find("field-cell"), std::string::npos);
 }

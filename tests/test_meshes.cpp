@@ -102,57 +102,36 @@ TEST(MeshFile, FilesThatMakeAssimpLoopOrAbortAreInputErrorsWithinTheTimeLimit)
 {
     // Three of the fuzzers' findings (fuzz/regression/mesh/, a leading byte chose the extension): a PLY header
     // without end_header (assimp 5.2 loops, allocating), a Collada number that makes its reader loop, and a PLY
-    // file that makes it abort.
+    // face list that makes its triangulation abort (ai_assert: in this process it would end the program).
     const std::string regression = std::string(OMPL_IP_SOURCE_DIR) + "/fuzz/regression/mesh/";
-    auto copy = [](const std::string &from, const std::string &to)
+    auto expectRefused =
+        [&](const std::string &finding, const std::string &name, double timeLimit, const std::string &reason)
     {
-        std::ifstream in(from, std::ios::binary);
-        in.get();  // the selector byte
-        std::ofstream out(to, std::ios::binary);
-        out << in.rdbuf();
+        const std::string file = ::testing::TempDir() + name;
+        {
+            std::ifstream in(regression + finding, std::ios::binary);
+            in.get();  // the selector byte
+            std::ofstream out(file, std::ios::binary);
+            out << in.rdbuf();
+        }
+        try
+        {
+            mesh_file::load(file, timeLimit);
+            ADD_FAILURE() << finding << ": no error";
+        }
+        catch (const InputError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(file + ": " + reason), std::string::npos) << e.what();
+        }
+        std::filesystem::remove(file);
     };
-    const std::string ply = ::testing::TempDir() + "ompl_ip_no_end_header.ply";
-    copy(regression + "finding-ply-header-without-end_header", ply);
-    try
-    {
-        mesh_file::load(ply);
-        ADD_FAILURE() << "no error";
-    }
-    catch (const InputError &e)
-    {
-        EXPECT_NE(std::string(e.what()).find(ply + ": a PLY file whose header has no end_header"), std::string::npos)
-            << e.what();
-    }
-    const std::string dae = ::testing::TempDir() + "ompl_ip_loops.dae";
-    copy(regression + "finding-collada-number-that-hangs-assimp", dae);
-    try
-    {
-        mesh_file::load(dae, 1.0);  // stopped after 1 s instead of the default 30
-        ADD_FAILURE() << "no error";
-    }
-    catch (const InputError &e)
-    {
-        EXPECT_NE(std::string(e.what()).find(dae + ": assimp did not finish reading this mesh in 1 s"),
-                  std::string::npos)
-            << e.what();
-    }
-    // A PLY face list that makes assimp's triangulation abort (ai_assert): in this process it would end the program.
-    const std::string aborts = ::testing::TempDir() + "ompl_ip_aborts.ply";
-    copy(regression + "finding-assimp-aborts-in-triangulate", aborts);
-    try
-    {
-        mesh_file::load(aborts);
-        ADD_FAILURE() << "no error";
-    }
-    catch (const InputError &e)
-    {
-        EXPECT_NE(std::string(e.what()).find(aborts + ": assimp crashed reading this mesh (killed by signal 6"),
-                  std::string::npos)
-            << e.what();
-    }
-    std::filesystem::remove(ply);
-    std::filesystem::remove(dae);
-    std::filesystem::remove(aborts);
+    expectRefused("finding-ply-header-without-end_header", "ompl_ip_no_end_header.ply", mesh_file::kMeshReadTimeLimit,
+                  "a PLY file whose header has no end_header");
+    // Stopped after 1 s instead of the default 30.
+    expectRefused("finding-collada-number-that-hangs-assimp", "ompl_ip_loops.dae", 1.0,
+                  "assimp did not finish reading this mesh in 1 s");
+    expectRefused("finding-assimp-aborts-in-triangulate", "ompl_ip_aborts.ply", mesh_file::kMeshReadTimeLimit,
+                  "assimp crashed reading this mesh (killed by signal 6");
 }
 
 TEST(MeshFile, BadFilesAreInputErrorsNamingTheFile)
