@@ -140,7 +140,8 @@ TEST_P(OmplAppProblems, RrtConnectPlansThroughOmplIpPlan)
     const CliResult r =
         runCli("plan '" + cfg_ + "' --planner RRTConnect --seed 1 --json --time " + std::to_string(limit));
     ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.err;
-    // Never a path reported valid that the independent check refuses.
+    // The exit code tells the outcome, and never a path reported valid that the independent check refuses.
+    EXPECT_EQ(r.exitCode == 0, jsonField(r.out, "valid") == "true") << r.out;
     if (jsonField(r.out, "valid") == "true")
     {
         EXPECT_EQ(jsonField(r.out, "exact"), "true") << r.out;
@@ -153,15 +154,22 @@ TEST_P(OmplAppProblems, RrtConnectPlansThroughOmplIpPlan)
     EXPECT_EQ(jsonField(r.out, "setup_time").empty(), false) << r.out;
 }
 
-TEST_P(OmplAppProblems, OurPlannersReportOnlyIndependentlyValidPaths)
+TEST_P(OmplAppProblems, OurPlannersReportOnlyIndependentlyValidPathsAndSeededSolvesTheQuickOnes)
 {
     if (GetParam().goalCollides || !GetParam().quickForRrt)
         GTEST_SKIP() << GetParam().file << ": not one of the quick problems";
     for (const char *planner : {"InteriorPoint", "SeededInteriorPoint"})
     {
-        const CliResult r = runCli("plan '" + cfg_ + "' --planner " + planner + " --seed 2 --json --time 10");
+        const CliResult r = runCli("plan '" + cfg_ + "' --planner " + planner + " --seed 2 --json --time 60");
         ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << planner << ": " << r.err;
         EXPECT_EQ(jsonField(r.out, "exact"), jsonField(r.out, "valid")) << planner << ": " << r.out;
+        EXPECT_EQ(r.exitCode == 0, jsonField(r.out, "valid") == "true") << planner << ": " << r.out;
+        // SeededInteriorPoint solved every quick problem in every run of issue 11's benchmark (at most 20 s; it
+        // ends when solved): it must here. InteriorPoint alone does not solve Barriers.
+        if (std::string(planner) == "SeededInteriorPoint")
+        {
+            EXPECT_EQ(r.exitCode, 0) << planner << ": " << r.out << r.err;
+        }
     }
 }
 
@@ -171,8 +179,7 @@ TEST_P(OmplAppProblems, RefineAcceptsOmplAppsReferencePathAndKeepsItValid)
         GTEST_SKIP() << GetParam().file << " has no reference path to refine";
     const std::string path = resources() + "/" + GetParam().file + ".path";
     const CliResult r = runCli("refine '" + cfg_ + "' --path-in '" + path + "' --time 10 --json");
-    ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.err;  // accepted: not bad input
-    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_EQ(jsonField(r.out, "after_valid"), "true") << r.out;
     if (jsonField(r.out, "refined") == "true")
     {
