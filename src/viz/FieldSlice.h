@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <ostream>
@@ -58,23 +59,27 @@ namespace ompl_ip
             int nu() const { return grid->counts[u]; }
             int nv() const { return grid->counts[v]; }
 
-            /** \brief The grid index of slice node (a, b). */
-            std::size_t index(int a, int b) const
+            /** \brief The grid coordinates (i, j, k) of slice node (a, b). */
+            std::array<int, 3> node(int a, int b) const
             {
                 std::array<int, 3> ijk{};
                 ijk[u] = a;
                 ijk[v] = b;
                 ijk[w] = layer;
+                return ijk;
+            }
+
+            /** \brief The grid index of slice node (a, b). */
+            std::size_t index(int a, int b) const
+            {
+                const std::array<int, 3> ijk = node(a, b);
                 return grid->index(ijk[0], ijk[1], ijk[2]);
             }
 
             /** \brief The world position of slice node (a, b). */
             Eigen::Vector3d position(int a, int b) const
             {
-                std::array<int, 3> ijk{};
-                ijk[u] = a;
-                ijk[v] = b;
-                ijk[w] = layer;
+                const std::array<int, 3> ijk = node(a, b);
                 return grid->position(ijk[0], ijk[1], ijk[2]);
             }
 
