@@ -339,6 +339,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"round_iterations", "15"},
                                                        {"cold_round_iterations", "40"},
                                                        {"warm_mu", "1e-6"},
+                                                       {"warm_push", "1e-4"},
+                                                       {"interior_fraction", "0.3"},
                                                        {"warm_start", "0"},
                                                        {"inner_tolerance", "0.05"},
                                                        {"mu_strategy", "monotone"},
@@ -373,6 +375,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_FALSE(ip->getCollisionMidpoints());
     EXPECT_EQ(ip->getCollisionSampling(), "steps");
     EXPECT_EQ(ip->getRoundIterations(), 15);
+    EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
+    EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
     EXPECT_EQ(ip->getColdRoundIterations(), 40);
     EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);
     EXPECT_FALSE(ip->getWarmStart());
@@ -381,6 +385,10 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);
     EXPECT_EQ(ip->getTimeSteps(), 30u);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"interior_fraction", "1.5"}}), InputError);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"warm_push", "0"}}), InputError);
+    EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
+    EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"no_such_knob", "1"}}), InputError);
 }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -99,4 +100,26 @@ TEST(TrajectoryOptimizer, AStalledSolveIsReportedAsStalledNotConverged)
     EXPECT_STREQ(toString(result.status), "stalled");
     EXPECT_TRUE(endsAtUsableIterate(result.status));
     EXPECT_LE(result.constraintViolation, options.constraintTolerance);
+}
+
+TEST(TrajectoryOptimizer, ABudgetThatSaysStopEndsTheSolveAtItsIterationLimit)
+{
+    auto nlp = easyNlp();
+    IpoptOptions options;
+    options.tolerance = 1e-12;  // not reached before the budget
+    options.acceptableIterations = 0;
+    options.stallTolerance = 0.0;
+    std::vector<double> violations;
+    const TrajectoryOptimizer::Budget budget = [&violations](unsigned int iteration, double violation)
+    {
+        violations.push_back(violation);
+        return iteration < 3;
+    };
+    const OptimizationResult result =
+        TrajectoryOptimizer::optimize(*nlp, ompl::base::plannerNonTerminatingCondition(), options, {}, nullptr, budget);
+    EXPECT_EQ(result.status, OptimizationStatus::ITERATION_LIMIT) << toString(result.status);
+    EXPECT_EQ(result.iterations, 3u);
+    ASSERT_EQ(violations.size(), 4u);  // iterations 0 to 3
+    for (const double violation : violations)
+        EXPECT_TRUE(std::isfinite(violation) && violation >= 0.0) << violation;
 }

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 using namespace ompl_ip;
@@ -188,18 +189,47 @@ TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
     }
 }
 
+TEST(TrustRegionSolver, ARoundConvergingInsideItsRegionGoesOnAndIsTheLast)
+{
+    // planar_narrow: rounds that stop at their budget need a fourth round and a polish after the third, which ends
+    // well inside its region; going on there ends the sequence in that round, converged to the full tolerance, at a
+    // path as good.
+    const NarrowProblem narrow;
+    auto si = createSpaceInformation(narrow.problem.scene);
+    std::map<double, std::pair<unsigned int, double>> roundsAndObjective;
+    for (const double fraction : {0.0, 0.5})
+    {
+        SCOPED_TRACE(fraction);
+        TrustRegionSettings trustRegion;
+        trustRegion.interiorFraction = fraction;
+        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(), trustRegion);
+        Trajectory trajectory = narrow.initial;
+        const OptimizationResult result = solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition());
+        EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
+        EXPECT_LT(result.constraintViolation, 1e-4);
+        EXPECT_TRUE(PathVerifier(si, narrow.problem.scene).verify(trajectory.toPath(si)).valid);
+        roundsAndObjective[fraction] = {solver.rounds(), result.objective};
+    }
+    EXPECT_LT(roundsAndObjective[0.5].first, roundsAndObjective[0.0].first);
+    EXPECT_LE(roundsAndObjective[0.5].first, 3u);
+    EXPECT_NEAR(roundsAndObjective[0.5].second, roundsAndObjective[0.0].second, 1e-2 * roundsAndObjective[0.0].second);
+}
+
 TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)
 {
     // planar_narrow's sequence: round 3 ends feasible on its iteration limit (its 33rd progress call: Ipopt reports
     // iteration 0 too), round 4 converges. A termination condition that fires in round 4 leaves the sequence STOPPED;
     // the kept feasible round end is offered to accept and is the result when accepted, and the stopped iterate when
-    // not.
+    // not. (Rounds that stop at their budget: with interiorFraction, round 3 would go on inside its region and be
+    // the last one.)
     const NarrowProblem narrow;
     const IpoptOptions options;
+    TrustRegionSettings rounds;
+    rounds.interiorFraction = 0.0;
     for (const bool accepting : {true, false})
     {
         SCOPED_TRACE(accepting ? "accepting" : "refusing");
-        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, options);
+        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, options, rounds);
         unsigned int iterations = 0;
         const ompl::base::PlannerTerminationCondition ptc([&iterations] { return iterations >= 36; });
         std::vector<Trajectory> offered;

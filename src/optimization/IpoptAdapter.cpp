@@ -8,8 +8,8 @@
 
 ompl_ip::IpoptAdapter::IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
                                     const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options,
-                                    const Multipliers *warmStart)
-    : nlp_(nlp), ptc_(ptc), progress_(progress), options_(options), warmStart_(warmStart)
+                                    const Multipliers *warmStart, const TrajectoryOptimizer::Budget &budget)
+    : nlp_(nlp), ptc_(ptc), progress_(progress), options_(options), budget_(budget), warmStart_(warmStart)
 {
 }
 
@@ -140,6 +140,11 @@ bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipo
             stalled_ = true;
             return false;
         }
+    }
+    if (budget_ && !budget_(iterations_, inf_pr))
+    {
+        budgetEnded_ = true;
+        return false;
     }
     return !ptc_();
 }

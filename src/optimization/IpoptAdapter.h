@@ -20,7 +20,8 @@ namespace ompl_ip
     public:
         IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
                      const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options,
-                     const Multipliers *warmStart = nullptr);
+                     const Multipliers *warmStart = nullptr,
+                     const TrajectoryOptimizer::Budget &budget = TrajectoryOptimizer::Budget());
 
         bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g, Ipopt::Index &nnz_h_lag,
                           IndexStyleEnum &index_style) override;
@@ -54,6 +55,9 @@ namespace ompl_ip
 
         /** \brief Whether the solve was stopped because it was feasible and its objective had stalled. */
         bool stalled() const { return stalled_; }
+
+        /** \brief Whether the solve was ended by its budget (TrajectoryOptimizer::Budget). */
+        bool budgetEnded() const { return budgetEnded_; }
 
         /** \brief Whether finalize_solution() delivered a point. */
         bool finalized() const { return finalized_; }
@@ -89,6 +93,8 @@ namespace ompl_ip
         const IpoptOptions &options_;
         std::vector<double> objectives_;  //!< objective of every feasible iteration in a row
         bool stalled_{false};
+        const TrajectoryOptimizer::Budget &budget_;
+        bool budgetEnded_{false};
         const Multipliers *warmStart_;  //!< the multipliers to start from, or null
         Multipliers multipliers_;       //!< the final point's
         double linearSolverTime_{0.0};

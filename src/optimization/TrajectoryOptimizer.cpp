@@ -97,7 +97,7 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
                                                                    const ompl::base::PlannerTerminationCondition &ptc,
                                                                    const IpoptOptions &options,
                                                                    const Progress &progress,
-                                                                   const Multipliers *warmStart)
+                                                                   const Multipliers *warmStart, const Budget &budget)
 {
     // MUMPS as Debian builds it (sequential, with its MPI stub) keeps module-level state (its load balancing), so
     // two solves at once in one process corrupt it (a Fortran runtime error ends the process): Ipopt solves are
@@ -156,10 +156,13 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
         OMPL_ERROR("%s", result.message.c_str());
         return result;
     }
-    Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, ptc, progress, options, warm ? warmStart : nullptr);
+    Ipopt::SmartPtr<IpoptAdapter> adapter =
+        new IpoptAdapter(nlp, ptc, progress, options, warm ? warmStart : nullptr, budget);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
     result.ipoptStatus = static_cast<int>(status);
-    result.status = adapter->stalled() ? OptimizationStatus::STALLED : mapStatus(status);
+    result.status = adapter->stalled()       ? OptimizationStatus::STALLED
+                    : adapter->budgetEnded() ? OptimizationStatus::ITERATION_LIMIT
+                                             : mapStatus(status);
     result.iterations = adapter->iterations();
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics(); Ipopt::IsValid(statistics))
         result.iterations = static_cast<unsigned int>(statistics->IterationCount());

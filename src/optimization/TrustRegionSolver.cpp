@@ -39,6 +39,15 @@ namespace
         }
         return warm;
     }
+
+    /** How far \e to is from \e from, the centre of a region: the largest change of a position coordinate or of a
+        rotation coordinate times \e scale (the lever arm). */
+    double distanceMoved(const ompl_ip::Trajectory &from, const ompl_ip::Trajectory &to, unsigned int d, double scale)
+    {
+        const Eigen::MatrixXd change = to.configurations() - from.configurations();
+        return std::max(change.topRows(d).cwiseAbs().maxCoeff(),
+                        scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
+    }
 }  // namespace
 
 ompl_ip::TrustRegionSolver::TrustRegionSolver(ScenePtr scene, MotionProblemSettings settings, MotionGoal goal,
@@ -105,17 +114,40 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         const bool restoring =
             previousViolation <= trustRegion_.warmViolation || previousViolation <= 0.5 * violationBefore;
         const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount() && restoring;
+        TrajectoryOptimizer::Budget budget;
+        const bool goOnInside = trustRegion_.warmStart && trustRegion_.interiorFraction > 0.0;
         if (sequence && !polish)
         {
             // A round only has to get across its region: a few iterations, then re-centre. A cold round (the first,
             // or a restart out of rounds that stopped restoring feasibility) runs a barrier homotopy, and every cold
             // round gets twice the budget of the one before, so that a trap the barrier needs long to leave is left.
             const int cold = trustRegion_.coldRoundIterations << (trustRegion_.warmStart ? std::min(coldRounds, 4) : 0);
-            options.maxIterations = std::min(options.maxIterations, warmStart ? trustRegion_.roundIterations : cold);
+            const int roundBudget = warmStart ? trustRegion_.roundIterations : cold;
             if (!warmStart)
                 ++coldRounds;
-            if (trustRegion_.warmStart)  // loose inside the sequence, as a polish ends it
-                options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
+            if (goOnInside)
+            {
+                // The round's budget ends it only while it travels (or is infeasible); converging inside its region,
+                // it goes on to the full tolerance and is the last round.
+                const double inside = trustRegion_.interiorFraction * roundSettings.trustRadius;
+                const double violationLimit = trustRegion_.warmViolation;
+                // Ipopt's own primal infeasibility counts the slacks' gap too; the NLP's is the rows' violation.
+                budget = [&nlp, &trajectory, roundBudget, inside, violationLimit, scale, d](unsigned int iteration,
+                                                                                            double /*violation*/)
+                {
+                    if (iteration < static_cast<unsigned int>(roundBudget))
+                        return true;
+                    if (nlp->constraintViolation() > violationLimit)
+                        return false;
+                    return distanceMoved(trajectory, nlp->trajectory(), d, scale) < inside;
+                };
+            }
+            else
+            {
+                options.maxIterations = std::min(options.maxIterations, roundBudget);
+                if (trustRegion_.warmStart)  // loose inside the sequence, as a polish ends it
+                    options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
+            }
         }
         Multipliers warm;
         if (warmStart)
@@ -125,14 +157,18 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             const double mu = std::max(barrier, trustRegion_.warmMuInit);
             warm = warmMultipliers(*nlp, keys, previous, previousKeys, mu);
             options.numericOptions.emplace("mu_init", mu);
-            options.numericOptions.emplace("warm_start_bound_push", 1e-6);
-            options.numericOptions.emplace("warm_start_bound_frac", 1e-6);
-            options.numericOptions.emplace("warm_start_slack_bound_push", 1e-6);
-            options.numericOptions.emplace("warm_start_slack_bound_frac", 1e-6);
-            options.numericOptions.emplace("warm_start_mult_bound_push", 1e-6);
+            // How far the warm iterate is pushed off its bounds and the multipliers off zero (warmPush): near
+            // enough to keep the last round's point. Larger pushes shorten the first Newton steps' cut by the
+            // fraction-to-the-boundary rule on some scenes and lose others (benchmarks/README.md, issue 12).
+            const double push = trustRegion_.warmPush;
+            options.numericOptions.emplace("warm_start_bound_push", push);
+            options.numericOptions.emplace("warm_start_bound_frac", push);
+            options.numericOptions.emplace("warm_start_slack_bound_push", push);
+            options.numericOptions.emplace("warm_start_slack_bound_frac", push);
+            options.numericOptions.emplace("warm_start_mult_bound_push", push);
         }
         OptimizationResult round =
-            TrajectoryOptimizer::optimize(*nlp, ptc, options, progress, warmStart ? &warm : nullptr);
+            TrajectoryOptimizer::optimize(*nlp, ptc, options, progress, warmStart ? &warm : nullptr, budget);
         ++rounds_;
         const unsigned int iterations = total.iterations + round.iterations, roundIterations = round.iterations;
         const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime,
@@ -150,9 +186,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         total.buildTime = built;
         Trajectory result = nlp->trajectory();
         // How far the result moved from the centre of its region (positions; rotations times the lever arm).
-        const Eigen::MatrixXd change = result.configurations() - trajectory.configurations();
-        const double moved = std::max(change.topRows(d).cwiseAbs().maxCoeff(),
-                                      scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
+        const double moved = distanceMoved(trajectory, result, d, scale);
         result.rebase();
         trajectory = result;
         if (accept && sequence && total.constraintViolation <= options_.constraintTolerance)

@@ -84,6 +84,8 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<int>("round_iterations", this, &P::setRoundIterations, &P::getRoundIterations, "1:5:300");
     declareParam<int>("cold_round_iterations", this, &P::setColdRoundIterations, &P::getColdRoundIterations, "1:5:300");
     declareParam<double>("warm_mu", this, &P::setWarmMu, &P::getWarmMu, "1e-9:1e-3:1.");
+    declareParam<double>("warm_push", this, &P::setWarmPush, &P::getWarmPush, "1e-9:1e-3:0.5");
+    declareParam<double>("interior_fraction", this, &P::setInteriorFraction, &P::getInteriorFraction, "0.:0.1:1.");
     declareParam<bool>("warm_start", this, &P::setWarmStart, &P::getWarmStart, "0,1");
     declareParam<double>("inner_tolerance", this, &P::setInnerTolerance, &P::getInnerTolerance, "1e-8:1e-3:1.");
     declareParam<std::string>("mu_strategy", this, &P::setMuStrategy, &P::getMuStrategy, "adaptive,monotone");
@@ -173,6 +175,20 @@ void ompl_ip::InteriorPoint::setColdRoundIterations(int iterations)
 void ompl_ip::InteriorPoint::setWarmMu(double mu)
 {
     trustRegion_.warmMuInit = positive("warm_mu", mu);
+}
+
+void ompl_ip::InteriorPoint::setWarmPush(double push)
+{
+    OMPL_IP_REQUIRE(std::isfinite(push) && push > 0.0 && push < 0.5,
+                    "warm_push must be in (0, 0.5), not " + std::to_string(push));
+    trustRegion_.warmPush = push;
+}
+
+void ompl_ip::InteriorPoint::setInteriorFraction(double fraction)
+{
+    OMPL_IP_REQUIRE(std::isfinite(fraction) && fraction >= 0.0 && fraction <= 1.0,
+                    "interior_fraction must be in [0, 1], not " + std::to_string(fraction));
+    trustRegion_.interiorFraction = fraction;
 }
 
 void ompl_ip::InteriorPoint::setInnerTolerance(double tolerance)

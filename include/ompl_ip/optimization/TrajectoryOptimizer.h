@@ -81,13 +81,19 @@ namespace ompl_ip
         /** \brief Called after every iteration with (iteration, objective, constraint violation). */
         using Progress = std::function<void(unsigned int, double, double)>;
 
+        /** \brief Asked after every iteration with (iteration, constraint violation) whether the solve may go on:
+            false ends it as if at its iteration limit (ITERATION_LIMIT), e.g. a trust-region round that has used its
+            budget while its iterate still travels across the region. */
+        using Budget = std::function<bool(unsigned int, double)>;
+
         /** \brief Run Ipopt on \e nlp (set up) from its initial point. With \e warmStart (fitting the NLP), the
             multipliers start there too (Ipopt's warm_start_init_point), so a solve that continues another one
-            does not pay the barrier's homotopy again; the options should then start mu small (mu_init). */
+            does not pay the barrier's homotopy again; the options should then start mu small (mu_init). With
+            \e budget, the solve also ends (ITERATION_LIMIT) after the first iteration at which it returns false. */
         static OptimizationResult optimize(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
                                            const IpoptOptions &options = IpoptOptions(),
                                            const Progress &progress = Progress(),
-                                           const Multipliers *warmStart = nullptr);
+                                           const Multipliers *warmStart = nullptr, const Budget &budget = Budget());
     };
 }  // namespace ompl_ip
 

@@ -37,8 +37,18 @@ namespace ompl_ip
             ended with (so the barrier's homotopy continues across rounds instead of restarting or being skipped). */
         double warmMuInit{1e-9};
 
+        /** \brief Ipopt's warm_start_bound_push, _bound_frac, _slack_bound_push, _slack_bound_frac and
+            _mult_bound_push of a warm round. */
+        double warmPush{1e-6};
+
         /** \brief Ipopt's tolerance (tol) in a round that is not the last: the full one only at the end. */
         double innerTolerance{1e-2};
+
+        /** \brief A round that has used its iterations goes on, to the full tolerance, while it is feasible and its
+            iterate stays within this fraction of the radius from the region's centre: it is converging inside its
+            region, and re-centring would only restart Ipopt there (0: every round stops at its budget, with
+            innerTolerance). */
+        double interiorFraction{0.5};
     };
 
     /** \brief Solves a motion problem (buildMotionProblem()) as a sequence of trust-region rounds: every

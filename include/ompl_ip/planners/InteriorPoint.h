@@ -283,6 +283,17 @@ namespace ompl_ip
         /** \brief The smallest mu_init of a warm-started round. */
         double getWarmMu() const { return trustRegion_.warmMuInit; }
 
+        /** \brief How far a warm round's iterate is pushed off its bounds (TrustRegionSettings::warmPush). */
+        void setWarmPush(double push);
+        /** \brief How far a warm round's iterate is pushed off its bounds. */
+        double getWarmPush() const { return trustRegion_.warmPush; }
+
+        /** \brief A round past its iterations goes on while it stays within this fraction of its radius
+            (TrustRegionSettings::interiorFraction; 0: rounds stop at their budget, with inner_tolerance). */
+        void setInteriorFraction(double fraction);
+        /** \brief The fraction of its radius within which a round goes on past its iterations. */
+        double getInteriorFraction() const { return trustRegion_.interiorFraction; }
+
         /** \brief How the trust-region rounds are driven (for the knobs that have no planner parameter). */
         TrustRegionSettings &trustRegionSettings() { return trustRegion_; }
 
