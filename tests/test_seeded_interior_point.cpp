@@ -20,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <atomic>
 #include <thread>
 
@@ -163,9 +165,16 @@ TEST(SeededInteriorPoint, EveryParameterIsSettableByNameAndUnknownOnesAreRejecte
                                                           {"time_steps", "40"},
                                                           {"geodesic_weight", "5"},
                                                           {"trust_region", "0.1"},
-                                                          {"collision_per_obstacle", "0"}})
+                                                          {"collision_per_obstacle", "0"},
+                                                          {"seed_patience", "2"},
+                                                          {"seed_patience_ratio", "0.25"}})
         EXPECT_TRUE(planner.params().setParam(key, value)) << key;
     EXPECT_EQ(planner.getSeedPlanner(), "RRTConnect[range=0.5]");
+    EXPECT_DOUBLE_EQ(planner.getSeedPatience(), 2.0);
+    EXPECT_DOUBLE_EQ(planner.getSeedPatienceRatio(), 0.25);
+    EXPECT_THROW(planner.setSeedPatienceRatio(-1.0), InputError);
+    EXPECT_THROW(planner.setSeedPatienceRatio(std::numeric_limits<double>::quiet_NaN()), InputError);
+    EXPECT_DOUBLE_EQ(planner.getSeedPatienceRatio(), 0.25);
     EXPECT_EQ(planner.refiner().optimizer().getTimeSteps(), 40u);
     EXPECT_DOUBLE_EQ(planner.refiner().optimizer().getTrustRegion(), 0.1);
     EXPECT_FALSE(planner.params().setParam("no_such_parameter", "1"));

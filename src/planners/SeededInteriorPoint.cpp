@@ -12,6 +12,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <thread>
@@ -44,6 +46,8 @@ ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr 
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
     declareParam<bool>("portfolio", this, &P::setPortfolio, &P::getPortfolio, "0,1");
     declareParam<double>("seed_patience", this, &P::setSeedPatience, &P::getSeedPatience, "0.:0.5:60.");
+    declareParam<double>("seed_patience_ratio", this, &P::setSeedPatienceRatio, &P::getSeedPatienceRatio,
+                         "0.:0.25:100.");
 
     const ob::Planner::PlannerProgressProperties &inner = refiner_->optimizer().getPlannerProgressProperties();
     for (const char *name : {"iterations INTEGER", "constraint violation REAL"})
@@ -160,19 +164,20 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
     refiner_->setGoal(pdef_->getGoal());
 
     // The portfolio: InteriorPoint alone in a thread of its own. Without anytime, a refined seed ends the direct
-    // solve; a direct path leaves the seed side seed_patience more to find a shorter path (the seed, shortcut,
-    // not refined), and then ends it too.
+    // solve; a direct path found after t seconds leaves the seed side min(seed_patience, seed_patience_ratio t)
+    // more to find a shorter path (the seed, shortcut, not refined), and then ends it and the direct path's own
+    // shortcut too.
     std::atomic<bool> found{false}, quit{false};
     std::atomic<double> directTime{std::numeric_limits<double>::infinity()};
+    std::atomic<double> seedDeadline{std::numeric_limits<double>::infinity()};
     const ompl::time::point begin = ompl::time::now();
     const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(
         ptc,
         ob::PlannerTerminationCondition([this, &found, &quit] { return quit.load() || (!anytime_ && found.load()); }));
     const ob::PlannerTerminationCondition seedStop = ob::plannerOrTerminationCondition(
         ptc, ob::PlannerTerminationCondition(
-                 [this, &quit, &directTime, begin] {
-                     return quit.load() ||
-                            (!anytime_ && ompl::time::seconds(ompl::time::now() - begin) > directTime + seedPatience_);
+                 [this, &quit, &seedDeadline, begin] {
+                     return quit.load() || (!anytime_ && ompl::time::seconds(ompl::time::now() - begin) > seedDeadline);
                  }));
     std::thread direct;
     std::atomic<bool> directFound{false};
@@ -183,7 +188,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         direct_->clear();
         directProblem_->clearSolutionPaths();
         direct = std::thread(
-            [this, &stop, &directFound, &directTime, begin]
+            [this, &stop, &seedStop, &directFound, &directTime, &seedDeadline, begin]
             {
                 try
                 {
@@ -192,8 +197,9 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                         auto path = std::make_shared<og::PathGeometric>(
                             *directProblem_->getSolutionPath()->as<og::PathGeometric>());
                         offer(path, refiner_->cost(*path), "direct");
-                        directFound = true;
                         directTime = ompl::time::seconds(ompl::time::now() - begin);
+                        seedDeadline = directTime + std::min(seedPatience_, seedPatienceRatio_ * directTime);
+                        directFound = true;
                         // The optimizer's path is smooth, not shortest: OMPL's shortcut of it is offered too, and
                         // kept when it passes the checks and is better in the objective (length without one).
                         if (refiner_->getShortcut())
@@ -201,7 +207,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                             auto shortcut = std::make_shared<og::PathGeometric>(*path);
                             og::PathSimplifier simplifier(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
                             simplifier.simplify(*shortcut, ob::plannerOrTerminationCondition(
-                                                               stop, ob::timedPlannerTerminationCondition(0.5)));
+                                                               seedStop, ob::timedPlannerTerminationCondition(0.5)));
                             if (isValidPath(*shortcut))
                                 offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
                         }
@@ -284,9 +290,9 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
         if (!anytime_ && directFound)
             // Not to be refined (a direct path exists): OMPL's whole simplifier, as a user runs it on RRTConnect's
-            // path (at most 1 s).
-            shortcutter.simplify(*seed,
-                                 ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(1.0)));
+            // path (at most 1 s, and within the seed side's patience).
+            shortcutter.simplify(
+                *seed, ob::plannerOrTerminationCondition(seedStop, ob::timedPlannerTerminationCondition(1.0)));
         else
         {
             shortcutter.reduceVertices(*seed);
@@ -334,6 +340,14 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
     if (status == ob::PlannerStatus::EXACT_SOLUTION)
         status = ob::PlannerStatus::TIMEOUT;
     return status;
+}
+
+void ompl_ip::SeededInteriorPoint::setSeedPatienceRatio(double ratio)
+{
+    if (!(ratio >= 0.0) || !std::isfinite(ratio))
+        throw InputError("SeededInteriorPoint: seed_patience_ratio must be a number >= 0, not " +
+                         std::to_string(ratio));
+    seedPatienceRatio_ = ratio;
 }
 
 void ompl_ip::SeededInteriorPoint::setSeedPatience(double seconds)

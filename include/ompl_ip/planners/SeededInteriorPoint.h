@@ -34,10 +34,11 @@ namespace ompl_ip
         route (on a clone of the problem definition; the same parameters as the refinement, with InteriorPoint's own
         attractor and restarts); its path, and OMPL's shortcut of it, are offered. Whichever path passes the checks
         is a solution. Without `anytime`, a refined seed ends the direct solve, and a direct path leaves the seed
-        planner `seed_patience` seconds (1) to find a shorter path (shortcut, not refined) before the seed side ends
-        too; the path kept is the best in the problem's objective (path length by default) of those found, so that
-        SeededInteriorPoint solves what either of its parts solves alone, and no longer than the shortcut seed when
-        there is one in that time. The Ipopt solves of the two sides take turns (TrajectoryOptimizer).
+        planner min(`seed_patience` (1 s), `seed_patience_ratio` (0.5) times the direct solve's time) to find a
+        shorter path (shortcut, not refined) before the seed side ends too; the path kept is the best in the problem's
+       objective (path length by default) of those found, so that SeededInteriorPoint solves what either of its parts
+       solves alone, and no longer than the shortcut seed when there is one in that time. The Ipopt solves of the two
+       sides take turns (TrajectoryOptimizer).
 
         Progress properties: "iterations INTEGER", "best cost REAL", "constraint violation REAL" (the
         refinement's), "seed time REAL" (seconds the seed planner took, summed over seeds). */
@@ -75,6 +76,13 @@ namespace ompl_ip
         /** \brief The seed patience, seconds. */
         double getSeedPatience() const { return seedPatience_; }
 
+        /** \brief The seed patience as a multiple of the time InteriorPoint alone took to its path (the patience is
+            the smaller of this and seed_patience; default 0.5: a solve ends within 1.5 times the direct one's time
+            when the seed side has nothing shorter by then). */
+        void setSeedPatienceRatio(double ratio);
+        /** \brief The seed patience as a multiple of the direct solve's time. */
+        double getSeedPatienceRatio() const { return seedPatienceRatio_; }
+
         /** \brief Which part found the path kept by the last solve(): "seed", "refinement", "direct",
             "direct, shortcut" (OMPL's shortcut of the direct path) or "". */
         std::string lastSource() const;
@@ -103,6 +111,9 @@ namespace ompl_ip
 
         /** \brief Seconds the seed side goes on after a direct path. */
         double seedPatience_{1.0};
+
+        /** \brief The seed patience as a multiple of the direct solve's time. */
+        double seedPatienceRatio_{0.5};
 
         /** \brief InteriorPoint alone, on directProblem_ (a clone of the problem definition it was set up for). */
         std::shared_ptr<InteriorPoint> direct_;
