@@ -193,9 +193,9 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             feasibleEnds.push_back({total.objective, total.constraintViolation, trajectory});
         OMPL_DEBUG(
             "TrustRegionSolver: round %u (radius %g, %s, %zu rows): %s after %u iterations, moved %g, "
-            "objective %g, violation %g",
+            "objective %g, violation %g (ipopt %d)",
             rounds_, roundSettings.trustRadius, warmStart ? "warm" : "cold", keys.size(), toString(total.status),
-            roundIterations, moved, total.objective, total.constraintViolation);
+            roundIterations, moved, total.objective, total.constraintViolation, total.ipoptStatus);
         if (!sequence || polish || total.status == OptimizationStatus::STOPPED ||
             total.status == OptimizationStatus::FAILED)
             break;
