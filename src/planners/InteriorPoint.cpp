@@ -7,6 +7,7 @@
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
+#include "ompl_ip/util/ParameterValue.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
@@ -20,29 +21,9 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace
-{
-    /** \e value, or an ompl_ip::Exception naming the parameter when it is negative or not finite. */
-    double nonNegative(const char *parameter, double value)
-    {
-        OMPL_IP_REQUIRE(value >= 0.0 && std::isfinite(value), std::string(parameter) + " must be a number >= 0");
-        return value;
-    }
-
-    /** \e value, or an ompl_ip::Exception naming the parameter when it is not a finite number > 0. */
-    double positive(const char *parameter, double value)
-    {
-        OMPL_IP_REQUIRE(value > 0.0 && std::isfinite(value), std::string(parameter) + " must be > 0");
-        return value;
-    }
-
-    /** \e value, or an ompl_ip::Exception naming the parameter when it is below 1. */
-    int atLeastOne(const char *parameter, int value)
-    {
-        OMPL_IP_REQUIRE(value >= 1, std::string(parameter) + " must be >= 1");
-        return value;
-    }
-}  // namespace
+using ompl_ip::parameter_value::atLeastOne;
+using ompl_ip::parameter_value::nonNegative;
+using ompl_ip::parameter_value::positive;
 
 ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePtr scene)
     : ob::Planner(si, "InteriorPoint"), scene_(std::move(scene))
@@ -153,8 +134,7 @@ void ompl_ip::InteriorPoint::setMargin(double margin)
 
 void ompl_ip::InteriorPoint::setSoftminTemperature(double temperature)
 {
-    OMPL_IP_REQUIRE(temperature > 0.0 && std::isfinite(temperature), "softmin_temperature must be > 0");
-    settings_.softminTemperature = temperature;
+    settings_.softminTemperature = positive("softmin_temperature", temperature);
 }
 
 void ompl_ip::InteriorPoint::setTolerance(double tolerance)
@@ -179,16 +159,12 @@ void ompl_ip::InteriorPoint::setWarmMu(double mu)
 
 void ompl_ip::InteriorPoint::setWarmPush(double push)
 {
-    OMPL_IP_REQUIRE(std::isfinite(push) && push > 0.0 && push < 0.5,
-                    "warm_push must be in (0, 0.5), not " + std::to_string(push));
-    trustRegion_.warmPush = push;
+    trustRegion_.warmPush = ompl_ip::parameter_value::inRange("warm_push", positive("warm_push", push), 0.0, 0.5, true);
 }
 
 void ompl_ip::InteriorPoint::setInteriorFraction(double fraction)
 {
-    OMPL_IP_REQUIRE(std::isfinite(fraction) && fraction >= 0.0 && fraction <= 1.0,
-                    "interior_fraction must be in [0, 1], not " + std::to_string(fraction));
-    trustRegion_.interiorFraction = fraction;
+    trustRegion_.interiorFraction = ompl_ip::parameter_value::inRange("interior_fraction", fraction, 0.0, 1.0);
 }
 
 void ompl_ip::InteriorPoint::setInnerTolerance(double tolerance)
@@ -304,8 +280,7 @@ void ompl_ip::InteriorPoint::setCollisionModel(const std::string &model)
 
 void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
 {
-    OMPL_IP_REQUIRE(rho > 0.0 && std::isfinite(rho), "geometry_length_scale must be > 0");
-    settings_.geometryLengthScale = rho;
+    settings_.geometryLengthScale = positive("geometry_length_scale", rho);
 }
 
 double ompl_ip::InteriorPoint::lengthUnit() const
