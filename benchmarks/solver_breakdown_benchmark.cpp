@@ -121,7 +121,11 @@ int main(int argc, char **argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(1);
-    const double limit = argc > 1 ? std::stod(argv[1]) : 5.0;
+    const std::optional<double> limitArgument = ompl_ip::benchmarks::timeLimitArgument(
+        argc, argv, 5.0, "solver_breakdown_benchmark [TIME_LIMIT=5] [--scene NAME]... [PLANNER_SPEC]");
+    if (!limitArgument)
+        return 2;
+    const double limit = *limitArgument;
     std::vector<std::string> scenes;
     std::string spec = "InteriorPoint";
     for (int i = 2; i < argc; ++i)

@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_BENCHMARKS_COMMON_GOAL_SET_RUNS_
 #define OMPL_IP_BENCHMARKS_COMMON_GOAL_SET_RUNS_
-// What the goal-set benchmarks share: the median of their figures and the problem definition of one goal.
+// What the goal-set benchmarks share: the median of their figures, the problem definition of one goal, the time
+// limit argument.
 
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/robot/RigidBodyState.h"
@@ -10,6 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <vector>
 
 namespace ompl_ip
@@ -37,6 +41,20 @@ namespace ompl_ip
             rigid_body::poseToState(goalPose, goal.get(), d);
             pdef->setStartAndGoalStates(start, goal, 1e-6);
             return pdef;
+        }
+
+        /** \brief The time limit given as the first argument (\e fallback without one), or nothing, after printing
+            \e usage on stderr, when it is not a number > 0 (e.g. --help). */
+        inline std::optional<double> timeLimitArgument(int argc, char **argv, double fallback, const char *usage)
+        {
+            if (argc < 2)
+                return fallback;
+            char *end = nullptr;
+            const double limit = std::strtod(argv[1], &end);
+            if (end != argv[1] && *end == '\0' && limit > 0.0 && std::isfinite(limit))
+                return limit;
+            std::fprintf(stderr, "usage: %s\n", usage);
+            return std::nullopt;
         }
     }  // namespace benchmarks
 }  // namespace ompl_ip

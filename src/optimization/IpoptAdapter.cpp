@@ -126,8 +126,10 @@ bool ompl_ip::IpoptAdapter::intermediate_callback(Ipopt::AlgorithmMode mode, Ipo
     barrier_ = mu;
     if (progress_)
         progress_(iterations_, obj_value, inf_pr);
-    // Feasible and no longer improving: what remains is Ipopt polishing multipliers; the path is final.
-    if (mode == Ipopt::RegularMode && inf_pr <= options_.constraintTolerance)
+    // Feasible and no longer improving: what remains is Ipopt polishing multipliers; the path is final. Feasible
+    // in the rows' own sense: Ipopt's inf_pr also counts the gap between the rows and their slacks, which stays
+    // above the tolerance while an interior-point iterate slides along an active row.
+    if (mode == Ipopt::RegularMode && nlp_.constraintViolation() <= options_.constraintTolerance)
         objectives_.push_back(obj_value);
     else
         objectives_.clear();
