@@ -41,12 +41,13 @@ namespace
     }
 
     /** How far \e to is from \e from, the centre of a region: the largest change of a position coordinate or of a
-        rotation coordinate times \e scale (the lever arm). */
+        rotation coordinate times \e scale (the lever arm). No allocation: a round's budget asks it every iteration. */
     double distanceMoved(const ompl_ip::Trajectory &from, const ompl_ip::Trajectory &to, unsigned int d, double scale)
     {
-        const Eigen::MatrixXd change = to.configurations() - from.configurations();
+        const auto change = to.configurations() - from.configurations();
+        const Eigen::Index rotations = change.rows() - d;
         return std::max(change.topRows(d).cwiseAbs().maxCoeff(),
-                        scale * change.bottomRows(change.rows() - d).cwiseAbs().maxCoeff());
+                        scale * change.bottomRows(rotations).cwiseAbs().maxCoeff());
     }
 }  // namespace
 
