@@ -348,6 +348,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"max_iterations", "50"},
                                                        {"hessian_mode", "limited_memory"},
                                                        {"restarts", "3"},
+                                                       {"orientation_search", "0"},
+                                                       {"initial_candidates", "2"},
                                                        {"perturbation", "0.2"},
                                                        {"random_seed", "7"},
                                                        {"anytime", "1"},
@@ -381,12 +383,16 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);
     EXPECT_FALSE(ip->getWarmStart());
     EXPECT_DOUBLE_EQ(ip->getInnerTolerance(), 0.05);
+    EXPECT_FALSE(ip->getOrientationSearch());
+    EXPECT_EQ(ip->getInitialCandidates(), 2u);
     // Bad values are refused with an error, the old value kept.
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);
     EXPECT_EQ(ip->getTimeSteps(), 30u);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"interior_fraction", "1.5"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"warm_push", "0"}}), InputError);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"initial_candidates", "0"}}), InputError);
+    EXPECT_EQ(ip->getInitialCandidates(), 2u);
     EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
     EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"no_such_knob", "1"}}), InputError);

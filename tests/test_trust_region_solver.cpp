@@ -268,3 +268,72 @@ TEST(InteriorPoint, FlowInitializationTurnsTheBarOneWay)
     for (unsigned int t = 1; t <= narrow.initial.steps(); ++t)
         EXPECT_LT(std::abs(q(2, t) - q(2, t - 1)), 0.5) << "step " << t;
 }
+
+namespace
+{
+    // A slot the bar must pass lengthwise, entered from below-left and left towards below-right (the generator's
+    // random_slot_4, benchmarks/make_random_problems.py --seed 2026): with the nearer end of the bar ahead at the
+    // start, the bar leaves the slot pointing the wrong way and turns nearly a whole turn to its goal.
+    const char *slotProblem = R"([problem]
+name = slot
+start.x = -1.4
+start.y = 0.1435
+start.theta = 2.104094
+goal.x = 1.4
+goal.y = -0.4617
+goal.theta = 2.512652
+volume.min.x = -2.0
+volume.min.y = -2.0
+volume.max.x = 2.0
+volume.max.y = 2.0
+[robot]
+bar = 1.0 0.1 10
+[obstacles]
+box.1 = -0.0184 -1.0548 0.6718 3.8904
+box.2 = -0.0184 2.0293 0.6718 1.9415
+)";
+
+    /** The planner on \e problem from its start to its goal state, set up. */
+    std::shared_ptr<InteriorPoint> plannerOn(const Problem &problem, bool orientationSearch)
+    {
+        auto si = createSpaceInformation(problem.scene);
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        ompl::base::ScopedState<> start(si), goalState(si);
+        rigid_body::poseToState(problem.start, start.get(), 2);
+        rigid_body::poseToState(problem.goal, goalState.get(), 2);
+        pdef->setStartAndGoalStates(start, goalState);
+        auto planner = std::make_shared<InteriorPoint>(si, problem.scene);
+        planner->setProblemDefinition(pdef);
+        planner->setOrientationSearch(orientationSearch);
+        planner->setRandomSeed(1);
+        planner->setup();
+        return planner;
+    }
+
+    /** The total turn of a planar trajectory, radians. */
+    double totalTurn(const Trajectory &trajectory)
+    {
+        double turn = 0.0;
+        for (unsigned int t = 1; t <= trajectory.steps(); ++t)
+            turn += std::abs(trajectory.configurations()(2, t) - trajectory.configurations()(2, t - 1));
+        return turn;
+    }
+}  // namespace
+
+TEST(InteriorPoint, FlowInitializationRanksTheBarsEndsAndStartsFromTheShorterTurn)
+{
+    const Problem problem = parseProblem(slotProblem, "slot.cfg");
+    // Start 2.10 rad, lengthwise in the slot (0 or pi), goal 2.51: through pi the bar turns about 1.7 rad plus its
+    // turns along the curved route (3.8 in all); through 0, with the nearer end ahead, about 6.1.
+    const double searched = totalTurn(plannerOn(problem, true)->firstTrajectory());
+    const double nearerEnd = totalTurn(plannerOn(problem, false)->firstTrajectory());
+    EXPECT_LT(searched, 1.5 * M_PI);
+    EXPECT_GT(nearerEnd, 1.5 * M_PI);
+
+    // And the solve from it ends at the shorter path: the start's turn decides the homotopy the optimum is in.
+    auto planner = plannerOn(problem, true);
+    ASSERT_EQ(planner->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    auto path = planner->getProblemDefinition()->getSolutionPath();
+    ASSERT_TRUE(path);
+    EXPECT_LT(path->length(), 5.5);  // through 0: 6.9
+}

@@ -75,6 +75,9 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<std::string>("hessian_mode", this, &P::setHessianMode, &P::getHessianMode,
                               "gauss_newton,limited_memory");
     declareParam<unsigned int>("restarts", this, &P::setRestarts, &P::getRestarts, "0:1:10000");
+    declareParam<bool>("orientation_search", this, &P::setOrientationSearch, &P::getOrientationSearch, "0,1");
+    declareParam<unsigned int>("initial_candidates", this, &P::setInitialCandidates, &P::getInitialCandidates,
+                               "1:1:16");
     declareParam<double>("perturbation", this, &P::setPerturbation, &P::getPerturbation, "0.:0.05:1.");
     declareParam<unsigned long>("random_seed", this, &P::setRandomSeed, &P::getRandomSeed, "0:1:1000000");
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
@@ -190,6 +193,12 @@ void ompl_ip::InteriorPoint::setHessianMode(const std::string &mode)
     OMPL_IP_REQUIRE(mode == "gauss_newton" || mode == "limited_memory",
                     "hessian_mode is gauss_newton or limited_memory, not " + mode);
     ipopt_.limitedMemory = mode == "limited_memory";
+}
+
+void ompl_ip::InteriorPoint::setInitialCandidates(unsigned int candidates)
+{
+    OMPL_IP_REQUIRE(candidates >= 1, "initial_candidates must be at least 1, not " + std::to_string(candidates));
+    initialCandidates_ = candidates;
 }
 
 void ompl_ip::InteriorPoint::setPerturbation(double perturbation)
@@ -573,8 +582,11 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         }
     }
 
+    std::vector<Trajectory> alternatives;  // the flow's other candidates, solved before random restarts
     Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_))
-                                         : initialTrajectory(startPose, goalPose, goal, false);
+                                         : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
+    if (alternatives.size() + 1 > initialCandidates_)
+        alternatives.erase(alternatives.begin() + (initialCandidates_ - 1), alternatives.end());
     anchor(trajectory);
 
     // A trajectory as the path OMPL gets (ending exactly at a goal state), whether it reaches the goal (and how
@@ -604,7 +616,8 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     // With swept rows, every other restart solves their relaxation, the rows at the steps and midpoints: the swept
     // rows' barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
     // inside a passage (wall_hole_L's L) can get stuck on that where the relaxation reaches a path the independent
-    // check accepts. The first restart is the relaxation from the first trajectory, the later ones perturbed.
+    // check accepts. The first restart is the relaxation from the first trajectory; then the flow's other candidates
+    // (initial_candidates), then random perturbations.
     const Trajectory first = trajectory;
     const auto sampling = [&](unsigned int restart)
     {
@@ -614,6 +627,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         return s;
     };
     unsigned int restarts = 0;
+    std::size_t nextAlternative = 0;
     while (!ptc())
     {
         Trajectory result = trajectory;
@@ -665,9 +679,12 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         if (restarts >= restarts_)
             break;
         ++restarts;
-        trajectory = restarts == 1 && settings.collisionSampling == CollisionSampling::SWEPT
-                         ? first
-                         : initialTrajectory(startPose, goalPose, goal, true);
+        if (restarts == 1 && settings.collisionSampling == CollisionSampling::SWEPT)
+            trajectory = first;
+        else if (nextAlternative < alternatives.size())
+            trajectory = alternatives[nextAlternative++];
+        else
+            trajectory = initialTrajectory(startPose, goalPose, goal, true);
         anchor(trajectory);
     }
 

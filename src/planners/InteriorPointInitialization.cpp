@@ -16,81 +16,169 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectory(const Eigen::Isometry3d &start,
-                                                                          const Eigen::Isometry3d &goalPose,
-                                                                          const MotionGoal & /*goal*/)
+namespace
 {
-    const unsigned int d = scene_->dimension(), T = timeSteps_;
+    /** \brief The end effector's route down the geodesic flow: points from the start to the goal and their arc
+        lengths. */
+    struct FlowRoute
+    {
+        std::vector<Eigen::Vector3d> points;
+        std::vector<double> arc;
+
+        /** \brief The point at arc length \e s (clamped to the route). */
+        Eigen::Vector3d at(double s) const
+        {
+            std::size_t i = 0;
+            while (i + 2 < arc.size() && arc[i + 1] < s)
+                ++i;
+            const double length = arc[i + 1] - arc[i];
+            const double a = length > 0.0 ? std::clamp((s - arc[i]) / length, 0.0, 1.0) : 0.0;
+            return (1.0 - a) * points[i] + a * points[i + 1];
+        }
+    };
+
+    /** \brief The robot's principal axis: the direction of the largest spread of its keypoints. */
+    Eigen::Vector3d principalAxis(const ompl_ip::KeypointRobot &robot)
+    {
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const ompl_ip::Keypoint &k : robot.keypoints())
+            mean += k.position / robot.keypointCount();
+        Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+        for (const ompl_ip::Keypoint &k : robot.keypoints())
+            spread += (k.position - mean) * (k.position - mean).transpose();
+        return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
+    }
+
+    /** \brief Whether two trajectories put every keypoint within \e tolerance of each other at every step. */
+    bool sameMotion(const ompl_ip::Trajectory &a, const ompl_ip::Trajectory &b, const ompl_ip::KeypointRobot &robot,
+                    double tolerance)
+    {
+        if (a.steps() != b.steps())
+            return false;
+        for (unsigned int t = 0; t <= a.steps(); ++t)
+        {
+            const Eigen::Isometry3d pa = a.pose(t), pb = b.pose(t);
+            for (const ompl_ip::Keypoint &k : robot.keypoints())
+                if ((pa * k.position - pb * k.position).norm() > tolerance)
+                    return false;
+        }
+        return true;
+    }
+
+    /** \brief A trajectory of \e T steps whose end effector follows \e route from \e start to \e goalPose, the
+        body's principal axis turned along the route in the middle of the motion (the nearer end of it ahead, or for
+        \e otherEnd the farther one), turned by \e roll about the route's direction. */
+    ompl_ip::Trajectory orientedAlongFlow(const ompl_ip::Scene &scene, unsigned int T, const FlowRoute &route,
+                                          const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
+                                          bool otherEnd, double roll)
+    {
+        using ompl_ip::Trajectory;
+        const unsigned int d = scene.dimension();
+        const Eigen::Vector3d &b = scene.robot().keypoints()[scene.robot().endEffector()].position;
+        // The robot's principal axis is turned along the flow in the middle of the motion, so that elongated bodies
+        // enter passages lengthwise: the orientation is the slerp from the straight line's towards it, fully so in the
+        // middle.
+        const Eigen::Vector3d axis = principalAxis(scene.robot());
+        const double total = route.arc.back();
+        Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
+        double angle = d == 2 ? trajectory.configurations()(2, 0) : 0.0;
+        Eigen::Vector3d heading = Eigen::Vector3d::Zero();  // the flow direction the body axis was last turned to
+        for (unsigned int t = 1; t < T; ++t)
+        {
+            const double s = static_cast<double>(t) / T;
+            const Eigen::Vector3d ee = route.at(total * s);
+            Eigen::Vector3d tangent =
+                route.at(total * std::min(1.0, s + 1.0 / T)) - route.at(total * std::max(0.0, s - 1.0 / T));
+            const Eigen::Quaterniond reference(trajectory.pose(t).linear());
+            Eigen::Quaterniond orientation = reference;
+            if (tangent.norm() > 1e-12 && axis.allFinite())
+            {
+                tangent.normalize();
+                const Eigen::Vector3d current = reference * axis;
+                // A body axis has two ends: turn the nearer one (or, for \e otherEnd, the farther one), and once chosen
+                // keep turning the same one, so that the orientation does not flip by half a turn between steps where
+                // the flow is across the axis.
+                if (heading.isZero() ? (current.dot(tangent) < 0.0) != otherEnd : heading.dot(tangent) < 0.0)
+                    tangent = -tangent;
+                heading = tangent;
+                const Eigen::Quaterniond aligned = Eigen::Quaterniond(Eigen::AngleAxisd(roll, tangent)) *
+                                                   Eigen::Quaterniond::FromTwoVectors(current, tangent) * reference;
+                orientation = reference.slerp(std::min(1.0, 2.5 * std::sin(M_PI * s)), aligned);
+            }
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            pose.linear() = orientation.toRotationMatrix();
+            pose.translation() = ee - pose.linear() * b;
+            trajectory.setPose(t, pose, angle);
+            if (d == 2)
+                angle = trajectory.configurations()(2, t);
+        }
+        if (d == 2)  // keep the winding continuous to the goal angle
+            trajectory.configurations()(2, T) =
+                angle + ompl_ip::rotation::wrapAngle(trajectory.configurations()(2, T) - angle);
+        for (unsigned int t = 1; t < T; ++t)
+            trajectory.configurations().col(t).head(d) = trajectory.configurations()
+                                                             .col(t)
+                                                             .head(d)
+                                                             .cwiseMax(scene.lowerBound().head(d))
+                                                             .cwiseMin(scene.upperBound().head(d));
+        return trajectory;
+    }
+
+    /** \brief How good a start \e trajectory is: its length in the state space (a turn the long way round is
+        one the optimizer rarely undoes), plus the depth its keypoint spheres reach into obstacles, summed over the
+        steps. The depth counts no more than a length: weighted ten times, it put first on wall_hole_L a clear
+        candidate the optimizer could not finish from, ahead of the shorter, slightly penetrating one it solves. */
+    double initializationScore(const ompl_ip::Scene &scene, const ob::SpaceInformationPtr &si,
+                               const ompl_ip::Trajectory &trajectory)
+    {
+        constexpr double penetrationWeight = 1.0;
+        double depth = 0.0;
+        for (unsigned int t = 0; t <= trajectory.steps(); ++t)
+            depth += std::max(0.0, -scene.keypointClearance(trajectory.pose(t)));
+        return trajectory.toPath(si).length() + penetrationWeight * depth;
+    }
+}  // namespace
+
+std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectories(const Eigen::Isometry3d &start,
+                                                                          const Eigen::Isometry3d &goalPose)
+{
     const Eigen::Vector3d &b = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const GeodesicFieldPtr field = geodesicField(goalPose * b);
-    std::vector<Eigen::Vector3d> points = field->streamline(start * b, 0.5 * field->spacing());
-    if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
-        points = field->descent(start * b);  // the spline misled the streamline: down the node values instead
-    if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
-        return std::nullopt;
-    std::vector<double> arc(1, 0.0);
-    for (std::size_t i = 1; i < points.size(); ++i)
-        arc.push_back(arc.back() + (points[i] - points[i - 1]).norm());
-    // The robot's principal axis (largest spread of its keypoints), which is turned along the flow in the
-    // middle of the motion, so that elongated bodies enter passages lengthwise.
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const Keypoint &k : scene_->robot().keypoints())
-        mean += k.position / scene_->robot().keypointCount();
-    Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
-    for (const Keypoint &k : scene_->robot().keypoints())
-        spread += (k.position - mean) * (k.position - mean).transpose();
-    const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
+    FlowRoute route;
+    route.points = field->streamline(start * b, 0.5 * field->spacing());
+    if (route.points.size() < 2 || (route.points.back() - field->goal()).norm() > 1e-9)
+        route.points = field->descent(start * b);  // the spline misled the streamline: down the node values instead
+    if (route.points.size() < 2 || (route.points.back() - field->goal()).norm() > 1e-9)
+        return {};
+    route.arc.assign(1, 0.0);
+    for (std::size_t i = 1; i < route.points.size(); ++i)
+        route.arc.push_back(route.arc.back() + (route.points[i] - route.points[i - 1]).norm());
 
-    // The end effector along the streamline by arc length; the orientation from the slerp between start and goal
-    // towards the principal axis along the flow's tangent, fully so in the middle.
-    auto pointAt = [&](double s)
-    {
-        std::size_t i = 0;
-        while (i + 2 < arc.size() && arc[i + 1] < s)
-            ++i;
-        const double length = arc[i + 1] - arc[i];
-        const double a = length > 0.0 ? std::clamp((s - arc[i]) / length, 0.0, 1.0) : 0.0;
-        return Eigen::Vector3d((1.0 - a) * points[i] + a * points[i + 1]);
-    };
-    Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
-    double angle = d == 2 ? trajectory.configurations()(2, 0) : 0.0;
-    Eigen::Vector3d heading = Eigen::Vector3d::Zero();  // the flow direction the body axis was last turned to
-    for (unsigned int t = 1; t < T; ++t)
-    {
-        const double s = static_cast<double>(t) / T;
-        const Eigen::Vector3d ee = pointAt(arc.back() * s);
-        Eigen::Vector3d tangent =
-            pointAt(arc.back() * std::min(1.0, s + 1.0 / T)) - pointAt(arc.back() * std::max(0.0, s - 1.0 / T));
-        const Eigen::Quaterniond reference(trajectory.pose(t).linear());
-        Eigen::Quaterniond orientation = reference;
-        if (tangent.norm() > 1e-12 && axis.allFinite())
+    // The candidate orientations along the route: either end of the body axis ahead, and in space a quarter turn
+    // about it at a time (an L or a plate fits a passage one way round), ranked by their score.
+    std::vector<std::pair<double, Trajectory>> ranked;
+    const unsigned int ends = orientationSearch_ ? 2 : 1,
+                       rolls = orientationSearch_ && scene_->dimension() == 3 ? 4 : 1;
+    for (unsigned int end = 0; end < ends; ++end)
+        for (unsigned int r = 0; r < rolls; ++r)
         {
-            tangent.normalize();
-            const Eigen::Vector3d current = reference * axis;
-            // A body axis has two ends: turn the nearer one, and once chosen keep turning the same one, so that
-            // the orientation does not flip by half a turn between steps where the flow is across the axis.
-            if (heading.isZero() ? current.dot(tangent) < 0.0 : heading.dot(tangent) < 0.0)
-                tangent = -tangent;
-            heading = tangent;
-            const Eigen::Quaterniond aligned = Eigen::Quaterniond::FromTwoVectors(current, tangent) * reference;
-            orientation = reference.slerp(std::min(1.0, 2.5 * std::sin(M_PI * s)), aligned);
+            Trajectory candidate =
+                orientedAlongFlow(*scene_, timeSteps_, route, start, goalPose, end == 1, 0.5 * M_PI * r);
+            const double score = initializationScore(*scene_, si_, candidate);
+            OMPL_DEBUG("%s: flow candidate with the %s end ahead, turned by %u quarter turns: score %.3f",
+                       getName().c_str(), end == 1 ? "farther" : "nearer", r, score);
+            ranked.emplace_back(score, std::move(candidate));
         }
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = orientation.toRotationMatrix();
-        pose.translation() = ee - pose.linear() * b;
-        trajectory.setPose(t, pose, angle);
-        if (d == 2)
-            angle = trajectory.configurations()(2, t);
-    }
-    if (d == 2)  // keep the winding continuous to the goal angle
-        trajectory.configurations()(2, T) = angle + rotation::wrapAngle(trajectory.configurations()(2, T) - angle);
-    for (unsigned int t = 1; t < T; ++t)
-        trajectory.configurations().col(t).head(d) = trajectory.configurations()
-                                                         .col(t)
-                                                         .head(d)
-                                                         .cwiseMax(scene_->lowerBound().head(d))
-                                                         .cwiseMin(scene_->upperBound().head(d));
-    return trajectory;
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    // Only motions that differ: a bar turned about its own axis moves its keypoints nowhere else.
+    std::vector<Trajectory> distinct;
+    const double tolerance = 0.05 * lengthUnit();
+    for (auto &[score, candidate] : ranked)
+        if (std::none_of(distinct.begin(), distinct.end(),
+                         [&](const Trajectory &kept)
+                         { return sameMotion(kept, candidate, scene_->robot(), tolerance); }))
+            distinct.push_back(std::move(candidate));
+    return distinct;
 }
 
 ompl_ip::Trajectory ompl_ip::InteriorPoint::stationaryTrajectory(const Eigen::Isometry3d &start,
@@ -109,16 +197,24 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::stationaryTrajectory(const Eigen::Is
 
 ompl_ip::Trajectory ompl_ip::InteriorPoint::initialTrajectory(const Eigen::Isometry3d &start,
                                                               const Eigen::Isometry3d &goalPose, const MotionGoal &goal,
-                                                              bool perturb)
+                                                              bool perturb, std::vector<Trajectory> *alternatives)
 {
     const unsigned int d = scene_->dimension(), T = timeSteps_;
     Trajectory trajectory = Trajectory::straightLine(start, goalPose, d, T);
+    if (alternatives)
+        alternatives->clear();
     if (initialization_ == Initialization::STATIONARY)
         trajectory = stationaryTrajectory(start, goalPose);
     else if (initialization_ == Initialization::FLOW && !(perturb == false && straightLineIsFree(trajectory)))
     {
-        if (auto flow = flowTrajectory(start, goalPose, goal))
-            trajectory = *flow;
+        std::vector<Trajectory> candidates = flowTrajectories(start, goalPose);
+        if (!candidates.empty())
+        {
+            trajectory = candidates.front();
+            if (alternatives && !perturb)
+                alternatives->assign(std::make_move_iterator(candidates.begin() + 1),
+                                     std::make_move_iterator(candidates.end()));
+        }
         else if (!perturb)
             OMPL_WARN("%s: the geodesic flow does not reach the goal; starting from the straight line",
                       getName().c_str());

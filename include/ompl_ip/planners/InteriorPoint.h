@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ompl_ip
 {
@@ -153,6 +154,17 @@ namespace ompl_ip
         void setRestarts(unsigned int restarts) { restarts_ = restarts; }
         /** \brief How many restarts after the first solve. */
         unsigned int getRestarts() const { return restarts_; }
+        /** \brief Whether the flow initialization ranks several orientations along the route (either end of the
+            body's principal axis ahead; in space also quarter turns about it) and starts from the best; false: the
+            nearer end of the axis only. */
+        void setOrientationSearch(bool search) { orientationSearch_ = search; }
+        /** \brief Whether the flow initialization ranks several orientations. */
+        bool getOrientationSearch() const { return orientationSearch_; }
+        /** \brief How many of the flow's ranked, distinct initial trajectories are solved before the restarts from
+            random perturbations (at least 1: the first solve's). */
+        void setInitialCandidates(unsigned int candidates);
+        /** \brief How many of the flow's ranked initial trajectories are solved before random restarts. */
+        unsigned int getInitialCandidates() const { return initialCandidates_; }
         /** \brief Size of restart perturbations, as a fraction of the workspace extent (positions) and of pi
             (rotations). */
         void setPerturbation(double perturbation);
@@ -315,9 +327,12 @@ namespace ompl_ip
         std::optional<ompl::base::PlannerStatus> readGoal(const ompl::base::State *start, MotionGoal &goal,
                                                           Eigen::Isometry3d &goalPose);
 
-        /** \brief The straight line from start to goal, randomly perturbed when \e perturb. */
+        /** \brief The first trajectory as setInitialization() asks (the flow's best candidate, or the straight line
+            where it is free), randomly perturbed when \e perturb; \e alternatives, when given and not perturbing,
+            receives the flow's other distinct candidates, best first (flowTrajectories()). */
         Trajectory initialTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
-                                     const MotionGoal &goal, bool perturb);
+                                     const MotionGoal &goal, bool perturb,
+                                     std::vector<Trajectory> *alternatives = nullptr);
 
         /** \brief Every step at \e start, but the last at \e goalPose's orientation (its winding in SE(2)). */
         Trajectory stationaryTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose) const;
@@ -340,10 +355,12 @@ namespace ompl_ip
             ompl_ip::Interrupted when \e interrupted returns true before it is done. */
         GeodesicFieldPtr geodesicField(const Eigen::Vector3d &target, const std::function<bool()> &interrupted = {});
 
-        /** \brief A trajectory whose end effector follows the geodesic flow from the start to \e goalPose's;
-            empty when the streamline does not reach it. */
-        std::optional<Trajectory> flowTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
-                                                 const MotionGoal &goal);
+        /** \brief Trajectories whose end effector follows the geodesic flow from the start to \e goalPose's, with
+            the body's principal axis along the flow in the middle of the motion: with either end of the axis ahead,
+            and in space turned by quarter turns about it (setOrientationSearch(); else the nearer end only),
+            ranked by length in the state space plus the depth their keypoints reach into obstacles, and
+            only those whose keypoints move differently. Empty when the streamline does not reach the goal. */
+        std::vector<Trajectory> flowTrajectories(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
 
         /** \brief Optimizes \e trajectory (replaced by the result, rebased) under \e settings: one Ipopt solve, or
             the trust-region sequence (setTrustRegion()); \e anchor re-centres the goal chart before each solve;
@@ -365,6 +382,8 @@ namespace ompl_ip
         unsigned int timeSteps_{50};
         unsigned int maxTimeSteps_{200};
         unsigned int restarts_{1000};
+        bool orientationSearch_{true};
+        unsigned int initialCandidates_{3};
         double perturbation_{0.3};
         unsigned long randomSeed_{0};
         bool anytime_{false};
