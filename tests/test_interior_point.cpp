@@ -350,6 +350,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"restarts", "3"},
                                                        {"orientation_search", "0"},
                                                        {"initial_candidates", "2"},
+                                                       {"route_alternatives", "1"},
                                                        {"perturbation", "0.2"},
                                                        {"random_seed", "7"},
                                                        {"anytime", "1"},
@@ -385,6 +386,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_DOUBLE_EQ(ip->getInnerTolerance(), 0.05);
     EXPECT_FALSE(ip->getOrientationSearch());
     EXPECT_EQ(ip->getInitialCandidates(), 2u);
+    EXPECT_EQ(ip->getRouteAlternatives(), 1u);
     // Bad values are refused with an error, the old value kept.
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);

@@ -1,4 +1,5 @@
 #include "ompl_ip/geodesic/GeodesicField.h"
+#include "ompl_ip/geodesic/GridShortestPaths.h"
 
 #include <cmath>
 #include <functional>
@@ -122,56 +123,6 @@ std::vector<Eigen::Vector3d> ompl_ip::GeodesicField::streamline(const Eigen::Vec
 
 std::vector<Eigen::Vector3d> ompl_ip::GeodesicField::descent(const Eigen::Vector3d &start) const
 {
-    const RegularGrid &grid = spline_->grid();
-    const Eigen::VectorXd &values = nodeDistances();
-    const int nz = grid.counts[2];
-    // The reached node nearest the start, within two cells.
-    const Eigen::Vector3d cell = (start - grid.origin) / grid.spacing;
-    const int ci = static_cast<int>(std::lround(cell.x())), cj = static_cast<int>(std::lround(cell.y())),
-              ck = nz > 1 ? static_cast<int>(std::lround(cell.z())) : 0;
-    std::size_t current = grid.size();
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = std::max(0, ck - 2); k <= std::min(nz - 1, ck + 2); ++k)
-        for (int j = std::max(0, cj - 2); j <= std::min(grid.counts[1] - 1, cj + 2); ++j)
-            for (int i = std::max(0, ci - 2); i <= std::min(grid.counts[0] - 1, ci + 2); ++i)
-            {
-                const std::size_t index = grid.index(i, j, k);
-                const double d = (grid.position(i, j, k) - start).squaredNorm();
-                if (reached_[index] && d < best)
-                {
-                    best = d;
-                    current = index;
-                }
-            }
-    if (current == grid.size())
-        return {};
-    std::vector<Eigen::Vector3d> points{start};
-    while (true)
-    {
-        const int i = static_cast<int>(current % grid.counts[0]);
-        const int j = static_cast<int>((current / grid.counts[0]) % grid.counts[1]);
-        const int k = static_cast<int>(current / (static_cast<std::size_t>(grid.counts[0]) * grid.counts[1]));
-        points.push_back(grid.position(i, j, k));
-        if ((points.back() - goal_).norm() <= kStreamlineFinish * grid.spacing)
-        {
-            points.push_back(goal_);
-            return points;
-        }
-        std::size_t next = current;
-        for (int dk = (nz > 1 ? -1 : 0); dk <= (nz > 1 ? 1 : 0); ++dk)
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di)
-                {
-                    const int a = i + di, b = j + dj, c = k + dk;
-                    if (a < 0 || b < 0 || c < 0 || a >= grid.counts[0] || b >= grid.counts[1] || c >= nz)
-                        continue;
-                    const std::size_t neighbour = grid.index(a, b, c);
-                    if (reached_[neighbour] &&
-                        values[static_cast<Eigen::Index>(neighbour)] < values[static_cast<Eigen::Index>(next)])
-                        next = neighbour;
-                }
-        if (next == current)
-            return {};  // a local minimum of the node values short of the goal
-        current = next;
-    }
+    return GridShortestPaths::descend(spline_->grid(), nodeDistances(), reached_, start, goal_,
+                                      kStreamlineFinish * spacing());
 }

@@ -1,6 +1,7 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geodesic/AlternativeRoutes.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/optimization/TrustRegionSolver.h"
 #include "ompl_ip/planners/KeypointGoal.h"
@@ -78,6 +79,8 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<bool>("orientation_search", this, &P::setOrientationSearch, &P::getOrientationSearch, "0,1");
     declareParam<unsigned int>("initial_candidates", this, &P::setInitialCandidates, &P::getInitialCandidates,
                                "1:1:16");
+    declareParam<unsigned int>("route_alternatives", this, &P::setRouteAlternatives, &P::getRouteAlternatives,
+                               "0:1:16");
     declareParam<double>("perturbation", this, &P::setPerturbation, &P::getPerturbation, "0.:0.05:1.");
     declareParam<unsigned long>("random_seed", this, &P::setRandomSeed, &P::getRandomSeed, "0:1:1000000");
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
@@ -628,6 +631,36 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     };
     unsigned int restarts = 0;
     std::size_t nextAlternative = 0;
+    // Other routes, each avoiding the narrowest passage of every route before it (route_alternatives).
+    std::vector<ClosedPassage> closed;
+    std::vector<Eigen::Vector3d> lastRoute;
+    unsigned int routes = 0;
+    const auto anotherRoute = [&]() -> std::optional<Trajectory>
+    {
+        if (routes >= routeAlternatives_ || initialPath_ || initialization_ != Initialization::FLOW || !settings.field)
+            return std::nullopt;
+        ++routes;
+        if (lastRoute.empty())
+            lastRoute = flowRoute(startPose, goalPose);
+        const std::optional<ClosedPassage> passage = narrowestPassage(*scene_, *settings.field, lastRoute);
+        if (!passage)
+        {
+            routes = routeAlternatives_;  // no passage to close: no other route either
+            return std::nullopt;
+        }
+        closed.push_back(*passage);
+        lastRoute = routeAvoiding(*settings.field, closed, startPose * effector);
+        std::vector<Trajectory> candidates = trajectoriesAlong(lastRoute, startPose, goalPose);
+        OMPL_DEBUG("%s: route %u avoiding the passage at (%g, %g, %g), radius %g: %s", getName().c_str(), routes,
+                   passage->centre.x(), passage->centre.y(), passage->centre.z(), passage->radius,
+                   candidates.empty() ? "none" : "found");
+        if (candidates.empty())
+        {
+            routes = routeAlternatives_;
+            return std::nullopt;
+        }
+        return std::move(candidates.front());
+    };
     while (!ptc())
     {
         Trajectory result = trajectory;
@@ -683,6 +716,8 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             trajectory = first;
         else if (nextAlternative < alternatives.size())
             trajectory = alternatives[nextAlternative++];
+        else if (std::optional<Trajectory> other = anotherRoute())
+            trajectory = *other;
         else
             trajectory = initialTrajectory(startPose, goalPose, goal, true);
         anchor(trajectory);

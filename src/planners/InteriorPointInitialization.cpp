@@ -139,17 +139,33 @@ namespace
     }
 }  // namespace
 
-std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectories(const Eigen::Isometry3d &start,
-                                                                          const Eigen::Isometry3d &goalPose)
+std::vector<Eigen::Vector3d> ompl_ip::InteriorPoint::flowRoute(const Eigen::Isometry3d &start,
+                                                               const Eigen::Isometry3d &goalPose)
 {
     const Eigen::Vector3d &b = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const GeodesicFieldPtr field = geodesicField(goalPose * b);
-    FlowRoute route;
-    route.points = field->streamline(start * b, 0.5 * field->spacing());
-    if (route.points.size() < 2 || (route.points.back() - field->goal()).norm() > 1e-9)
-        route.points = field->descent(start * b);  // the spline misled the streamline: down the node values instead
-    if (route.points.size() < 2 || (route.points.back() - field->goal()).norm() > 1e-9)
+    std::vector<Eigen::Vector3d> points = field->streamline(start * b, 0.5 * field->spacing());
+    if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
+        points = field->descent(start * b);  // the spline misled the streamline: down the node values instead
+    if (points.size() < 2 || (points.back() - field->goal()).norm() > 1e-9)
         return {};
+    return points;
+}
+
+std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectories(const Eigen::Isometry3d &start,
+                                                                          const Eigen::Isometry3d &goalPose)
+{
+    return trajectoriesAlong(flowRoute(start, goalPose), start, goalPose);
+}
+
+std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const std::vector<Eigen::Vector3d> &points,
+                                                                           const Eigen::Isometry3d &start,
+                                                                           const Eigen::Isometry3d &goalPose)
+{
+    if (points.size() < 2)
+        return {};
+    FlowRoute route;
+    route.points = points;
     route.arc.assign(1, 0.0);
     for (std::size_t i = 1; i < route.points.size(); ++i)
         route.arc.push_back(route.arc.back() + (route.points[i] - route.points[i - 1]).norm());

@@ -165,6 +165,13 @@ namespace ompl_ip
         void setInitialCandidates(unsigned int candidates);
         /** \brief How many of the flow's ranked initial trajectories are solved before random restarts. */
         unsigned int getInitialCandidates() const { return initialCandidates_; }
+        /** \brief How many other routes the flow initialization tries after its candidates, before random
+            perturbations: each the shortest way on the field's grid that avoids the narrowest passage of every
+            route before it (another hole, the other way round an obstacle; routeAvoiding()), from its best
+            orientation. */
+        void setRouteAlternatives(unsigned int routes) { routeAlternatives_ = routes; }
+        /** \brief How many other routes are tried before random perturbations. */
+        unsigned int getRouteAlternatives() const { return routeAlternatives_; }
         /** \brief Size of restart perturbations, as a fraction of the workspace extent (positions) and of pi
             (rotations). */
         void setPerturbation(double perturbation);
@@ -362,6 +369,14 @@ namespace ompl_ip
             only those whose keypoints move differently. Empty when the streamline does not reach the goal. */
         std::vector<Trajectory> flowTrajectories(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
 
+        /** \brief The end effector's route down the geodesic flow from \e start to \e goalPose's (the streamline,
+            or the descent over the grid's nodes where the streamline stops short); empty when neither reaches. */
+        std::vector<Eigen::Vector3d> flowRoute(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
+
+        /** \brief The ranked, distinct trajectories whose end effector follows \e route (flowTrajectories()). */
+        std::vector<Trajectory> trajectoriesAlong(const std::vector<Eigen::Vector3d> &route,
+                                                  const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
+
         /** \brief Optimizes \e trajectory (replaced by the result, rebased) under \e settings: one Ipopt solve, or
             the trust-region sequence (setTrustRegion()); \e anchor re-centres the goal chart before each solve;
             \e accept tells a solution (TrustRegionSolver::solve()'s fallback to a feasible round end). */
@@ -384,6 +399,7 @@ namespace ompl_ip
         unsigned int restarts_{1000};
         bool orientationSearch_{true};
         unsigned int initialCandidates_{3};
+        unsigned int routeAlternatives_{2};
         double perturbation_{0.3};
         unsigned long randomSeed_{0};
         bool anytime_{false};
