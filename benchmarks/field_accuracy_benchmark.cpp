@@ -32,11 +32,16 @@
 int main(int argc, char **argv)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    if (argc < 2)
+    const auto usage = []
     {
-        std::fprintf(stderr, "usage: field_accuracy_benchmark FILE.cfg...\n");
+        std::fprintf(stderr, "usage: field_accuracy_benchmark [--resolution N] FILE.cfg...\n");
         return 2;
-    }
+    };
+    if (argc < 2)
+        return usage();
+    for (int a = 1; a < argc; ++a)
+        if (std::string(argv[a]) == "--help" || std::string(argv[a]) == "-h")
+            return usage();
     std::printf(
         "| problem | d | field nodes | spacing | setup (s) | Dijkstra nodes | Dijkstra (s) | compared | mean "
         "error | 90th pct error | leaks | unreached |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -45,7 +50,14 @@ int main(int argc, char **argv)
     {
         if (std::string(argv[a]) == "--resolution" && a + 1 < argc)
         {
-            resolution = static_cast<unsigned int>(std::stoul(argv[++a]));
+            const std::string value = argv[++a];
+            if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos || value.size() > 6)
+            {
+                std::fprintf(stderr, "field_accuracy_benchmark: --resolution takes a node count, not '%s'\n",
+                             value.c_str());
+                return usage();
+            }
+            resolution = static_cast<unsigned int>(std::stoul(value));
             continue;
         }
         try
