@@ -18,6 +18,9 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    /** \brief How much lower (relative) another flow candidate's score must be to go before the least turned one. */
+    constexpr double kInitialCandidateMargin = 0.05;
+
     /** \brief The end effector's route down the geodesic flow: points from the start to the goal and their arc
         lengths. */
     struct FlowRoute
@@ -185,6 +188,14 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const
                        getName().c_str(), end == 1 ? "farther" : "nearer", r, score);
             ranked.emplace_back(score, std::move(candidate));
         }
+    // The least turned alignment (the nearer end ahead, no turn about the axis: ranked[0]) stays first unless
+    // another candidate scores clearly better, by kInitialCandidateMargin: a few percent is within what the optimizer
+    // changes anyway, and on OMPL.app's cubicles and Abstract such a choice cost 1.3-1.7 times the iterations, where a
+    // turn the long way round (random_slot_4: 27 % longer) is what the ranking is for.
+    const double leastTurned = ranked.front().first;
+    for (auto &entry : ranked)
+        if (&entry != &ranked.front() && entry.first > (1.0 - kInitialCandidateMargin) * leastTurned)
+            entry.first = std::max(entry.first, leastTurned);
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
     // Only motions that differ: a bar turned about its own axis moves its keypoints nowhere else.
     std::vector<Trajectory> distinct;
