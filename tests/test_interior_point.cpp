@@ -346,6 +346,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"mu_strategy", "monotone"},
                                                        {"tolerance", "0.001"},
                                                        {"max_iterations", "50"},
+                                                       {"stall_iterations", "7"},
+                                                       {"stall_tolerance", "0.002"},
                                                        {"hessian_mode", "limited_memory"},
                                                        {"restarts", "3"},
                                                        {"orientation_search", "0"},
@@ -387,6 +389,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_FALSE(ip->getOrientationSearch());
     EXPECT_EQ(ip->getInitialCandidates(), 2u);
     EXPECT_EQ(ip->getRouteAlternatives(), 1u);
+    EXPECT_EQ(ip->getStallIterations(), 7);
+    EXPECT_DOUBLE_EQ(ip->getStallTolerance(), 0.002);
     // Bad values are refused with an error, the old value kept.
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);
@@ -394,6 +398,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"interior_fraction", "1.5"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"warm_push", "0"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"initial_candidates", "0"}}), InputError);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"stall_iterations", "0"}}), InputError);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"stall_tolerance", "-1"}}), InputError);
     EXPECT_EQ(ip->getInitialCandidates(), 2u);
     EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
     EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);

@@ -72,6 +72,8 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<double>("inner_tolerance", this, &P::setInnerTolerance, &P::getInnerTolerance, "1e-8:1e-3:1.");
     declareParam<std::string>("mu_strategy", this, &P::setMuStrategy, &P::getMuStrategy, "adaptive,monotone");
     declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
+    declareParam<int>("stall_iterations", this, &P::setStallIterations, &P::getStallIterations, "1:1:100");
+    declareParam<double>("stall_tolerance", this, &P::setStallTolerance, &P::getStallTolerance, "0.:1e-3:0.1");
     declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
     declareParam<std::string>("hessian_mode", this, &P::setHessianMode, &P::getHessianMode,
                               "gauss_newton,limited_memory");
@@ -146,6 +148,16 @@ void ompl_ip::InteriorPoint::setSoftminTemperature(double temperature)
 void ompl_ip::InteriorPoint::setTolerance(double tolerance)
 {
     ipopt_.tolerance = positive("tolerance", tolerance);
+}
+
+void ompl_ip::InteriorPoint::setStallIterations(int iterations)
+{
+    ipopt_.stallIterations = atLeastOne("stall_iterations", iterations);
+}
+
+void ompl_ip::InteriorPoint::setStallTolerance(double tolerance)
+{
+    ipopt_.stallTolerance = nonNegative("stall_tolerance", tolerance);
 }
 
 void ompl_ip::InteriorPoint::setRoundIterations(int iterations)

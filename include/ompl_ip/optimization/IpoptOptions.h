@@ -17,7 +17,7 @@ namespace ompl_ip
         int acceptableIterations{5};         //!< `acceptable_iter`
         int maxIterations{300};              //!< `max_iter`
         int printLevel{0};                   //!< `print_level` (0: silent)
-        int stallIterations{10};             //!< stop once feasible and the objective changed by less than
+        int stallIterations{5};              //!< stop once feasible and the objective changed by less than
         double stallTolerance{1e-3};         //!< stallTolerance (relative) over stallIterations; 0 disables
         bool limitedMemory{false};           //!< `hessian_approximation limited-memory` instead of Gauss-Newton
         std::string muStrategy{"adaptive"};  //!< `mu_strategy`

@@ -142,6 +142,15 @@ namespace ompl_ip
         void setTolerance(double tolerance);
         /** \brief Ipopt's convergence tolerance. */
         double getTolerance() const { return ipopt_.tolerance; }
+        /** \brief A solve (or a round) stops once it is feasible and its objective changed by less than
+            stall_tolerance (relative) over this many iterations (5). */
+        void setStallIterations(int iterations);
+        /** \brief The stall test's window. */
+        int getStallIterations() const { return ipopt_.stallIterations; }
+        /** \brief The stall test's relative objective change (1e-3; 0 disables the test). */
+        void setStallTolerance(double tolerance);
+        /** \brief The stall test's relative objective change. */
+        double getStallTolerance() const { return ipopt_.stallTolerance; }
         /** \brief Ipopt's iteration cap per solve. */
         void setMaxIterations(unsigned int iterations);
         /** \brief Ipopt's iteration cap per solve. */
