@@ -36,6 +36,22 @@ namespace
         return goal;
     }
 
+    /** The planner on the planar \e problem from its start to its goal state, set up. */
+    std::shared_ptr<InteriorPoint> plannerOn(const Problem &problem)
+    {
+        auto si = createSpaceInformation(problem.scene);
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        ompl::base::ScopedState<> start(si), goalState(si);
+        rigid_body::poseToState(problem.start, start.get(), 2);
+        rigid_body::poseToState(problem.goal, goalState.get(), 2);
+        pdef->setStartAndGoalStates(start, goalState);
+        auto planner = std::make_shared<InteriorPoint>(si, problem.scene);
+        planner->setProblemDefinition(pdef);
+        planner->setRandomSeed(1);
+        planner->setup();
+        return planner;
+    }
+
     /** planar_narrow's problem from the planner's own first trajectory, with the planner's settings. */
     struct NarrowProblem
     {
@@ -46,18 +62,10 @@ namespace
 
         NarrowProblem()
         {
-            auto si = createSpaceInformation(problem.scene);
-            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            ompl::base::ScopedState<> start(si), goalState(si);
-            rigid_body::poseToState(problem.start, start.get(), 2);
-            rigid_body::poseToState(problem.goal, goalState.get(), 2);
-            pdef->setStartAndGoalStates(start, goalState);
-            InteriorPoint planner(si, problem.scene);
-            planner.setProblemDefinition(pdef);
-            planner.setup();
-            initial = planner.firstTrajectory();
-            settings = planner.scaledSettings();
-            settings.field = planner.problemField();
+            const std::shared_ptr<InteriorPoint> planner = plannerOn(problem);
+            initial = planner->firstTrajectory();
+            settings = planner->scaledSettings();
+            settings.field = planner->problemField();
             goal = poseGoal(problem, initial);
         }
     };
@@ -293,20 +301,11 @@ box.1 = -0.0184 -1.0548 0.6718 3.8904
 box.2 = -0.0184 2.0293 0.6718 1.9415
 )";
 
-    /** The planner on \e problem from its start to its goal state, set up. */
+    /** The planner on \e problem, ranking the flow's orientations or not. */
     std::shared_ptr<InteriorPoint> plannerOn(const Problem &problem, bool orientationSearch)
     {
-        auto si = createSpaceInformation(problem.scene);
-        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-        ompl::base::ScopedState<> start(si), goalState(si);
-        rigid_body::poseToState(problem.start, start.get(), 2);
-        rigid_body::poseToState(problem.goal, goalState.get(), 2);
-        pdef->setStartAndGoalStates(start, goalState);
-        auto planner = std::make_shared<InteriorPoint>(si, problem.scene);
-        planner->setProblemDefinition(pdef);
+        std::shared_ptr<InteriorPoint> planner = plannerOn(problem);
         planner->setOrientationSearch(orientationSearch);
-        planner->setRandomSeed(1);
-        planner->setup();
         return planner;
     }
 
