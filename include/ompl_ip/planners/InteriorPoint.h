@@ -28,8 +28,9 @@ namespace ompl_ip
         (KOMO-style cliques, C-space acceleration objective, one softmin collision inequality per time step and
         per midpoint, an equality goal constraint) by Ipopt's primal-dual interior-point method with a sparse
         constraint Jacobian and a banded Gauss-Newton Hessian. It starts from the straight line in C-space (or
-        a path given by setInitialPath()); when a solve fails, it restarts from a randomly perturbed straight
-        line, until the termination condition fires. Every result is checked independently (PathVerifier on the
+        a path given by setInitialPath(), or with the default flow initialization the best of several orientations
+        along the geodesic flow's route); when a solve fails, it restarts from the other candidates, then from
+        routes through other passages, then from random perturbations, until the termination condition fires. Every result is checked independently (PathVerifier on the
         true geometry, and OMPL's own motion validator): only a path that passes is reported as an exact
         solution. If the optimum clips an obstacle between time steps, the trajectory is refined (twice the
         time steps, up to max_time_steps) and solved again rather than reported.
