@@ -32,8 +32,9 @@ namespace ompl_ip
         along the geodesic flow's route); when a solve fails, it restarts from the other candidates, then from
         routes through other passages, then from random perturbations, until the termination condition fires.
         Every result is checked independently (PathVerifier on the true geometry, and OMPL's own motion
-        validator): only a path that passes is reported as an exact solution. If the optimum clips an obstacle between time steps, the trajectory is refined (twice the
-        time steps, up to max_time_steps) and solved again rather than reported.
+        validator): only a path that passes is reported as an exact solution. If the optimum clips an obstacle
+        between time steps, the trajectory is refined (twice the time steps, up to max_time_steps) and solved
+        again rather than reported.
 
         Goals: ompl::base::GoalState (the trajectory ends exactly at the goal state), KeypointGoal (the end
         effector at a point, orientation free), and any other GoalSampleableRegion (a sampled goal state).
