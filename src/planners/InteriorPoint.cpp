@@ -1,7 +1,6 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/PathVerifier.h"
-#include "ompl_ip/geodesic/AlternativeRoutes.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/optimization/TrustRegionSolver.h"
 #include "ompl_ip/planners/KeypointGoal.h"
@@ -491,23 +490,6 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
     return result;
 }
 
-ompl_ip::Trajectory ompl_ip::InteriorPoint::firstTrajectory()
-{
-    checkValidity();
-    OMPL_IP_REQUIRE(pdef_->getStartStateCount() > 0 && si_->isValid(pdef_->getStartState(0)),
-                    getName() + ": no valid start state");
-    const ob::State *start = pdef_->getStartState(0);
-    MotionGoal goal;
-    Eigen::Isometry3d goalPose;
-    OMPL_IP_REQUIRE(!readGoal(start, goal, goalPose), getName() + ": no usable goal");
-    const unsigned int d = scene_->dimension();
-    if (initialPath_)
-        return Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_));
-    if (!rng_)
-        rng_ = randomSeed_ ? std::make_unique<ompl::RNG>(randomSeed_) : std::make_unique<ompl::RNG>();
-    return initialTrajectory(rigid_body::stateToPose(start, d), goalPose, goal, false);
-}
-
 bool ompl_ip::InteriorPoint::pathIsValid(const og::PathGeometric &path, std::string &reason) const
 {
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
@@ -600,8 +582,6 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     std::vector<Trajectory> alternatives;  // the flow's other candidates, solved before random restarts
     Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_))
                                          : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
-    if (alternatives.size() + 1 > initialCandidates_)
-        alternatives.erase(alternatives.begin() + (initialCandidates_ - 1), alternatives.end());
     anchor(trajectory);
 
     // A trajectory as the path OMPL gets (ending exactly at a goal state), whether it reaches the goal (and how
@@ -632,7 +612,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     // rows' barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
     // inside a passage (wall_hole_L's L) can get stuck on that where the relaxation reaches a path the independent
     // check accepts. The first restart is the relaxation from the first trajectory; then the flow's other candidates
-    // (initial_candidates), then random perturbations.
+    // and other routes, then random perturbations.
     const Trajectory first = trajectory;
     const auto sampling = [&](unsigned int restart)
     {
@@ -643,36 +623,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     };
     unsigned int restarts = 0;
     std::size_t nextAlternative = 0;
-    // Other routes, each avoiding the narrowest passage of every route before it (route_alternatives).
-    std::vector<ClosedPassage> closed;
-    std::vector<Eigen::Vector3d> lastRoute;
-    unsigned int routes = 0;
-    const auto anotherRoute = [&]() -> std::optional<Trajectory>
-    {
-        if (routes >= routeAlternatives_ || initialPath_ || initialization_ != Initialization::FLOW || !settings.field)
-            return std::nullopt;
-        ++routes;
-        if (lastRoute.empty())
-            lastRoute = flowRoute(startPose, goalPose);
-        const std::optional<ClosedPassage> passage = narrowestPassage(*scene_, *settings.field, lastRoute);
-        if (!passage)
-        {
-            routes = routeAlternatives_;  // no passage to close: no other route either
-            return std::nullopt;
-        }
-        closed.push_back(*passage);
-        lastRoute = routeAvoiding(*settings.field, closed, startPose * effector);
-        std::vector<Trajectory> candidates = trajectoriesAlong(lastRoute, startPose, goalPose);
-        OMPL_DEBUG("%s: route %u avoiding the passage at (%g, %g, %g), radius %g: %s", getName().c_str(), routes,
-                   passage->centre.x(), passage->centre.y(), passage->centre.z(), passage->radius,
-                   candidates.empty() ? "none" : "found");
-        if (candidates.empty())
-        {
-            routes = routeAlternatives_;
-            return std::nullopt;
-        }
-        return std::move(candidates.front());
-    };
+    RouteSearch routeSearch;  // other routes, each avoiding the passages of the routes before it
     while (!ptc())
     {
         Trajectory result = trajectory;
@@ -728,7 +679,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             trajectory = first;
         else if (nextAlternative < alternatives.size())
             trajectory = alternatives[nextAlternative++];
-        else if (std::optional<Trajectory> other = anotherRoute())
+        else if (std::optional<Trajectory> other = anotherRoute(routeSearch, startPose, goalPose, settings.field))
             trajectory = *other;
         else
             trajectory = initialTrajectory(startPose, goalPose, goal, true);

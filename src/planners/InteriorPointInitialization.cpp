@@ -2,9 +2,11 @@
 // streamline (or descent), the perturbed restarts, and the time steps along a given path.
 
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/geodesic/AlternativeRoutes.h"
 #include "ompl_ip/geodesic/GeodesicField.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/robot/Rotation.h"
+#include "ompl_ip/util/Exception.h"
 
 #include <ompl/util/Console.h>
 
@@ -238,9 +240,10 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::initialTrajectory(const Eigen::Isome
         if (!candidates.empty())
         {
             trajectory = candidates.front();
+            const std::size_t kept = std::min<std::size_t>(candidates.size(), initialCandidates_);
             if (alternatives && !perturb)
                 alternatives->assign(std::make_move_iterator(candidates.begin() + 1),
-                                     std::make_move_iterator(candidates.end()));
+                                     std::make_move_iterator(candidates.begin() + kept));
         }
         else if (!perturb)
             OMPL_WARN("%s: the geodesic flow does not reach the goal; starting from the straight line",
@@ -300,4 +303,51 @@ unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path) c
     const double steps = std::ceil(travel / (4.0 * robot.minRadius()));
     return static_cast<unsigned int>(
         std::clamp(steps, static_cast<double>(timeSteps_), static_cast<double>(std::max(timeSteps_, maxTimeSteps_))));
+}
+
+ompl_ip::Trajectory ompl_ip::InteriorPoint::firstTrajectory()
+{
+    checkValidity();
+    OMPL_IP_REQUIRE(pdef_->getStartStateCount() > 0 && si_->isValid(pdef_->getStartState(0)),
+                    getName() + ": no valid start state");
+    const ob::State *start = pdef_->getStartState(0);
+    MotionGoal goal;
+    Eigen::Isometry3d goalPose;
+    OMPL_IP_REQUIRE(!readGoal(start, goal, goalPose), getName() + ": no usable goal");
+    const unsigned int d = scene_->dimension();
+    if (initialPath_)
+        return Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_));
+    if (!rng_)
+        rng_ = randomSeed_ ? std::make_unique<ompl::RNG>(randomSeed_) : std::make_unique<ompl::RNG>();
+    return initialTrajectory(rigid_body::stateToPose(start, d), goalPose, goal, false);
+}
+
+std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::anotherRoute(RouteSearch &search,
+                                                                        const Eigen::Isometry3d &start,
+                                                                        const Eigen::Isometry3d &goalPose,
+                                                                        const GeodesicFieldPtr &field)
+{
+    if (search.routes >= routeAlternatives_ || initialPath_ || initialization_ != Initialization::FLOW || !field)
+        return std::nullopt;
+    ++search.routes;
+    if (search.lastRoute.empty())
+        search.lastRoute = flowRoute(start, goalPose);
+    const std::optional<ClosedPassage> passage = narrowestPassage(*scene_, *field, search.lastRoute);
+    std::vector<Trajectory> candidates;
+    if (passage)
+    {
+        search.closed.push_back(*passage);
+        const Eigen::Vector3d &b = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
+        search.lastRoute = routeAvoiding(*field, search.closed, start * b);
+        candidates = trajectoriesAlong(search.lastRoute, start, goalPose);
+        OMPL_DEBUG("%s: route %u avoiding the passage at (%g, %g, %g), radius %g: %s", getName().c_str(), search.routes,
+                   passage->centre.x(), passage->centre.y(), passage->centre.z(), passage->radius,
+                   candidates.empty() ? "none" : "found");
+    }
+    if (candidates.empty())  // no passage to close, or no way round the closed ones: no other route either
+    {
+        search.routes = routeAlternatives_;
+        return std::nullopt;
+    }
+    return std::move(candidates.front());
 }

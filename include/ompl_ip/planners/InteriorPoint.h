@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_PLANNERS_INTERIOR_POINT_
 #define OMPL_IP_PLANNERS_INTERIOR_POINT_
 
+#include "ompl_ip/geodesic/AlternativeRoutes.h"
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/optimization/IpoptOptions.h"
 #include "ompl_ip/optimization/MotionProblem.h"
@@ -347,7 +348,8 @@ namespace ompl_ip
 
         /** \brief The first trajectory as setInitialization() asks (the flow's best candidate, or the straight line
             where it is free), randomly perturbed when \e perturb; \e alternatives, when given and not perturbing,
-            receives the flow's other distinct candidates, best first (flowTrajectories()). */
+            receives the flow's other distinct candidates, best first (flowTrajectories()), up to
+            initial_candidates in all. */
         Trajectory initialTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
                                      const MotionGoal &goal, bool perturb,
                                      std::vector<Trajectory> *alternatives = nullptr);
@@ -383,6 +385,20 @@ namespace ompl_ip
         /** \brief The end effector's route down the geodesic flow from \e start to \e goalPose's (the streamline,
             or the descent over the grid's nodes where the streamline stops short); empty when neither reaches. */
         std::vector<Eigen::Vector3d> flowRoute(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
+
+        /** \brief The routes tried so far after the flow's own (anotherRoute()). */
+        struct RouteSearch
+        {
+            std::vector<ClosedPassage> closed;       //!< the passages closed so far
+            std::vector<Eigen::Vector3d> lastRoute;  //!< the last route found (empty: the flow's not yet traced)
+            unsigned int routes{0};                  //!< how many were asked for
+        };
+
+        /** \brief The best trajectory along the next route of \e search: the shortest way on \e field's grid that
+            avoids the narrowest passage of every route before it (routeAvoiding()); none after route_alternatives
+            of them, or when no passage is left to close or no way round the closed ones. */
+        std::optional<Trajectory> anotherRoute(RouteSearch &search, const Eigen::Isometry3d &start,
+                                               const Eigen::Isometry3d &goalPose, const GeodesicFieldPtr &field);
 
         /** \brief The ranked, distinct trajectories whose end effector follows \e route (flowTrajectories()). */
         std::vector<Trajectory> trajectoriesAlong(const std::vector<Eigen::Vector3d> &route,
