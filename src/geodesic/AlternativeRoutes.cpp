@@ -93,30 +93,19 @@ std::vector<Eigen::Vector3d> ompl_ip::routeAvoiding(const GeodesicField &field,
         for (int j = 0; j < grid.counts[1]; ++j)
             for (int i = 0; i < grid.counts[0]; ++i)
             {
-                const std::size_t index = grid.index(i, j, k);
-                if (!allowed[index])
-                    continue;
                 const Eigen::Vector3d p = grid.position(i, j, k);
                 for (const ClosedPassage &passage : closed)
                     if ((p - passage.centre).norm() <= passage.radius)
-                        allowed[index] = 0;
+                        allowed[grid.index(i, j, k)] = 0;
             }
-    // The allowed node nearest the goal is the source of the search.
-    std::size_t source = grid.size();
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < grid.counts[2]; ++k)
-        for (int j = 0; j < grid.counts[1]; ++j)
-            for (int i = 0; i < grid.counts[0]; ++i)
-            {
-                const std::size_t index = grid.index(i, j, k);
-                const double d = (grid.position(i, j, k) - field.goal()).squaredNorm();
-                if (allowed[index] && d < best)
-                {
-                    best = d;
-                    source = index;
-                }
-            }
-    if (source == grid.size() || std::sqrt(best) > 2.0 * grid.spacing)
+    // The search starts at the allowed node nearest the goal, within two spacings of it.
+    const std::size_t source = GridShortestPaths::nearestAllowed(grid, allowed, field.goal());
+    if (source == grid.size())
+        return {};
+    const int si = static_cast<int>(source % grid.counts[0]);
+    const int sj = static_cast<int>((source / grid.counts[0]) % grid.counts[1]);
+    const int sk = static_cast<int>(source / (static_cast<std::size_t>(grid.counts[0]) * grid.counts[1]));
+    if ((grid.position(si, sj, sk) - field.goal()).norm() > 2.0 * grid.spacing)
         return {};
     const GridShortestPaths paths(grid, allowed, 1);
     const Eigen::VectorXd distances = paths.distance(source);

@@ -92,6 +92,31 @@ Eigen::VectorXd ompl_ip::GridShortestPaths::distance(const Eigen::Vector3d &sour
     return distance(grid_.index(ijk[0], ijk[1], ijk[2]));
 }
 
+std::size_t ompl_ip::GridShortestPaths::nearestAllowed(const RegularGrid &grid,
+                                                       const std::vector<std::uint8_t> &allowed,
+                                                       const Eigen::Vector3d &p)
+{
+    const int nz = grid.counts[2];
+    const Eigen::Vector3d cell = (p - grid.origin) / grid.spacing;
+    const int ci = static_cast<int>(std::lround(cell.x())), cj = static_cast<int>(std::lround(cell.y())),
+              ck = nz > 1 ? static_cast<int>(std::lround(cell.z())) : 0;
+    std::size_t nearest = grid.size();
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = std::max(0, ck - 2); k <= std::min(nz - 1, ck + 2); ++k)
+        for (int j = std::max(0, cj - 2); j <= std::min(grid.counts[1] - 1, cj + 2); ++j)
+            for (int i = std::max(0, ci - 2); i <= std::min(grid.counts[0] - 1, ci + 2); ++i)
+            {
+                const std::size_t index = grid.index(i, j, k);
+                const double d = (grid.position(i, j, k) - p).squaredNorm();
+                if (allowed[index] && d < best)
+                {
+                    best = d;
+                    nearest = index;
+                }
+            }
+    return nearest;
+}
+
 std::vector<Eigen::Vector3d> ompl_ip::GridShortestPaths::descend(const RegularGrid &grid, const Eigen::VectorXd &values,
                                                                  const std::vector<std::uint8_t> &allowed,
                                                                  const Eigen::Vector3d &start,
@@ -100,24 +125,7 @@ std::vector<Eigen::Vector3d> ompl_ip::GridShortestPaths::descend(const RegularGr
     OMPL_IP_REQUIRE(values.size() == static_cast<Eigen::Index>(grid.size()) && allowed.size() == grid.size(),
                     "GridShortestPaths::descend: one value and one flag per node");
     const int nz = grid.counts[2];
-    // The allowed node nearest the start, within two cells.
-    const Eigen::Vector3d cell = (start - grid.origin) / grid.spacing;
-    const int ci = static_cast<int>(std::lround(cell.x())), cj = static_cast<int>(std::lround(cell.y())),
-              ck = nz > 1 ? static_cast<int>(std::lround(cell.z())) : 0;
-    std::size_t current = grid.size();
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = std::max(0, ck - 2); k <= std::min(nz - 1, ck + 2); ++k)
-        for (int j = std::max(0, cj - 2); j <= std::min(grid.counts[1] - 1, cj + 2); ++j)
-            for (int i = std::max(0, ci - 2); i <= std::min(grid.counts[0] - 1, ci + 2); ++i)
-            {
-                const std::size_t index = grid.index(i, j, k);
-                const double d = (grid.position(i, j, k) - start).squaredNorm();
-                if (allowed[index] && d < best)
-                {
-                    best = d;
-                    current = index;
-                }
-            }
+    std::size_t current = nearestAllowed(grid, allowed, start);
     if (current == grid.size())
         return {};
     std::vector<Eigen::Vector3d> points{start};

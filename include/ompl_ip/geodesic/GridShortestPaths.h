@@ -44,10 +44,15 @@ namespace ompl_ip
         /** \brief The same from the node nearest to the point \e source (it must be free). */
         Eigen::VectorXd distance(const Eigen::Vector3d &source) const;
 
-        /** \brief Grid nodes from the allowed node nearest \e start (within two cells), each the allowed neighbour
-            (26- or 8-neighbourhood) with the smallest of \e values, until one is within \e finish of \e goal, then
-            \e goal itself; \e start first. Empty when no allowed node is within two cells of \e start or the descent
-            stops short of the goal (a local minimum, or only infinite values around). */
+        /** \brief The allowed node nearest \e p among those within two cells of it (a linear index), or
+            grid.size() when there is none. */
+        static std::size_t nearestAllowed(const RegularGrid &grid, const std::vector<std::uint8_t> &allowed,
+                                          const Eigen::Vector3d &p);
+
+        /** \brief Grid nodes from the allowed node nearest \e start (within two cells, nearestAllowed()), each the
+           allowed neighbour (26- or 8-neighbourhood) with the smallest of \e values, until one is within \e finish of
+           \e goal, then \e goal itself; \e start first. Empty when no allowed node is within two cells of \e start or
+           the descent stops short of the goal (a local minimum, or only infinite values around). */
         static std::vector<Eigen::Vector3d> descend(const RegularGrid &grid, const Eigen::VectorXd &values,
                                                     const std::vector<std::uint8_t> &allowed,
                                                     const Eigen::Vector3d &start, const Eigen::Vector3d &goal,
