@@ -6,8 +6,9 @@
 // acceleration objective) whose constraint rows are trivial (linear, inactive), solved cold by the same
 // TrajectoryOptimizer. Prints a Markdown table of medians (benchmarks/README.md).
 //
-//   solver_breakdown_benchmark [TIME_LIMIT=5] [--scene NAME]... [PLANNER_SPEC]
-//   (default: planar_narrow and cartesian_narrow; InteriorPoint with its defaults)
+//   solver_breakdown_benchmark [TIME_LIMIT=5] [--scene NAME]... [--per-goal] [--debug] [PLANNER_SPEC]
+//   (default: planar_narrow and cartesian_narrow; InteriorPoint with its defaults; --per-goal: one line per goal on
+//   stderr; --debug: OMPL's debug messages, the rounds of every solve among them)
 
 #include "common/GoalSetRuns.h"
 #include "ompl_ip/geometry/PathVerifier.h"
@@ -122,16 +123,22 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(1);
     const std::optional<double> limitArgument = ompl_ip::benchmarks::timeLimitArgument(
-        argc, argv, 5.0, "solver_breakdown_benchmark [TIME_LIMIT=5] [--scene NAME]... [PLANNER_SPEC]");
+        argc, argv, 5.0,
+        "solver_breakdown_benchmark [TIME_LIMIT=5] [--scene NAME]... [--per-goal] [--debug] [PLANNER_SPEC]");
     if (!limitArgument)
         return 2;
     const double limit = *limitArgument;
     std::vector<std::string> scenes;
     std::string spec = "InteriorPoint";
+    bool perGoal = false;  // one line per goal on stderr
     for (int i = 2; i < argc; ++i)
     {
         if (std::string(argv[i]) == "--scene" && i + 1 < argc)
             scenes.push_back(argv[++i]);
+        else if (std::string(argv[i]) == "--per-goal")
+            perGoal = true;
+        else if (std::string(argv[i]) == "--debug")
+            ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
         else
             spec = argv[i];
     }
@@ -196,6 +203,10 @@ int main(int argc, char **argv)
             floorTime.push_back(1e3 * seconds);
             floorIterations.push_back(count);
             ratio.push_back(elapsed / (1e3 * seconds));
+            if (perGoal)
+                std::fprintf(stderr, "%s goal %zu: %s, %.0f iterations, %u rounds, %.1f ms, floor %.1f ms (%u)\n",
+                             scene.c_str(), iterations.size() - 1, ok ? "valid" : "FAILED", iterations.back(),
+                             planner->roundCount(), elapsed, 1e3 * seconds, count);
         }
         std::printf(
             "| %s | %zu | %.2f | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f | "

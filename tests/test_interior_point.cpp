@@ -341,6 +341,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"warm_mu", "1e-6"},
                                                        {"warm_push", "1e-4"},
                                                        {"interior_fraction", "0.3"},
+                                                       {"edge_iterations", "3"},
                                                        {"warm_start", "0"},
                                                        {"inner_tolerance", "0.05"},
                                                        {"mu_strategy", "monotone"},
@@ -382,6 +383,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_EQ(ip->getRoundIterations(), 15);
     EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
     EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
+    EXPECT_EQ(ip->getEdgeIterations(), 3);
     EXPECT_EQ(ip->getColdRoundIterations(), 40);
     EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);
     EXPECT_FALSE(ip->getWarmStart());
@@ -400,6 +402,8 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"initial_candidates", "0"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"stall_iterations", "0"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"stall_tolerance", "-1"}}), InputError);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"edge_iterations", "-1"}}), InputError);
+    EXPECT_EQ(ip->getEdgeIterations(), 3);
     EXPECT_EQ(ip->getInitialCandidates(), 2u);
     EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
     EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);

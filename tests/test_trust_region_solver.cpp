@@ -36,14 +36,15 @@ namespace
         return goal;
     }
 
-    /** The planner on the planar \e problem from its start to its goal state, set up. */
+    /** The planner on \e problem from its start to its goal state, set up. */
     std::shared_ptr<InteriorPoint> plannerOn(const Problem &problem)
     {
+        const unsigned int d = problem.scene->dimension();
         auto si = createSpaceInformation(problem.scene);
         auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
         ompl::base::ScopedState<> start(si), goalState(si);
-        rigid_body::poseToState(problem.start, start.get(), 2);
-        rigid_body::poseToState(problem.goal, goalState.get(), 2);
+        rigid_body::poseToState(problem.start, start.get(), d);
+        rigid_body::poseToState(problem.goal, goalState.get(), d);
         pdef->setStartAndGoalStates(start, goalState);
         auto planner = std::make_shared<InteriorPoint>(si, problem.scene);
         planner->setProblemDefinition(pdef);
@@ -52,15 +53,16 @@ namespace
         return planner;
     }
 
-    /** planar_narrow's problem from the planner's own first trajectory, with the planner's settings. */
+    /** A problem (planar_narrow unless named) from the planner's own first trajectory, with the planner's
+        settings. */
     struct NarrowProblem
     {
-        Problem problem = loadProblem(problems + "planar_narrow.cfg");
+        Problem problem;
         MotionProblemSettings settings;
         Trajectory initial{2, 1};
         MotionGoal goal;
 
-        NarrowProblem()
+        explicit NarrowProblem(const std::string &file = "planar_narrow.cfg") : problem(loadProblem(problems + file))
         {
             const std::shared_ptr<InteriorPoint> planner = plannerOn(problem);
             initial = planner->firstTrajectory();
@@ -221,6 +223,32 @@ TEST(TrustRegionSolver, ARoundConvergingInsideItsRegionGoesOnAndIsTheLast)
     EXPECT_LT(roundsAndObjective[0.5].first, roundsAndObjective[0.0].first);
     EXPECT_LE(roundsAndObjective[0.5].first, 3u);
     EXPECT_NEAR(roundsAndObjective[0.5].second, roundsAndObjective[0.0].second, 1e-2 * roundsAndObjective[0.0].second);
+}
+
+TEST(TrustRegionSolver, ARoundFeasibleAtItsRegionsEdgeEndsThere)
+{
+    // cartesian_narrow: the first two rounds reach their region's edge within 2-4 iterations and, with their whole
+    // budget, spend the rest against the box. Ended after two feasible iterations at the edge, the next round starts
+    // there: fewer iterations in all, to a path as good.
+    const NarrowProblem narrow("cartesian_narrow.cfg");
+    auto si = createSpaceInformation(narrow.problem.scene);
+    std::map<int, std::pair<unsigned int, double>> iterationsAndObjective;
+    for (const int edge : {0, 2})
+    {
+        SCOPED_TRACE(edge);
+        TrustRegionSettings trustRegion;
+        trustRegion.edgeIterations = edge;
+        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(), trustRegion);
+        Trajectory trajectory = narrow.initial;
+        const OptimizationResult result = solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition());
+        EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
+        EXPECT_LT(result.constraintViolation, 1e-4);
+        EXPECT_TRUE(PathVerifier(si, narrow.problem.scene).verify(trajectory.toPath(si)).valid);
+        iterationsAndObjective[edge] = {result.iterations, result.objective};
+    }
+    // Measured: 39 iterations without the rule, 19 with it, the objective the same to 1e-4.
+    EXPECT_LT(iterationsAndObjective[2].first, 0.75 * iterationsAndObjective[0].first);
+    EXPECT_LT(iterationsAndObjective[2].second, 1.01 * iterationsAndObjective[0].second);
 }
 
 TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)

@@ -99,6 +99,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     double violationBefore = std::numeric_limits<double>::infinity();  // the round before the last one's
     std::vector<std::uint64_t> previousKeys;
     int coldRounds = 0;   // cold rounds so far
+    int atEdge = 0;       // iterations in a row the round's iterate has been at its region's edge, feasible
     bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
     while (!ptc())
     {
@@ -133,11 +134,23 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                 const double inside = trustRegion_.interiorFraction * roundSettings.trustRadius;
                 const double violationLimit = trustRegion_.warmViolation;
                 // Ipopt's own primal infeasibility counts the slacks' gap too; the NLP's is the rows' violation.
-                budget = [&nlp, &trajectory, roundBudget, inside, violationLimit, scale, d](unsigned int iteration,
-                                                                                            double /*violation*/)
+                const double edge = 0.95 * roundSettings.trustRadius;
+                const int edgeLimit = trustRegion_.edgeIterations;
+                atEdge = 0;
+                budget = [&nlp, &trajectory, &atEdge, roundBudget, inside, edge, edgeLimit, violationLimit, scale, d](
+                             unsigned int iteration, double /*violation*/)
                 {
                     if (iteration < static_cast<unsigned int>(roundBudget))
-                        return true;
+                    {
+                        // At the region's edge and feasible for edgeLimit iterations in a row: the region has
+                        // been crossed; re-centring goes on faster than iterating against the box.
+                        if (edgeLimit <= 0 || iteration == 0)
+                            return true;
+                        const bool crossed = nlp->constraintViolation() <= violationLimit &&
+                                             distanceMoved(trajectory, nlp->trajectory(), d, scale) >= edge;
+                        atEdge = crossed ? atEdge + 1 : 0;
+                        return atEdge < edgeLimit;
+                    }
                     if (nlp->constraintViolation() > violationLimit)
                         return false;
                     return distanceMoved(trajectory, nlp->trajectory(), d, scale) < inside;

@@ -49,6 +49,10 @@ namespace ompl_ip
             region, and re-centring would only restart Ipopt there (0: every round stops at its budget, with
             innerTolerance). */
         double interiorFraction{0.5};
+
+        /** \brief A round ends before its iteration budget once its iterate has been feasible and at the edge of
+            its region (95 % of the radius) for this many iterations in a row (0: rounds use their whole budget). */
+        int edgeIterations{2};
     };
 
     /** \brief Solves a motion problem (buildMotionProblem()) as a sequence of trust-region rounds: every

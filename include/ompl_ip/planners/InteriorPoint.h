@@ -325,6 +325,12 @@ namespace ompl_ip
         /** \brief The fraction of its radius within which a round goes on past its iterations. */
         double getInteriorFraction() const { return trustRegion_.interiorFraction; }
 
+        /** \brief A round ends once its iterate has been feasible at its region's edge for this many iterations in a
+            row (TrustRegionSettings::edgeIterations; 0: rounds use their whole budget). */
+        void setEdgeIterations(int iterations);
+        /** \brief The iterations at its region's edge that end a round (0: none do). */
+        int getEdgeIterations() const { return trustRegion_.edgeIterations; }
+
         /** \brief How the trust-region rounds are driven (for the knobs that have no planner parameter). */
         TrustRegionSettings &trustRegionSettings() { return trustRegion_; }
 

@@ -1,0 +1,220 @@
+// The parameters of InteriorPoint: every setter checks its value (ParameterValue) and throws InputError naming the
+// parameter, so that a bad value given by name (PlannerRegistry, the cfg's [planner] section) loses nothing.
+
+#include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/util/Exception.h"
+#include "ompl_ip/util/ParameterValue.h"
+
+#include <algorithm>
+#include <cmath>
+
+using ompl_ip::parameter_value::atLeastOne;
+using ompl_ip::parameter_value::nonNegative;
+using ompl_ip::parameter_value::positive;
+
+void ompl_ip::InteriorPoint::setTimeSteps(unsigned int steps)
+{
+    OMPL_IP_REQUIRE(steps >= 2, "InteriorPoint needs at least 2 time steps");
+    timeSteps_ = steps;
+    maxTimeSteps_ = std::max(maxTimeSteps_, steps);
+}
+
+void ompl_ip::InteriorPoint::setMaxTimeSteps(unsigned int steps)
+{
+    OMPL_IP_REQUIRE(steps >= 2, "InteriorPoint needs at least 2 time steps");
+    maxTimeSteps_ = steps;
+}
+
+void ompl_ip::InteriorPoint::setAccelerationWeight(double w)
+{
+    settings_.accelerationWeight = nonNegative("acceleration_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setVelocityWeight(double w)
+{
+    settings_.velocityWeight = nonNegative("velocity_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setPosturalWeight(double w)
+{
+    settings_.posturalWeight = nonNegative("postural_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setMargin(double margin)
+{
+    settings_.margin = nonNegative("margin", margin);
+}
+
+void ompl_ip::InteriorPoint::setSoftminTemperature(double temperature)
+{
+    settings_.softminTemperature = positive("softmin_temperature", temperature);
+}
+
+void ompl_ip::InteriorPoint::setTolerance(double tolerance)
+{
+    ipopt_.tolerance = positive("tolerance", tolerance);
+}
+
+void ompl_ip::InteriorPoint::setStallIterations(int iterations)
+{
+    ipopt_.stallIterations = atLeastOne("stall_iterations", iterations);
+}
+
+void ompl_ip::InteriorPoint::setStallTolerance(double tolerance)
+{
+    ipopt_.stallTolerance = nonNegative("stall_tolerance", tolerance);
+}
+
+void ompl_ip::InteriorPoint::setRoundIterations(int iterations)
+{
+    trustRegion_.roundIterations = atLeastOne("round_iterations", iterations);
+}
+
+void ompl_ip::InteriorPoint::setColdRoundIterations(int iterations)
+{
+    trustRegion_.coldRoundIterations = atLeastOne("cold_round_iterations", iterations);
+}
+
+void ompl_ip::InteriorPoint::setWarmMu(double mu)
+{
+    trustRegion_.warmMuInit = positive("warm_mu", mu);
+}
+
+void ompl_ip::InteriorPoint::setWarmPush(double push)
+{
+    trustRegion_.warmPush = ompl_ip::parameter_value::inRange("warm_push", positive("warm_push", push), 0.0, 0.5, true);
+}
+
+void ompl_ip::InteriorPoint::setInteriorFraction(double fraction)
+{
+    trustRegion_.interiorFraction = ompl_ip::parameter_value::inRange("interior_fraction", fraction, 0.0, 1.0);
+}
+
+void ompl_ip::InteriorPoint::setEdgeIterations(int iterations)
+{
+    if (iterations < 0)
+        throw InputError("InteriorPoint: edge_iterations must be at least 0, not " + std::to_string(iterations));
+    trustRegion_.edgeIterations = iterations;
+}
+
+void ompl_ip::InteriorPoint::setInnerTolerance(double tolerance)
+{
+    trustRegion_.innerTolerance = positive("inner_tolerance", tolerance);
+}
+
+void ompl_ip::InteriorPoint::setMuStrategy(const std::string &strategy)
+{
+    OMPL_IP_REQUIRE(strategy == "adaptive" || strategy == "monotone",
+                    "mu_strategy is adaptive or monotone, not " + strategy);
+    ipopt_.muStrategy = strategy;
+}
+
+void ompl_ip::InteriorPoint::setMaxIterations(unsigned int iterations)
+{
+    OMPL_IP_REQUIRE(iterations >= 1, "max_iterations must be >= 1");
+    ipopt_.maxIterations = static_cast<int>(iterations);
+}
+
+void ompl_ip::InteriorPoint::setHessianMode(const std::string &mode)
+{
+    OMPL_IP_REQUIRE(mode == "gauss_newton" || mode == "limited_memory",
+                    "hessian_mode is gauss_newton or limited_memory, not " + mode);
+    ipopt_.limitedMemory = mode == "limited_memory";
+}
+
+void ompl_ip::InteriorPoint::setInitialCandidates(unsigned int candidates)
+{
+    OMPL_IP_REQUIRE(candidates >= 1, "initial_candidates must be at least 1, not " + std::to_string(candidates));
+    initialCandidates_ = candidates;
+}
+
+void ompl_ip::InteriorPoint::setPerturbation(double perturbation)
+{
+    perturbation_ = nonNegative("perturbation", perturbation);
+}
+
+void ompl_ip::InteriorPoint::setRandomSeed(unsigned long seed)
+{
+    randomSeed_ = seed;
+    rng_.reset();
+}
+
+void ompl_ip::InteriorPoint::setAttractor(const std::string &attractor)
+{
+    settings_.attractor = attractorFromString(attractor);
+}
+
+void ompl_ip::InteriorPoint::setInitialization(const std::string &initialization)
+{
+    if (initialization == "straight")
+        initialization_ = Initialization::STRAIGHT;
+    else if (initialization == "stationary")
+        initialization_ = Initialization::STATIONARY;
+    else if (initialization == "flow")
+        initialization_ = Initialization::FLOW;
+    else
+        throw InputError("InteriorPoint: unknown initialization '" + initialization +
+                         "' (straight, stationary or flow)");
+}
+
+std::string ompl_ip::InteriorPoint::getInitialization() const
+{
+    switch (initialization_)
+    {
+        case Initialization::STATIONARY:
+            return "stationary";
+        case Initialization::FLOW:
+            return "flow";
+        case Initialization::STRAIGHT:
+            break;
+    }
+    return "straight";
+}
+
+void ompl_ip::InteriorPoint::setTrustRegion(double radius)
+{
+    settings_.trustRadius = nonNegative("trust_region", radius);
+}
+
+void ompl_ip::InteriorPoint::setGeodesicWeight(double w)
+{
+    settings_.geodesicWeight = nonNegative("geodesic_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setFlowWeight(double w)
+{
+    settings_.flowWeight = nonNegative("flow_weight", w);
+}
+
+void ompl_ip::InteriorPoint::setHeatResolution(unsigned int resolution)
+{
+    OMPL_IP_REQUIRE(resolution == 0 || resolution >= 4, "heat_resolution must be 0 (automatic) or >= 4");
+    if (resolution == heatResolution_)
+        return;  // the heat method and the field set up for it stay (SeededInteriorPoint sets every parameter again)
+    heatResolution_ = resolution;
+    heat_.reset();
+    field_.reset();
+}
+
+void ompl_ip::InteriorPoint::setHeatInflation(double fraction)
+{
+    const double inflation = nonNegative("heat_inflation", fraction);
+    if (inflation == heatInflation_)
+        return;  // as setHeatResolution()
+    heatInflation_ = inflation;
+    heat_.reset();
+    field_.reset();
+}
+
+void ompl_ip::InteriorPoint::setCollisionModel(const std::string &model)
+{
+    if (model != "spheres" && model != "mesh")
+        throw InputError("InteriorPoint: unknown collision_model '" + model + "' (spheres or mesh)");
+    meshCollision_ = model == "mesh";
+    meshClearance_.reset();
+}
+
+void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
+{
+    settings_.geometryLengthScale = positive("geometry_length_scale", rho);
+}
