@@ -199,30 +199,46 @@ TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
     }
 }
 
-TEST(TrustRegionSolver, ARoundConvergingInsideItsRegionGoesOnAndIsTheLast)
+namespace
 {
-    // planar_narrow: rounds that stop at their budget need a fourth round and a polish after the third, which ends
-    // well inside its region; going on there ends the sequence in that round, converged to the full tolerance, at a
-    // path as good.
-    const NarrowProblem narrow;
-    auto si = createSpaceInformation(narrow.problem.scene);
-    std::map<double, std::pair<unsigned int, double>> roundsAndObjective;
-    for (const double fraction : {0.0, 0.5})
+    /** What a trust-region sequence with \e trustRegion did on \e narrow, after checking that it ended at a
+        feasible, valid path. */
+    struct SequenceEnd
     {
-        SCOPED_TRACE(fraction);
-        TrustRegionSettings trustRegion;
-        trustRegion.interiorFraction = fraction;
+        unsigned int rounds, iterations;
+        double objective;
+    };
+
+    SequenceEnd solvedSequence(const NarrowProblem &narrow, const TrustRegionSettings &trustRegion)
+    {
+        auto si = createSpaceInformation(narrow.problem.scene);
         const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(), trustRegion);
         Trajectory trajectory = narrow.initial;
         const OptimizationResult result = solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition());
         EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
         EXPECT_LT(result.constraintViolation, 1e-4);
         EXPECT_TRUE(PathVerifier(si, narrow.problem.scene).verify(trajectory.toPath(si)).valid);
-        roundsAndObjective[fraction] = {solver.rounds(), result.objective};
+        return {solver.rounds(), result.iterations, result.objective};
     }
-    EXPECT_LT(roundsAndObjective[0.5].first, roundsAndObjective[0.0].first);
-    EXPECT_LE(roundsAndObjective[0.5].first, 3u);
-    EXPECT_NEAR(roundsAndObjective[0.5].second, roundsAndObjective[0.0].second, 1e-2 * roundsAndObjective[0.0].second);
+}  // namespace
+
+TEST(TrustRegionSolver, ARoundConvergingInsideItsRegionGoesOnAndIsTheLast)
+{
+    // planar_narrow: rounds that stop at their budget need a fourth round and a polish after the third, which ends
+    // well inside its region; going on there ends the sequence in that round, converged to the full tolerance, at a
+    // path as good.
+    const NarrowProblem narrow;
+    std::map<double, SequenceEnd> ends;
+    for (const double fraction : {0.0, 0.5})
+    {
+        SCOPED_TRACE(fraction);
+        TrustRegionSettings trustRegion;
+        trustRegion.interiorFraction = fraction;
+        ends[fraction] = solvedSequence(narrow, trustRegion);
+    }
+    EXPECT_LT(ends[0.5].rounds, ends[0.0].rounds);
+    EXPECT_LE(ends[0.5].rounds, 3u);
+    EXPECT_NEAR(ends[0.5].objective, ends[0.0].objective, 1e-2 * ends[0.0].objective);
 }
 
 TEST(TrustRegionSolver, ARoundFeasibleAtItsRegionsEdgeEndsThere)
@@ -231,24 +247,17 @@ TEST(TrustRegionSolver, ARoundFeasibleAtItsRegionsEdgeEndsThere)
     // budget, spend the rest against the box. Ended after two feasible iterations at the edge, the next round starts
     // there: fewer iterations in all, to a path as good.
     const NarrowProblem narrow("cartesian_narrow.cfg");
-    auto si = createSpaceInformation(narrow.problem.scene);
-    std::map<int, std::pair<unsigned int, double>> iterationsAndObjective;
+    std::map<int, SequenceEnd> ends;
     for (const int edge : {0, 2})
     {
         SCOPED_TRACE(edge);
         TrustRegionSettings trustRegion;
         trustRegion.edgeIterations = edge;
-        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(), trustRegion);
-        Trajectory trajectory = narrow.initial;
-        const OptimizationResult result = solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition());
-        EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
-        EXPECT_LT(result.constraintViolation, 1e-4);
-        EXPECT_TRUE(PathVerifier(si, narrow.problem.scene).verify(trajectory.toPath(si)).valid);
-        iterationsAndObjective[edge] = {result.iterations, result.objective};
+        ends[edge] = solvedSequence(narrow, trustRegion);
     }
     // Measured: 39 iterations without the rule, 19 with it, the objective the same to 1e-4.
-    EXPECT_LT(iterationsAndObjective[2].first, 0.75 * iterationsAndObjective[0].first);
-    EXPECT_LT(iterationsAndObjective[2].second, 1.01 * iterationsAndObjective[0].second);
+    EXPECT_LT(ends[2].iterations, 0.75 * ends[0].iterations);
+    EXPECT_LT(ends[2].objective, 1.01 * ends[0].objective);
 }
 
 TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)
