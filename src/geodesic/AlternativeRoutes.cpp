@@ -102,9 +102,7 @@ std::vector<Eigen::Vector3d> ompl_ip::routeAvoiding(const GeodesicField &field,
     const std::size_t source = GridShortestPaths::nearestAllowed(grid, allowed, field.goal());
     if (source == grid.size())
         return {};
-    const int si = static_cast<int>(source % grid.counts[0]);
-    const int sj = static_cast<int>((source / grid.counts[0]) % grid.counts[1]);
-    const int sk = static_cast<int>(source / (static_cast<std::size_t>(grid.counts[0]) * grid.counts[1]));
+    const auto [si, sj, sk] = grid.node(source);
     if ((grid.position(si, sj, sk) - field.goal()).norm() > 2.0 * grid.spacing)
         return {};
     const GridShortestPaths paths(grid, allowed, 1);

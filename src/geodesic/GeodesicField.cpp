@@ -41,9 +41,7 @@ namespace
             queue.pop();
             if (value > values[static_cast<Eigen::Index>(index)])
                 continue;
-            const int i = static_cast<int>(index % grid.counts[0]);
-            const int j = static_cast<int>((index / grid.counts[0]) % grid.counts[1]);
-            const int k = static_cast<int>(index / (static_cast<std::size_t>(grid.counts[0]) * grid.counts[1]));
+            const auto [i, j, k] = grid.node(index);
             for (int dk = (nz > 1 ? -1 : 0); dk <= (nz > 1 ? 1 : 0); ++dk)
                 for (int dj = -1; dj <= 1; ++dj)
                     for (int di = -1; di <= 1; ++di)

@@ -131,9 +131,7 @@ std::vector<Eigen::Vector3d> ompl_ip::GridShortestPaths::descend(const RegularGr
     std::vector<Eigen::Vector3d> points{start};
     while (true)
     {
-        const int i = static_cast<int>(current % grid.counts[0]);
-        const int j = static_cast<int>((current / grid.counts[0]) % grid.counts[1]);
-        const int k = static_cast<int>(current / (static_cast<std::size_t>(grid.counts[0]) * grid.counts[1]));
+        const auto [i, j, k] = grid.node(current);
         points.push_back(grid.position(i, j, k));
         if ((points.back() - goal).norm() <= finish)
         {

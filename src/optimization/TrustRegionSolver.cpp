@@ -99,7 +99,6 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     double violationBefore = std::numeric_limits<double>::infinity();  // the round before the last one's
     std::vector<std::uint64_t> previousKeys;
     int coldRounds = 0;   // cold rounds so far
-    int atEdge = 0;       // iterations in a row the round's iterate has been at its region's edge, feasible
     bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
     while (!ptc())
     {
@@ -136,9 +135,9 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                 // Ipopt's own primal infeasibility counts the slacks' gap too; the NLP's is the rows' violation.
                 const double edge = 0.95 * roundSettings.trustRadius;
                 const int edgeLimit = trustRegion_.edgeIterations;
-                atEdge = 0;
-                budget = [&nlp, &trajectory, &atEdge, roundBudget, inside, edge, edgeLimit, violationLimit, scale, d](
-                             unsigned int iteration, double /*violation*/)
+                // atEdge: iterations in a row the round's iterate has been feasible at its region's edge.
+                budget = [&nlp, &trajectory, atEdge = 0, roundBudget, inside, edge, edgeLimit, violationLimit, scale,
+                          d](unsigned int iteration, double /*violation*/) mutable
                 {
                     if (iteration < static_cast<unsigned int>(roundBudget))
                     {

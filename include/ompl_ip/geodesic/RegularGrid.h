@@ -40,6 +40,14 @@ namespace ompl_ip
                    static_cast<std::size_t>(counts[0]) * (j + static_cast<std::size_t>(counts[1]) * k);
         }
 
+        /** \brief The node (i, j, k) of linear index \e index (the inverse of index()). */
+        std::array<int, 3> node(std::size_t index) const
+        {
+            const std::size_t layer = static_cast<std::size_t>(counts[0]) * counts[1];
+            return {{static_cast<int>(index % counts[0]), static_cast<int>((index / counts[0]) % counts[1]),
+                     static_cast<int>(index / layer)}};
+        }
+
         /** \brief The position of node (i, j, k). */
         Eigen::Vector3d position(int i, int j, int k = 0) const { return origin + spacing * Eigen::Vector3d(i, j, k); }
 
