@@ -1,5 +1,6 @@
 #include "ompl_ip/optimization/TrajectoryOptimizer.h"
 #include "IpoptAdapter.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/util/Console.h>
@@ -7,26 +8,11 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
-#include <malloc.h>
-
 #include <chrono>
 #include <mutex>
 
 namespace
 {
-    /** glibc returns MUMPS's workspace to the OS after every factorization; keeping it saves up to a third of
-        a solve (DESIGN.md §5). Done once per process. */
-    void keepAllocatorWorkspace()
-    {
-        static std::once_flag once;
-        std::call_once(once,
-                       []
-                       {
-                           mallopt(M_TOP_PAD, 16 * 1024 * 1024);
-                           mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-                       });
-    }
-
     ompl_ip::OptimizationStatus mapStatus(Ipopt::ApplicationReturnStatus status)
     {
         using S = ompl_ip::OptimizationStatus;
