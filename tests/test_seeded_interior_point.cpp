@@ -230,6 +230,30 @@ TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndItsRefinemen
     EXPECT_EQ(data.numGoalVertices(), 1u);
 }
 
+TEST(SeededInteriorPoint, AStraightSeedToTheGoalStateIsNotRefined)
+{
+    // planar_easy: one wall far from the straight line between start and goal, which RRTConnect's shortcut seed
+    // becomes. No path is shorter, so neither the refinement nor the direct solve runs to its end; with a goal
+    // region instead of a state another end could be nearer, and the seed is refined as usual.
+    const Problem problem = loadProblem(problems + "planar_easy.cfg");
+    auto si = createSpaceInformation(problem.scene);
+    for (const bool portfolio : {false, true})
+    {
+        SeededInteriorPoint planner(si);
+        planner.setPortfolio(portfolio);
+        auto pdef = definition(si, problem);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        const og::PathGeometric &path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+        EXPECT_TRUE(PathVerifier(si, problem.scene).verify(path).valid);
+        ASSERT_EQ(path.getStateCount(), 2u) << "the shortcut seed should be the straight segment";
+        EXPECT_NEAR(path.length(), si->distance(path.getState(0), path.getState(1)), 1e-12);
+        EXPECT_EQ(planner.phaseTimes().second, 0.0) << "a straight seed was refined";
+        EXPECT_EQ(planner.lastRefinement().iterations, 0u);
+    }
+}
+
 TEST(SeededInteriorPoint, StopsOnATrueConditionSolvesRepeatedlyAndReportsProgressFromAnotherThread)
 {
     const Problem problem = loadProblem(problems + "cartesian_maze.cfg");

@@ -8,6 +8,7 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
@@ -202,12 +203,15 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
                         directFound = true;
                         // The optimizer's path is smooth, not shortest: OMPL's shortcut of it is offered too, and
                         // kept when it passes the checks and is better in the objective (length without one).
-                        if (refiner_->getShortcut())
+                        // The shortcut ends with the direct solve's own condition too: once the seed side has
+                        // its path (or the solve is over), a shorter direct path is not worth waiting for.
+                        if (refiner_->getShortcut() && !stop())
                         {
                             auto shortcut = std::make_shared<og::PathGeometric>(*path);
                             og::PathSimplifier simplifier(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
                             simplifier.simplify(*shortcut, ob::plannerOrTerminationCondition(
-                                                               seedStop, ob::timedPlannerTerminationCondition(0.5)));
+                                                               ob::plannerOrTerminationCondition(seedStop, stop),
+                                                               ob::timedPlannerTerminationCondition(0.5)));
                             if (isValidPath(*shortcut))
                                 offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
                         }
@@ -311,6 +315,18 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         // After a direct path (without anytime), the shortcut seed was the seed side's last chance to be shorter.
         if (!anytime_ && directFound)
             break;
+        // A seed shortcut to one segment is the space's own interpolation from the start to the goal state: no
+        // path is shorter (the metric's triangle inequality), so there is nothing to refine, nor for the direct
+        // solve to find, anytime or not. (To a goal region another end could be nearer.)
+        const bool lengthObjective =
+            !objective || dynamic_cast<const ob::PathLengthOptimizationObjective *>(objective.get()) != nullptr;
+        if (seedValid && seed->getStateCount() == 2 && lengthObjective && pdef_->getGoal()->hasType(ob::GOAL_STATE))
+        {
+            OMPL_DEBUG("%s: the seed is the straight segment to the goal: nothing to refine", getName().c_str());
+            found = true;
+            quit = true;
+            break;
+        }
         // The refinement of the seed.
         auto refined = std::make_shared<og::PathGeometric>(*seed);
         const ompl::time::point refineBegin = ompl::time::now();
