@@ -233,8 +233,8 @@ TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndItsRefinemen
 TEST(SeededInteriorPoint, AStraightSeedToTheGoalStateIsNotRefined)
 {
     // planar_easy: one wall far from the straight line between start and goal, which RRTConnect's shortcut seed
-    // becomes. No path is shorter, so neither the refinement nor the direct solve runs to its end; with a goal
-    // region instead of a state another end could be nearer, and the seed is refined as usual.
+    // becomes. No path to the goal state is shorter, so the seed is the answer: no refinement runs (with the
+    // portfolio or without), and the path is the one segment.
     const Problem problem = loadProblem(problems + "planar_easy.cfg");
     auto si = createSpaceInformation(problem.scene);
     for (const bool portfolio : {false, true})
