@@ -319,6 +319,25 @@ TEST(InteriorPoint, TheFieldSetUpIsKeptWhenItsParametersAreSetToTheSameValues)
     EXPECT_FALSE(s.planner->problemField());
 }
 
+TEST(InteriorPoint, ThePlaneHasItsOwnDefaults)
+{
+    // SE(2): the softmin's curvature in the Hessian, a first region half as large again, a shorter first round and
+    // stall window (benchmarks/README.md, issue 12's sixth pass); SE(3) keeps the others. Both stay parameters.
+    for (const unsigned int dimension : {2u, 3u})
+    {
+        SCOPED_TRACE(dimension);
+        auto si = createSpaceInformation(emptyScene(dimension));
+        auto planner = PlannerRegistry::instance().create(PlannerSpec::parse("InteriorPoint"), si);
+        const bool planar = dimension == 2;
+        EXPECT_EQ(planner->params().getParam("constraint_curvature")->getValue(), planar ? "1" : "0");
+        EXPECT_DOUBLE_EQ(std::stod(planner->params().getParam("trust_region")->getValue()), planar ? 0.3 : 0.2);
+        EXPECT_EQ(planner->params().getParam("cold_round_iterations")->getValue(), planar ? "8" : "10");
+        EXPECT_EQ(planner->params().getParam("stall_iterations")->getValue(), planar ? "3" : "5");
+        ASSERT_TRUE(planner->params().setParam("constraint_curvature", planar ? "0" : "1"));
+        EXPECT_EQ(planner->params().getParam("constraint_curvature")->getValue(), planar ? "0" : "1");
+    }
+}
+
 TEST(InteriorPoint, EveryParameterIsSettableByName)
 {
     auto si = createSpaceInformation(emptyScene(2));

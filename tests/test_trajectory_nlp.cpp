@@ -229,14 +229,19 @@ TEST(CollisionConstraint, SoftminCurvatureMatchesFiniteDifferencesAtTheProductio
         initial.configurations()(0, t) = diagonal + near(rng);
         initial.configurations()(1, t) = diagonal + near(rng);
     }
-    for (const bool midpoints : {false, true})
+    // Swept rows: the point's segment between two steps stays in both walls' face regions, so its distances are
+    // affine too; their curvature comes from the distances the Jacobian's evaluation kept (the Hessian is asked at
+    // the point of the last Jacobian), and must equal the curvature computed afresh.
+    for (const CollisionSampling sampling :
+         {CollisionSampling::STEPS, CollisionSampling::MIDPOINTS, CollisionSampling::SWEPT})
     {
+        SCOPED_TRACE(toString(sampling));
         const double beta = 1000.0 / (2.0 * problem.scene->robot().boundingRadius());
         TrajectoryNlp nlp(problem.scene->robot(), initial, Eigen::VectorXd::Constant(3, -10.0),
                           Eigen::VectorXd::Constant(3, 10.0));
-        nlp.addConstraint(std::make_shared<CollisionConstraint>(
-            problem.scene, nlp.evaluation(), 0.01, beta,
-            midpoints ? CollisionSampling::MIDPOINTS : CollisionSampling::STEPS, true, false));
+        auto constraint =
+            std::make_shared<CollisionConstraint>(problem.scene, nlp.evaluation(), 0.01, beta, sampling, true, false);
+        nlp.addConstraint(constraint);
         nlp.setup();
         std::vector<double> lambda(nlp.constraintCount());
         for (double &l : lambda)
@@ -257,7 +262,22 @@ TEST(CollisionConstraint, SoftminCurvatureMatchesFiniteDifferencesAtTheProductio
         test::Tolerance tolerance;
         tolerance.absolute = 1e-4;
         tolerance.relative = 1e-4;
-        EXPECT_TRUE(test::jacobianMatches(expected, x, tolerance)) << (midpoints ? "with midpoints" : "steps only");
+        EXPECT_TRUE(test::jacobianMatches(expected, x, tolerance));
+
+        // The same curvature from the term directly: after the NLP's evaluation at x (re-using its distances) and
+        // for another evaluation at the same x (computed afresh).
+        std::vector<int> patternRows, patternColumns;
+        constraint->curvaturePattern(patternRows, patternColumns);
+        std::vector<double> kept(patternRows.size()), fresh(patternRows.size());
+        nlp.setVariables(x.data());
+        std::vector<double> values(nlp.constraintCount());
+        nlp.constraints(values.data());
+        constraint->curvature(nlp.evaluation(), lambda.data(), kept.data());
+        TrajectoryEvaluation other(problem.scene->robot(), initial);
+        other.update(x.data());
+        constraint->curvature(other, lambda.data(), fresh.data());
+        for (std::size_t e = 0; e < kept.size(); ++e)
+            EXPECT_NEAR(kept[e], fresh[e], 1e-12 * (1.0 + std::abs(fresh[e]))) << "entry " << e;
     }
 }
 

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <map>
 #include <set>
 
@@ -62,9 +63,14 @@ namespace
         Trajectory initial{2, 1};
         MotionGoal goal;
 
-        explicit NarrowProblem(const std::string &file = "planar_narrow.cfg") : problem(loadProblem(problems + file))
+        /** \e configure changes the planner's parameters before its settings are taken. */
+        explicit NarrowProblem(const std::string &file = "planar_narrow.cfg",
+                               const std::function<void(InteriorPoint &)> &configure = {})
+            : problem(loadProblem(problems + file))
         {
             const std::shared_ptr<InteriorPoint> planner = plannerOn(problem);
+            if (configure)
+                configure(*planner);
             initial = planner->firstTrajectory();
             settings = planner->scaledSettings();
             settings.field = planner->problemField();
@@ -266,8 +272,14 @@ TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)
     // iteration 0 too), round 4 converges. A termination condition that fires in round 4 leaves the sequence STOPPED;
     // the kept feasible round end is offered to accept and is the result when accepted, and the stopped iterate when
     // not. (Rounds that stop at their budget: with interiorFraction, round 3 would go on inside its region and be
-    // the last one.)
-    const NarrowProblem narrow;
+    // the last one.) The sequence is the one of SE(3)'s defaults, without the softmin's curvature and with the
+    // smaller first region (the plane's defaults converge in fewer rounds).
+    const NarrowProblem narrow("planar_narrow.cfg",
+                               [](InteriorPoint &planner)
+                               {
+                                   planner.setConstraintCurvature(false);
+                                   planner.setTrustRegion(0.2);
+                               });
     const IpoptOptions options;
     TrustRegionSettings rounds;
     rounds.interiorFraction = 0.0;

@@ -25,6 +25,7 @@ void ompl_ip::TrajectoryEvaluation::update(const double *x)
     q.rightCols(steps_) = Eigen::Map<const Eigen::MatrixXd>(x, n_, steps_);
     for (unsigned int t = 1; t <= steps_; ++t)
         updateStep(t);
+    ++revision_;
 }
 
 void ompl_ip::TrajectoryEvaluation::updateStep(unsigned int t)

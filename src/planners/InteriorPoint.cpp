@@ -45,6 +45,18 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     // the steps for it.
     settings_.collisionSampling = CollisionSampling::SWEPT;
     settings_.trustRadius = 0.2;
+    // In the plane (issue 12, sixth pass): the softmin's curvature in the Hessian (3 x 3 blocks per step, cheap
+    // once the distances of the Jacobian are re-used) keeps a turning body's rows accurate over a larger region,
+    // so the first region can be half as large again and the rounds end sooner: planar_narrow 50 -> 33 iterations,
+    // no long tail, and a rod trap that the larger region alone would lose is kept. In SE(3) the same defaults
+    // send wall_hole_L's rounds wandering (0.7 -> 2.5 s; the curvature alone 7 s): they stay off there.
+    if (si->getStateSpace()->getType() == ob::STATE_SPACE_SE2)
+    {
+        settings_.constraintCurvature = true;
+        settings_.trustRadius = 0.3;
+        trustRegion_.coldRoundIterations = 8;
+        ipopt_.stallIterations = 3;
+    }
 
     using P = InteriorPoint;
     declareParam<unsigned int>("time_steps", this, &P::setTimeSteps, &P::getTimeSteps, "4:1:400");

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 namespace ompl_ip
@@ -71,6 +72,10 @@ namespace ompl_ip
         Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6> rotatedVectorJacobian(unsigned int t,
                                                                                 const Eigen::Vector3d &v) const;
 
+        /** \brief How many times update() has run: terms that keep what they computed at one point (e.g. for the
+            Hessian at the point of the last Jacobian) compare it. */
+        std::uint64_t revision() const { return revision_; }
+
         /** \brief The trajectory at the last update (q_0 and the references as given to the constructor). */
         const Trajectory &trajectory() const { return trajectory_; }
 
@@ -104,6 +109,9 @@ namespace ompl_ip
 
         /** \brief Keypoint Jacobians, step-major. */
         std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6>> jacobians_;
+
+        /** \brief update() calls so far. */
+        std::uint64_t revision_{0};
 
         /** \brief Compute rotation, right Jacobian, keypoints of step t. */
         void updateStep(unsigned int t);

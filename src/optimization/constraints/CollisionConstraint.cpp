@@ -101,6 +101,8 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     turnPrevious_.resize(n_);
     turnNext_.resize(n_);
     block_.resize(2 * n_, 2 * n_);
+    mean_.resize(2 * n_);
+    deviation_.resize(2 * n_);
 
     const auto &keypoints = scene->robot().keypoints();
     for (const Keypoint &keypoint : keypoints)
@@ -134,6 +136,11 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
             if (near)
                 rows_.push_back({base, g});
         }
+    }
+    if (curvature_ && swept)
+    {
+        cachedPairQ_.resize(2 * n_, static_cast<Eigen::Index>(pairs * rows_.size()));
+        cachedWeights_.resize(static_cast<Eigen::Index>(pairs), static_cast<Eigen::Index>(rows_.size()));
     }
 }
 
@@ -218,15 +225,24 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
     const Eigen::Index pairs = static_cast<Eigen::Index>(K * M);
     Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
     Softmin::compute(values_.head(pairs), temperature_, &w);
-    const Eigen::VectorXd mean = pairQ_.topLeftCorner(width, pairs) * weights_.head(pairs);
-    block.topLeftCorner(width, width).setZero();
-    for (Eigen::Index p = 0; p < pairs; ++p)
-        if (weights_[p] > 1e-12)
+    softminCurvature(pairQ_.topLeftCorner(width, pairs), weights_.head(pairs), width, block);
+}
+
+void ompl_ip::CollisionConstraint::softminCurvature(const Eigen::Ref<const Eigen::MatrixXd> &pairQ,
+                                                    const Eigen::Ref<const Eigen::VectorXd> &weights,
+                                                    Eigen::Index width, Eigen::MatrixXd &block) const
+{
+    auto mean = mean_.head(width), deviation = deviation_.head(width);
+    mean.noalias() = pairQ.topRows(width) * weights;
+    auto corner = block.topLeftCorner(width, width);
+    corner.setZero();
+    for (Eigen::Index p = 0; p < weights.size(); ++p)
+        if (weights[p] > 1e-12)
         {
-            const Eigen::VectorXd deviation = pairQ_.col(p).head(width) - mean;
-            block.topLeftCorner(width, width).noalias() += weights_[p] * deviation * deviation.transpose();
+            deviation = pairQ.col(p).head(width) - mean;
+            corner.noalias() += weights[p] * deviation * deviation.transpose();
         }
-    block.topLeftCorner(width, width) *= -temperature_;
+    corner *= -temperature_;
 }
 
 Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row) const
@@ -269,6 +285,8 @@ Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation
 void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
                                              double *values) const
 {
+    const bool cached =
+        cachedPairQ_.size() > 0 && cachedEvaluation_ == &evaluation && cachedRevision_ == evaluation.revision();
     std::size_t entry = 0;
     for (unsigned int row = 0; row < rowCount(); ++row)
     {
@@ -277,6 +295,13 @@ void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluat
         const double lambda = std::min(multipliers[row], 0.0);
         if (lambda == 0.0)
             block_.topLeftCorner(width, width).setZero();
+        else if (cached)
+        {
+            const Eigen::Index pairs = static_cast<Eigen::Index>(groups_[rows_[row].group].keypoints.size() *
+                                                                 groups_[rows_[row].group].obstacles.size());
+            softminCurvature(cachedPairQ_.block(0, row * cachedWeights_.rows(), width, pairs),
+                             cachedWeights_.col(row).head(pairs), width, block_);
+        }
         else
             rowCurvature(evaluation, row, block_);
         for (Eigen::Index a = 0; a < width; ++a)
@@ -361,6 +386,12 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
             Eigen::Map<Eigen::VectorXd>(jacobian + entry, width).noalias() =
                 pairQ_.topLeftCorner(width, pairs) * weights_.head(pairs);
             entry += static_cast<std::size_t>(width);
+            if (cachedPairQ_.size() > 0)
+            {
+                cachedPairQ_.block(0, static_cast<Eigen::Index>(row) * cachedWeights_.rows(), width, pairs) =
+                    pairQ_.topLeftCorner(width, pairs);
+                cachedWeights_.col(static_cast<Eigen::Index>(row)).head(pairs) = weights_.head(pairs);
+            }
             continue;
         }
         if (rows_[row].base != current)
@@ -381,5 +412,10 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
                 jacobianRow += factor * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
             entry += n_;
         }
+    }
+    if (jacobian && cachedPairQ_.size() > 0)
+    {
+        cachedEvaluation_ = &evaluation;
+        cachedRevision_ = evaluation.revision();
     }
 }

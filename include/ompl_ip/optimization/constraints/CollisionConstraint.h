@@ -157,6 +157,24 @@ namespace ompl_ip
         /** \brief Add the softmin curvature of one row (points at the given steps and factors) into \e block. */
         void rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row, Eigen::MatrixXd &block) const;
 
+        /** \brief The softmin's concave part, -beta sum_p w_p (grad d_p - grad g)(grad d_p - grad g)^T, of pair
+            gradients \e pairQ (columns, \e width rows) and weights \e weights, into the top-left of \e block. */
+        void softminCurvature(const Eigen::Ref<const Eigen::MatrixXd> &pairQ,
+                              const Eigen::Ref<const Eigen::VectorXd> &weights, Eigen::Index width,
+                              Eigen::MatrixXd &block) const;
+
+        /** \brief Swept rows with curvature: what evaluate() computed for the Jacobian (each row's pair gradients,
+            pairs per row columns apart, and softmin weights), so that curvature() at the same point (Ipopt asks for
+            the Hessian where it last asked for the Jacobian) does not query the distances again. */
+        mutable Eigen::MatrixXd cachedPairQ_, cachedWeights_;
+
+        /** \brief Whose update the cache holds (the evaluation and its revision). */
+        mutable const TrajectoryEvaluation *cachedEvaluation_{nullptr};
+        mutable std::uint64_t cachedRevision_{0};
+
+        /** \brief Scratch of softminCurvature(). */
+        mutable Eigen::VectorXd mean_, deviation_;
+
         /** \brief Scratch of curvature(): per-pair gradients in configuration space. */
         mutable Eigen::MatrixXd pairQ_;
 
