@@ -45,7 +45,7 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     // the steps for it.
     settings_.collisionSampling = CollisionSampling::SWEPT;
     settings_.trustRadius = 0.2;
-    // In the plane (issue 12, sixth pass): the softmin's curvature in the Hessian (3 x 3 blocks per step, cheap
+    // In the plane (issue 12, sixth pass): the softmin's curvature in the Hessian (a 6 x 6 block per swept row, cheap
     // once the distances of the Jacobian are re-used) keeps a turning body's rows accurate over a larger region,
     // so the first region can be half as large again and the rounds end sooner: planar_narrow 50 -> 33 iterations,
     // no long tail, and a rod trap that the larger region alone would lose is kept. In SE(3) the same defaults
