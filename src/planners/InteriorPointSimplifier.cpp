@@ -1,5 +1,6 @@
 #include "ompl_ip/planners/InteriorPointSimplifier.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
+#include "ompl_ip/util/OmplCompatibility.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/base/ProblemDefinition.h>
@@ -129,7 +130,7 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     {
         og::PathSimplifier simplifier(si_, goal_, objective_);
         simplifier.reduceVertices(initial);
-        simplifier.shortcutPath(initial);
+        ompl_compatibility::partialShortcutPath(simplifier, initial);
     }
     // The answer when the optimizer gives nothing better, ready before it runs (it may run to the end of ptc).
     og::PathGeometric shortcut = initial;

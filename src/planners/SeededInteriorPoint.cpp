@@ -4,6 +4,7 @@
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/util/OmplCompatibility.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/base/PlannerData.h>
@@ -300,7 +301,7 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         else
         {
             shortcutter.reduceVertices(*seed);
-            shortcutter.shortcutPath(*seed);
+            ompl_compatibility::partialShortcutPath(shortcutter, *seed);
         }
         const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return seedStop; }).valid;
         if (seedValid)
