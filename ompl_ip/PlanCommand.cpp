@@ -181,10 +181,10 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
                   [&] { return ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0); })
             : RepairResult{};
     const PathVerification &verification = repair.verification;
-    const bool valid = exact && verification.valid;
-    if (exact && !verification.valid)
-        OMPL_WARN("%s reported an exact solution that fails the independent check: %s", planner->getName().c_str(),
-                  verification.reason.c_str());
+    const bool valid = exact && repair.valid;
+    if (exact && !repair.valid)
+        OMPL_WARN("%s reported an exact solution that is not accepted: %s", planner->getName().c_str(),
+                  repair.reason.c_str());
 
     if (vm.count("path-out") && path.getStateCount() > 0)
         path_file::write(vm["path-out"].as<std::string>(), path, dim);
@@ -213,7 +213,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             "%.3f s; length %.4g, minimum clearance %.4g, %zu states\n",
             problem.name.c_str(), planner->getName().c_str(),
             valid   ? "exact, independently valid"
-            : exact ? ("exact but INVALID: " + verification.reason).c_str()
+            : exact ? ("exact but INVALID: " + repair.reason).c_str()
                     : status.asString().c_str(),
             loadTime, setupTime, solveTime, simplifyDuration, repair.time, path.getStateCount() ? path.length() : NAN,
             verification.minClearance, path.getStateCount());
@@ -242,8 +242,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             .add("rounds", integerProperty(*planner, "rounds INTEGER"))
             .add("goal_distance", pdef->hasSolution() ? pdef->getSolutionDifference() : NAN)
             .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
-        if (!verification.reason.empty())
-            json.add("invalid_reason", verification.reason);
+        if (!repair.reason.empty())
+            json.add("invalid_reason", repair.reason);
         std::cout << json.str() << std::endl;
     }
     return valid ? SUCCESS : NO_SOLUTION;

@@ -66,17 +66,15 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
     // The input must be valid by the rules the planners plan by (OMPL.app's for a mesh robot: every state free
     // and every motion accepted by OMPL's discrete motion validator at its resolution).
     const std::string &pathFile = vm["path-in"].as<std::string>();
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        if (!si->isValid(path.getState(i)))
-            throw InputError(pathFile + ": state " + std::to_string(i) + " is " +
-                             (si->satisfiesBounds(path.getState(i)) ? "in collision" : "out of bounds") + " in " +
-                             problem.file);
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-            throw InputError(pathFile + ": the motion from state " + std::to_string(i) + " to " +
-                             std::to_string(i + 1) + " collides in " + problem.file + " (" +
-                             motionCheckingName(resolveMotionChecking(*problem.scene, checking(vm))) +
-                             " motion checking)");
+    const PathCheck input = PathAcceptance(si, problem.scene).check(path);
+    if (input.defect == PathCheck::Defect::STATE)
+        throw InputError(pathFile + ": state " + std::to_string(input.index) + " is " +
+                         (si->satisfiesBounds(path.getState(input.index)) ? "in collision" : "out of bounds") + " in " +
+                         problem.file);
+    if (input.defect == PathCheck::Defect::MOTION)
+        throw InputError(pathFile + ": the motion from state " + std::to_string(input.index) + " to " +
+                         std::to_string(input.index + 1) + " collides in " + problem.file + " (" +
+                         motionCheckingName(resolveMotionChecking(*problem.scene, checking(vm))) + " motion checking)");
     const PathMetrics before = measurePath(si, problem.scene, path);
     // A clip between the states OMPL's motion checking looked at is repaired first, so that whatever comes out,
     // refined or not, passes the independent check.
@@ -84,7 +82,7 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
     RepairResult repair;
     if (!before.valid)
         repair = PathRepair(si, problem.scene).repair(path, ptc);
-    const bool refined = repair.verification.valid || before.valid ? refiner.refine(path, ptc) : false;
+    const bool refined = repair.valid || before.valid ? refiner.refine(path, ptc) : false;
     const PathMetrics after = measurePath(si, problem.scene, path);
     const RefinementResult &result = refiner.lastResult();
     const double elapsed = ompl::time::seconds(ompl::time::now() - begin);

@@ -11,6 +11,7 @@
 #include "ompl_ip/optimization/costs/GeodesicTermCost.h"
 #include "ompl_ip/util/Exception.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -50,7 +51,10 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
     {
         // Within a trust region no keypoint moves farther than sqrt(3) r by translation plus sqrt(3) r by rotation
         // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
-        const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + settings.margin
+        const double margin = settings.stepMargins.empty()
+                                  ? settings.margin
+                                  : *std::max_element(settings.stepMargins.begin(), settings.stepMargins.end());
+        const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + margin
                                                         : std::numeric_limits<double>::infinity();
         // With the robot's mesh clearance: the steps where the sphere cover (fatter than the robot) cannot keep the
         // margin are constrained on the mesh itself, the others on the cheap spheres.
@@ -68,7 +72,7 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
                                                                          settings.margin, meshSteps));
         auto collision = std::make_shared<CollisionConstraint>(
             scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
-            settings.constraintCurvature, settings.collisionPerObstacle, reach, onMesh);
+            settings.constraintCurvature, settings.collisionPerObstacle, reach, onMesh, settings.stepMargins);
         if (collision->rowCount() > 0)
             nlp->addConstraint(collision);
     }

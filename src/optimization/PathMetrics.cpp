@@ -1,5 +1,5 @@
 #include "ompl_ip/optimization/PathMetrics.h"
-#include "ompl_ip/geometry/PathVerifier.h"
+#include "ompl_ip/geometry/PathAcceptance.h"
 #include "ompl_ip/optimization/Trajectory.h"
 #include "ompl_ip/optimization/TrajectoryEvaluation.h"
 #include "ompl_ip/optimization/costs/CliqueCost.h"
@@ -38,10 +38,14 @@ ompl_ip::PathMetrics ompl_ip::measurePath(const ompl::base::SpaceInformationPtr 
     }
     metrics.length = path.length();
     metrics.smoothness = path.getStateCount() > 2 ? path.smoothness() : 0.0;
-    const PathVerification verification = PathVerifier(si, scene).verify(path);
-    metrics.valid = verification.valid;
-    metrics.reason = verification.reason;
-    metrics.minClearance = verification.minClearance;
+    // Valid by the one rule every path that leaves a planner passes; the clearance of the independent check (run
+    // again where the acceptance stopped before it).
+    const PathAcceptance acceptance(si, scene);
+    const PathCheck check = acceptance.check(path);
+    metrics.valid = check.accepted;
+    metrics.reason = check.reason;
+    metrics.minClearance =
+        check.verification.valid ? check.verification.minClearance : acceptance.verifier().verify(path).minClearance;
     metrics.accelerationCost = accelerationCost(path, *scene);
     return metrics;
 }

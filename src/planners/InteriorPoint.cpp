@@ -29,6 +29,8 @@ using ompl_ip::parameter_value::positive;
 ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePtr scene)
     : ob::Planner(si, "InteriorPoint"), scene_(std::move(scene))
 {
+    if (scene_)
+        requireSceneSpace(*si, *scene_, getName());
     specs_.approximateSolutions = true;
     specs_.optimizingPaths = false;
     specs_.directed = true;
@@ -198,6 +200,9 @@ void ompl_ip::InteriorPoint::setup()
                             "the scene be given to the constructor");
         scene_ = checker->scene();
     }
+    requireSceneSpace(*si_, *scene_, getName());
+    if (!acceptance_ || acceptance_->spaceInformation() != si_)
+        acceptance_ = std::make_unique<PathAcceptance>(si_, scene_);
     if (meshCollision_ && scene_->meshes().robot && !meshClearance_)
         meshClearance_ = std::make_shared<MeshClearance>(scene_);
     // The goal-independent part of the geodesic field (grid, operators, factorizations) belongs to setup, as
@@ -309,15 +314,55 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
 
 bool ompl_ip::InteriorPoint::pathIsValid(const og::PathGeometric &path, std::string &reason) const
 {
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        if (!si_->isValid(path.getState(i + 1)) || !si_->checkMotion(path.getState(i), path.getState(i + 1)))
+    if (!acceptance_)
+        throw Exception(getName() + ": pathIsValid() needs setup()");
+    const PathCheck check = acceptance_->check(path);
+    reason = check.reason;
+    return check.accepted;
+}
+
+bool ompl_ip::InteriorPoint::adaptToChecker(const og::PathGeometric &path, const PathCheck &check,
+                                            MotionProblemSettings &settings, bool &warned) const
+{
+    const bool motion = check.defect == PathCheck::Defect::MOTION;
+    if ((!motion && check.defect != PathCheck::Defect::STATE) || path.getStateCount() < 2 ||
+        !acceptance_->modelAccepts(path))
+        return false;
+    const std::size_t T = path.getStateCount() - 1;
+    if (settings.stepMargins.size() != T + 1)
+        settings.stepMargins.assign(T + 1, settings.margin);
+    // The stretch: the rejected state or segment and a step either side.
+    const std::size_t first = check.index > 0 ? check.index - 1 : 0, last = std::min(T, check.index + (motion ? 2 : 1));
+    const double cap = kMaxAdaptedMargin * lengthUnit();
+    double raised = 0.0;
+    for (std::size_t t = first; t <= last; ++t)
+    {
+        const double margin = std::min(cap, 2.0 * std::max(settings.stepMargins[t], settings.margin));
+        if (margin > settings.stepMargins[t])
         {
-            reason = "OMPL's motion validator rejects segment " + std::to_string(i);
-            return false;
+            settings.stepMargins[t] = margin;
+            raised = std::max(raised, margin);
         }
-    const PathVerification verification = PathVerifier(si_, scene_).verify(path);
-    reason = verification.reason;
-    return verification.valid;
+    }
+    ob::ScopedState<> where(si_);
+    acceptance_->stateAlong(path, check.index, motion ? check.invalidFraction : 0.0, where.get());
+    const double clearance = acceptance_->modelClearance(where.get());
+    const std::string what = motion ? "motion " + std::to_string(check.index) + "-" + std::to_string(check.index + 1)
+                                    : "state " + std::to_string(check.index);
+    const std::string action = raised > 0.0 ? "solving again with the margin at steps " + std::to_string(first) + "-" +
+                                                  std::to_string(last) + " raised to " + std::to_string(raised)
+                                            : "the margin there is at its cap (" + std::to_string(cap) + ")";
+    if (!warned)
+        OMPL_WARN(
+            "%s: the optimizer's model (the scene) finds its path free, but the SpaceInformation's validity "
+            "checker rejects %s of %zu (the model's clearance there: %g): the scene does not fit the checker's "
+            "robot or world; %s (further disagreements in this solve at debug level)",
+            getName().c_str(), what.c_str(), T, clearance, action.c_str());
+    else
+        OMPL_DEBUG("%s: the checker rejects %s (the model's clearance %g); %s", getName().c_str(), what.c_str(),
+                   clearance, action.c_str());
+    warned = true;
+    return raised > 0.0;
 }
 
 ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
@@ -408,15 +453,16 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         og::PathGeometric path;
         bool reached{false}, valid{false};
         double distance{0.0};
-        std::string reason;
+        PathCheck acceptance;
     };
     auto check = [&](const Trajectory &result)
     {
-        Check c{result.toPath(si_), false, false, 0.0, std::string()};
+        Check c{result.toPath(si_), false, false, 0.0, PathCheck()};
         if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
             rigid_body::poseToState(goalPose, c.path.getState(c.path.getStateCount() - 1), d);
         c.reached = pdef_->getGoal()->isSatisfied(c.path.getState(c.path.getStateCount() - 1), &c.distance);
-        c.valid = pathIsValid(c.path, c.reason);
+        c.acceptance = acceptance_->check(c.path);
+        c.valid = c.acceptance.accepted;
         return c;
     };
     const auto accept = [&](const Trajectory &result)
@@ -437,6 +483,23 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         if (settings.collisionSampling == CollisionSampling::SWEPT && restart % 2 == 1)
             s.collisionSampling = CollisionSampling::MIDPOINTS;
         return s;
+    };
+    // The margins raised where the SpaceInformation's checker disagreed with the model (adaptToChecker()), kept
+    // per step when the trajectory is refined to more steps (each new step the larger of its old neighbours').
+    bool warnedDisagreement = false;
+    auto resampleStepMargins = [&settings](unsigned int steps)
+    {
+        if (settings.stepMargins.empty())
+            return;
+        const std::vector<double> old = settings.stepMargins;
+        const double ratio = static_cast<double>(old.size() - 1) / steps;
+        settings.stepMargins.resize(steps + 1);
+        for (unsigned int t = 0; t <= steps; ++t)
+        {
+            const double at = t * ratio;
+            settings.stepMargins[t] = std::max(old[static_cast<std::size_t>(std::floor(at))],
+                                               old[std::min(old.size() - 1, static_cast<std::size_t>(std::ceil(at)))]);
+        }
     };
     unsigned int restarts = 0;
     std::size_t nextAlternative = 0;
@@ -459,7 +522,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         og::PathGeometric &path = c.path;
         const bool reached = c.reached, valid = c.valid;
         const double distance = c.distance;
-        const std::string &reason = c.reason;
+        const std::string &reason = c.acceptance.reason;
         const bool converged = endsAtUsableIterate(lastResult_.status);
         lastPath_ = path;
         lastPathValid_ = valid;
@@ -482,16 +545,25 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             approximate = path;
             approximateDistance = distance;
         }
+        if (!valid && reached && adaptToChecker(path, c.acceptance, settings, warnedDisagreement))
+        {
+            // The checker's robot does not fit the model at this stretch: the same trajectory, a larger margin there.
+            trajectory = result;
+            anchor(trajectory);
+            continue;
+        }
         if (converged && !valid && reached && result.steps() < maxTimeSteps_)
         {
             // The optimum clips an obstacle between steps: refine the same trajectory rather than report it.
             trajectory = result.resampled(std::min(2 * result.steps(), maxTimeSteps_));
             anchor(trajectory);
+            resampleStepMargins(trajectory.steps());
             continue;
         }
         if (restarts >= restarts_)
             break;
         ++restarts;
+        settings.stepMargins.clear();  // another trajectory: the model's margins as they were
         if (restarts == 1 && settings.collisionSampling == CollisionSampling::SWEPT)
             trajectory = first;
         else if (nextAlternative < alternatives.size())

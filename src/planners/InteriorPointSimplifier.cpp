@@ -27,6 +27,7 @@ ompl_ip::InteriorPointSimplifier::InteriorPointSimplifier(const ob::SpaceInforma
                         "ompl_ip::createSpaceInformation(), or the scene be given");
         scene_ = checker->scene();
     }
+    requireSceneSpace(*si_, *scene_, "InteriorPointSimplifier");
     optimizer_ = std::make_shared<InteriorPoint>(si_, scene_);
     optimizer_->setName("InteriorPointSimplifier");
     optimizer_->setAttractor("euclidean");
@@ -110,12 +111,11 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     result_.costBefore = result_.costAfter = cost(path);
     if (!optimizer_->isSetup())
         optimizer_->setup();
-    // As OMPL's PathSimplifier, the input is taken to be valid by the space's own motion checking; whatever
-    // comes out passes the independent check too (InteriorPoint::solve), or the input is kept.
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        if (!si_->isValid(path.getState(i)) ||
-            (i + 1 < path.getStateCount() && !si_->checkMotion(path.getState(i), path.getState(i + 1))))
-            return refuse("the input path is invalid: OMPL's motion validator rejects segment " + std::to_string(i));
+    // As OMPL's PathSimplifier, the input is taken to be valid by the space's own checks; whatever comes out passes
+    // PathAcceptance (InteriorPoint::solve, PathRepair), or the input is kept.
+    const PathCheck input = repair_->acceptance().check(path);
+    if (!input.accepted && input.defect != PathCheck::Defect::INDEPENDENT)
+        return refuse("the input path is invalid: " + input.reason);
 
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     pdef->addStartState(path.getState(0));

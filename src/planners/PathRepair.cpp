@@ -17,21 +17,62 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 ompl_ip::PathRepair::PathRepair(const ob::SpaceInformationPtr &si, ScenePtr scene)
+    : si_(si), scene_(scene), acceptance_(si, scene)
+{
+    if (!acceptance_.checkerIsOurs())
+        return;
     // A state space of its own, like si's (sharing si's would set it up twice, which re-registers its projections
     // under the parameters si already holds).
-    : si_(si),
-      exactSi_(std::make_shared<ob::SpaceInformation>(
-          rigid_body::createStateSpace(scene->dimension(), scene->lowerBound(), scene->upperBound()))),
-      scene_(scene),
-      verifier_(si, scene)
-{
     const auto *checker = dynamic_cast<const FclStateValidityChecker *>(si->getStateValidityChecker().get());
+    exactSi_ = std::make_shared<ob::SpaceInformation>(
+        rigid_body::createStateSpace(scene->dimension(), scene->lowerBound(), scene->upperBound()));
     exactSi_->setStateValidityChecker(
-        std::make_shared<FclStateValidityChecker>(exactSi_, scene, 0.0, checker && checker->containment()));
+        std::make_shared<FclStateValidityChecker>(exactSi_, scene, 0.0, checker->containment()));
     exactSi_->setMotionValidator(std::make_shared<ContinuousMotionValidator>(exactSi_.get()));
     exactSi_->setStateValidityCheckingResolution(si->getStateValidityCheckingResolution());
     exactSi_->setup();
 }
+
+bool ompl_ip::PathRepair::validEverywhere(const ob::State *state) const
+{
+    return si_->isValid(state) && (!exactSi_ || exactSi_->isValid(state));
+}
+
+namespace
+{
+    /** \brief A detour's motion check: the SpaceInformation's own checkMotion() (the judge, whatever validator the
+        user installed) and, where there is one, exact motion checking (ompl_ip's own checker: no clip between the
+        judge's checked states either). */
+    class AcceptedMotionValidator : public ob::MotionValidator
+    {
+    public:
+        AcceptedMotionValidator(ob::SpaceInformation *local, ob::SpaceInformationPtr judge,
+                                ob::SpaceInformationPtr exact)
+            : ob::MotionValidator(local), judge_(std::move(judge)), exact_(std::move(exact))
+        {
+        }
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            const bool valid = judge_->checkMotion(s1, s2) && (!exact_ || exact_->checkMotion(s1, s2));
+            (valid ? valid_ : invalid_)++;
+            return valid;
+        }
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2,
+                         std::pair<ob::State *, double> &lastValid) const override
+        {
+            bool valid = judge_->checkMotion(s1, s2, lastValid);
+            if (valid && exact_ && !exact_->checkMotion(s1, s2, lastValid))
+                valid = false;
+            (valid ? valid_ : invalid_)++;
+            return valid;
+        }
+
+    private:
+        ob::SpaceInformationPtr judge_, exact_;
+    };
+}  // namespace
 
 namespace
 {
@@ -62,8 +103,12 @@ ob::SpaceInformationPtr ompl_ip::PathRepair::localSpace(const ob::State *from, c
     Eigen::Vector3d lower = (box.min() - room).cwiseMax(scene_->lowerBound()),
                     upper = (box.max() + room).cwiseMin(scene_->upperBound());
     auto si = std::make_shared<ob::SpaceInformation>(rigid_body::createStateSpace(d, lower, upper));
-    si->setStateValidityChecker(exactSi_->getStateValidityChecker());  // the whole scene's bounds and geometry
-    si->setMotionValidator(std::make_shared<ContinuousMotionValidator>(si.get()));
+    // The whole scene's bounds and the judge's own validity (whatever checker the user installed).
+    const ob::SpaceInformationPtr judge = si_;
+    const ob::SpaceInformationPtr exact = exactSi_;
+    si->setStateValidityChecker([judge, exact](const ob::State *state)
+                                { return judge->isValid(state) && (!exact || exact->isValid(state)); });
+    si->setMotionValidator(std::make_shared<AcceptedMotionValidator>(si.get(), si_, exactSi_));
     si->setup();
     return si;
 }
@@ -85,7 +130,8 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
     RepairResult result;
     // Each detour removes one clipped stretch; the cap only guards against a checker disagreement.
     const std::size_t maxRepairs = 4 * path.getStateCount() + 16;
-    const double fine = verifier_.keypointStep();
+    const double fine = acceptance_.verifier().keypointStep();
+    const og::PathGeometric given = path;  // what is left when the path cannot be made acceptable
     ob::ScopedState<> before(si_), after(si_);
     auto stateAt = [&](const Position &p, ob::State *out)
     { si_->getStateSpace()->interpolate(path.getState(p.segment), path.getState(p.segment + 1), p.fraction, out); };
@@ -95,8 +141,8 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
     {
         while (distance != 0.0)
         {
-            const double length =
-                std::max(verifier_.displacement(path.getState(p.segment), path.getState(p.segment + 1)), 1e-12);
+            const double length = std::max(
+                acceptance_.verifier().displacement(path.getState(p.segment), path.getState(p.segment + 1)), 1e-12);
             const double target = p.fraction + distance / length;
             if (target >= 0.0 && target <= 1.0)
             {
@@ -128,25 +174,26 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
         }
         return true;
     };
-    // A state to detour from or to: valid and, for room to move, at least a fine step clear of every obstacle.
-    const ob::StateValidityChecker &checker = *exactSi_->getStateValidityChecker();
-    auto roomy = [&](const ob::State *s) { return checker.isValid(s) && checker.clearance(s) >= fine; };
+    // A state to detour from or to: valid and, for room to move, at least a fine step clear of every obstacle of
+    // the scene.
+    auto roomy = [&](const ob::State *s) { return validEverywhere(s) && acceptance_.modelClearance(s) >= fine; };
 
     std::size_t checkedUpTo = 0;  // the segments before this one passed the check
     for (;;)
     {
-        result.verification = verifier_.verify(path, checkedUpTo);
-        const PathVerification &v = result.verification;
-        if (v.valid || ptc() || result.repairedSegments >= maxRepairs)
+        result.check = acceptance_.check(path, checkedUpTo);
+        const PathCheck &c = result.check;
+        if (c.accepted || ptc() || result.repairedSegments >= maxRepairs)
             break;
-        const std::size_t segment = v.firstInvalidSegment;
-        if (segment + 1 >= path.getStateCount() || !exactSi_->isValid(path.getState(segment)) ||
-            !exactSi_->isValid(path.getState(segment + 1)))
+        const std::size_t segment = c.index;
+        if (c.defect == PathCheck::Defect::STATE || c.defect == PathCheck::Defect::EMPTY ||
+            segment + 1 >= path.getStateCount() || !validEverywhere(path.getState(segment)) ||
+            !validEverywhere(path.getState(segment + 1)))
             break;  // a state itself is invalid: nothing to detour around
 
-        // The clipped stretch, widened until both its ends have room (across vertices, up to the path's ends).
+        // The rejected stretch, widened until both its ends have room (across vertices, up to the path's ends).
         std::optional<og::PathGeometric> local;
-        Position from{segment, v.lastValidFraction}, to{segment, v.invalidFraction};
+        Position from{segment, c.lastValidFraction}, to{segment, c.invalidFraction};
         for (int widening = 0; widening < 3 && !local && !ptc(); ++widening)
         {
             bool more = true;
@@ -167,7 +214,7 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
             }
             stateAt(from, before.get());
             stateAt(to, after.get());
-            if (exactSi_->isValid(before.get()) && exactSi_->isValid(after.get()))
+            if (validEverywhere(before.get()) && validEverywhere(after.get()))
                 local =
                     detour(localSpace(before.get(), after.get(), std::ldexp(1.0, widening)), before.get(), after.get(),
                            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(segmentTime)));
@@ -195,8 +242,15 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
         checkedUpTo = from.segment;
         ++result.repairedSegments;
     }
-    result.valid = result.verification.valid;
-    result.reason = result.verification.reason;
+    if (!result.check.accepted && result.repairedSegments > 0)
+    {
+        path = given;
+        result.repairedSegments = 0;
+        result.check = acceptance_.check(path);
+    }
+    result.valid = result.check.accepted;
+    result.reason = result.check.reason;
+    result.verification = result.check.verification;
     result.time = ompl::time::seconds(ompl::time::now() - begin);
     return result;
 }

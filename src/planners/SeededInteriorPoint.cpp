@@ -1,6 +1,5 @@
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
-#include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
@@ -38,6 +37,7 @@ ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr 
                 "ompl_ip::createSpaceInformation(), or the scene be given to the constructor");
         scene_ = checker->scene();
     }
+    requireSceneSpace(*si_, *scene_, getName());
     refiner_ = std::make_unique<InteriorPointSimplifier>(si_, nullptr, nullptr, scene_);
     repair_ = std::make_unique<PathRepair>(si_, scene_);
 
@@ -121,10 +121,7 @@ bool ompl_ip::SeededInteriorPoint::offer(const std::shared_ptr<og::PathGeometric
 
 bool ompl_ip::SeededInteriorPoint::isValidPath(const og::PathGeometric &path) const
 {
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        if (!si_->isValid(path.getState(i + 1)) || !si_->checkMotion(path.getState(i), path.getState(i + 1)))
-            return false;
-    return si_->isValid(path.getState(0)) && PathVerifier(si_, scene_).verify(path).valid;
+    return repair_->acceptance().check(path).accepted;
 }
 
 std::string ompl_ip::SeededInteriorPoint::lastSource() const

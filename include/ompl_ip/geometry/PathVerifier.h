@@ -69,6 +69,9 @@ namespace ompl_ip
         /** \brief The largest keypoint displacement between checked states. */
         double keypointStep() const { return keypointStep_; }
 
+        /** \brief Its own checker of the scene's real geometry (no margin, no containment). */
+        const FclStateValidityChecker &checker() const { return checker_; }
+
     private:
         /** \brief The space the paths live in. */
         ompl::base::SpaceInformationPtr si_;

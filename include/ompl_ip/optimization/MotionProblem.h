@@ -8,6 +8,7 @@
 #include "ompl_ip/optimization/constraints/CollisionConstraint.h"
 
 #include <memory>
+#include <vector>
 
 namespace ompl_ip
 {
@@ -53,9 +54,11 @@ namespace ompl_ip
         double velocityWeight{0.0};                 //!< C-space velocity
         double posturalWeight{0.0};                 //!< final configuration towards posturalPose
         Eigen::Isometry3d posturalPose{Eigen::Isometry3d::Identity()};  //!< q_default of the postural term
-        double rotationScale{0.0};        //!< L of the C-space metric; 0: the robot's lever arm
-        double margin{0.01};              //!< collision constraint lower bound m (clearance kept at every step)
-        double softminTemperature{1000};  //!< softmin temperature beta (1/length)
+        double rotationScale{0.0};  //!< L of the C-space metric; 0: the robot's lever arm
+        double margin{0.01};        //!< collision constraint lower bound m (clearance kept at every step)
+        std::vector<double>
+            stepMargins;  //!< when not empty, T + 1 entries: the margin at each step (CollisionConstraint)
+        double softminTemperature{1000};                                    //!< softmin temperature beta (1/length)
         CollisionSampling collisionSampling{CollisionSampling::MIDPOINTS};  //!< where collisions are constrained
         bool constraintCurvature{false};   //!< add the softmin's curvature to the Hessian (CollisionConstraint)
         bool collisionPerObstacle{false};  //!< one collision row per step and obstacle instead of per step

@@ -18,7 +18,7 @@ namespace ompl_ip
         double smoothness{0.0};        //!< OMPL's PathGeometric::smoothness (depends on the vertex density)
         double minClearance{0.0};      //!< smallest clearance along the whole path (PathVerifier)
         double accelerationCost{0.0};  //!< see accelerationCost()
-        bool valid{false};             //!< the independent check (PathVerifier) passes
+        bool valid{false};             //!< the path passes PathAcceptance (with ompl_ip's checker: and PathVerifier)
         std::string reason;            //!< why not, when not valid
     };
 

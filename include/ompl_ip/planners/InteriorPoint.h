@@ -8,6 +8,7 @@
 #include "ompl_ip/optimization/Trajectory.h"
 #include "ompl_ip/optimization/TrajectoryOptimizer.h"
 #include "ompl_ip/optimization/TrustRegionSolver.h"
+#include "ompl_ip/geometry/PathAcceptance.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -32,16 +33,22 @@ namespace ompl_ip
         a path given by setInitialPath(), or with the default flow initialization the best of several orientations
         along the geodesic flow's route); when a solve fails, it restarts from the other candidates, then from
         routes through other passages, then from random perturbations, until the termination condition fires.
-        Every result is checked independently (PathVerifier on the true geometry, and OMPL's own motion
-        validator): only a path that passes is reported as an exact solution. If the optimum clips an obstacle
+        Every result is checked by PathAcceptance (the SpaceInformation's own isValid() and checkMotion(), whatever
+        checker the user installed, and with ompl_ip's own checker the independent PathVerifier on the true
+        geometry): only a path that passes is reported as an exact solution. If the optimum clips an obstacle
         between time steps, the trajectory is refined (twice the time steps, up to max_time_steps) and solved
-        again rather than reported.
+        again rather than reported. Where the SpaceInformation's checker rejects a path that the scene (the
+        optimizer's model of the robot and the world) finds free, the model does not fit the checker's robot: the
+        planner says so once per solve (OMPL_WARN, with the state or segment and the model's clearance there) and
+        solves again from that path with the margin raised at the rejected stretch (doubled, at most
+        kMaxAdaptedMargin robot sizes), instead of repeating the same solve.
 
         Goals: ompl::base::GoalState (the trajectory ends exactly at the goal state), KeypointGoal (the end
         effector at a point, orientation free), and any other GoalSampleableRegion (a sampled goal state).
 
         The SpaceInformation must come from ompl_ip::createSpaceInformation() (its validity checker carries the
-        scene), or the scene is given to the constructor.
+        scene), or the scene is given to the constructor; its state space must be the SE(2) or SE(3) space of the
+        scene's dimension and bounds (requireSceneSpace()).
 
         \par External documentation
         J. Mainprice, N. Ratliff, M. Toussaint, S. Schaal, An Interior Point Method Solving Motion Planning
@@ -49,7 +56,13 @@ namespace ompl_ip
     class InteriorPoint : public ompl::base::Planner
     {
     public:
-        /** \brief A planner for \e si; \e scene when the space's validity checker is not ompl_ip's. */
+        /** \brief The largest margin, in robot sizes, that adapting to a disagreeing checker raises a stretch's
+            margin to. */
+        static constexpr double kMaxAdaptedMargin = 0.25;
+
+        /** \brief A planner for \e si; \e scene when the space's validity checker is not ompl_ip's (then the
+            scene is the optimizer's model of that checker's robot and world). Throws ompl_ip::Exception when the
+            state space does not fit the scene (requireSceneSpace()). */
         explicit InteriorPoint(const ompl::base::SpaceInformationPtr &si, ScenePtr scene = nullptr);
         ~InteriorPoint() override;
 
@@ -68,8 +81,8 @@ namespace ompl_ip
         /** \brief Forget the initial path: solves start from the straight line again. */
         void clearInitialPath() { initialPath_.reset(); }
 
-        /** \brief Whether \e path is valid: the independent check (PathVerifier) plus OMPL's motion validator on
-            every segment; \e reason says why not. Needs setup(). */
+        /** \brief Whether \e path is accepted (PathAcceptance: the SpaceInformation's own checks, and with
+            ompl_ip's checker the independent one); \e reason says why not. Needs setup(). */
         bool pathIsValid(const ompl::geometric::PathGeometric &path, std::string &reason) const;
 
         /** \brief Number of time steps T (>= 2). */
@@ -423,7 +436,16 @@ namespace ompl_ip
             that no keypoint moves more than twice its diameter in one step. */
         unsigned int stepsAlong(const ompl::geometric::PathGeometric &path) const;
 
+        /** \brief When the SpaceInformation's checker rejects a state or motion of \e path (\e check) that the
+            scene finds free: warns once per solve (\e warned), and doubles \e settings' margin at the steps of the
+            rejected stretch (settings.stepMargins, one per step of \e path), up to kMaxAdaptedMargin robot sizes.
+            False when there is nothing to adapt (the scene rejects the path too, or those margins are at the cap). */
+        bool adaptToChecker(const ompl::geometric::PathGeometric &path, const PathCheck &check,
+                            MotionProblemSettings &settings, bool &warned) const;
+
         ScenePtr scene_;
+        /** \brief The rule solutions pass (built by setup()). */
+        std::unique_ptr<PathAcceptance> acceptance_;
         MotionProblemSettings settings_;
         IpoptOptions ipopt_;
         TrustRegionSettings trustRegion_;

@@ -35,21 +35,22 @@ namespace ompl_ip
 
         refine() first shortens a copy of the path with OMPL's own PathSimplifier (vertex reduction and
         shortcutting, unless setShortcut(false)), so that loops of a sampling planner's path are gone, then
-        resamples it by arc length to the optimizer's time steps (more for long paths, so that no
-        keypoint moves more than its diameter between steps), optimizes it with every term of InteriorPoint from
-        there, keeping its first and last states, and writes the result back only if it passes the independent
-        validity check and OMPL's motion validator and is no worse in the chosen objective (path length when
-        none is given); when the optimizer's path is not that, the shortcut copy takes its place if it passes the
-        independent check (repaired by PathRepair where OMPL's shortcutting clipped a corner) and is better, so the
-        result is never worse than OMPL's own simplifier; otherwise the path is left as it was and lastResult() says
-        why. As for PathSimplifier, the
-        input must be valid by the space's own checks (its states, and its motions by OMPL's motion validator),
-        else it is refused; a clip between those checks is no obstacle to refining it, since the result passes the
-        independent check or is not used. The optimizer is an InteriorPoint whose parameters are all settable
-       (optimizer(), params()); it starts with the Euclidean attractor (the path already found its way, and the goal is
-       an exact state) and no restarts.
+        resamples it by arc length to the optimizer's time steps (more for long paths, so that no keypoint moves
+        more than twice its diameter between steps), optimizes it with every term of InteriorPoint from there,
+        keeping its first and last states, and writes the result back only if it passes PathAcceptance (the
+        SpaceInformation's own isValid() and checkMotion(), and with ompl_ip's checker the independent check) and is
+        no worse in the chosen objective (path length when none is given); when the optimizer's path is not that,
+        the shortcut copy takes its place if it passes PathAcceptance (repaired by PathRepair where OMPL's
+        shortcutting clipped a corner) and is better, so the result is never worse than OMPL's own simplifier;
+        otherwise the path is left as it was and lastResult() says why. As for PathSimplifier, the input must be
+        valid by the space's own checks (its states, and its motions by the space's motion validator), else it is
+        refused; a clip between those checks is no obstacle to refining it, since the result passes PathAcceptance
+        or is not used. The optimizer is an InteriorPoint whose parameters are all settable (optimizer(), params());
+        it starts with the Euclidean attractor (the path already found its way, and the goal is an exact state) and
+        no restarts.
 
-        The space information must come from ompl_ip::createSpaceInformation() (or the scene be given). */
+        The space information must come from ompl_ip::createSpaceInformation(), or the scene be given: then the
+        scene is the optimizer's model of the SpaceInformation's checker, which stays the judge of every path. */
     class InteriorPointSimplifier
     {
     public:

@@ -40,12 +40,23 @@ namespace ompl_ip
        solves alone, and no longer than the shortcut seed when there is one in that time. The Ipopt solves of the two
        sides take turns (TrajectoryOptimizer).
 
+        Threads: with the portfolio, the SpaceInformation's StateValidityChecker and MotionValidator are called from
+        two threads at once (the seed side's and the direct solve's), as OMPL's own parallel planners (pRRT,
+        AnytimePathShortening) call them. ompl_ip's FclStateValidityChecker is thread-safe; a user's checker that is
+        not (one FCL collision manager shared by every query, say) must be run with `portfolio=0`, which keeps every
+        check in the thread that called solve().
+
+        Every path it adds passes PathAcceptance: the SpaceInformation's own checks, whatever checker the user
+        installed (and with ompl_ip's checker the independent one).
+
         Progress properties: "iterations INTEGER", "best cost REAL", "constraint violation REAL" (the
         refinement's), "seed time REAL" (seconds the seed planner took, summed over seeds). */
     class SeededInteriorPoint : public ompl::base::Planner
     {
     public:
-        /** \brief A planner for \e si (from ompl_ip::createSpaceInformation(), or with \e scene given). */
+        /** \brief A planner for \e si (from ompl_ip::createSpaceInformation(), or with \e scene given: the
+            optimizer's model of the SpaceInformation's checker). Throws ompl_ip::Exception when the state space does
+            not fit the scene (requireSceneSpace()). */
         explicit SeededInteriorPoint(const ompl::base::SpaceInformationPtr &si, ScenePtr scene = nullptr);
         ~SeededInteriorPoint() override;
 
@@ -130,7 +141,7 @@ namespace ompl_ip
             solution: whether it was kept. Thread-safe. */
         bool offer(const std::shared_ptr<ompl::geometric::PathGeometric> &path, double cost, const std::string &source);
 
-        /** \brief Whether \e path passes OMPL's motion validator and the independent check (PathVerifier). */
+        /** \brief Whether \e path passes PathAcceptance. */
         bool isValidPath(const ompl::geometric::PathGeometric &path) const;
 
         /** \brief direct_ on a clone of the current problem definition, set up (the geodesic field to its goal). */

@@ -59,12 +59,12 @@ ompl_ip::CollisionSampling ompl_ip::collisionSamplingFromString(const std::strin
 ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation,
                                                   double margin, double temperature, CollisionSampling sampling,
                                                   bool curvature, bool perObstacle, double reach,
-                                                  const std::vector<bool> &skippedSteps)
+                                                  const std::vector<bool> &skippedSteps,
+                                                  const std::vector<double> &stepMargins)
     : ConstraintTerm("collision"),
       scene_(scene),
       steps_(evaluation.steps()),
       n_(evaluation.configurationSize()),
-      margin_(margin),
       temperature_(temperature),
       sampling_(sampling),
       between_(sampling != CollisionSampling::STEPS),
@@ -72,6 +72,9 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
 {
     OMPL_IP_REQUIRE(!!scene->hasObstacles(), "A collision constraint needs obstacles");
     OMPL_IP_REQUIRE(temperature > 0.0, "The softmin temperature must be positive");
+    OMPL_IP_REQUIRE(stepMargins.empty() || stepMargins.size() == steps_ + 1,
+                    "Step margins are needed for every step 0..T");
+    auto stepMargin = [&](unsigned int t) { return stepMargins.empty() ? margin : stepMargins[t]; };
     const auto &sdfs = scene->obstacleDistances();
     const std::size_t K = scene->robot().keypointCount(), M = sdfs.size(), pairs = K * M;
     std::vector<unsigned int> everyKeypoint(K);
@@ -134,7 +137,12 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
                     }
                 }
             if (near)
+            {
                 rows_.push_back({base, g});
+                rowMargins_.push_back(base < steps_
+                                          ? stepMargin(base + 1)
+                                          : std::max(stepMargin(base - steps_), stepMargin(base - steps_ + 1)));
+            }
         }
     }
     if (curvature_ && swept)
@@ -319,7 +327,7 @@ void ompl_ip::CollisionConstraint::bounds(double *lower, double *upper) const
 {
     for (unsigned int i = 0; i < rowCount(); ++i)
     {
-        lower[i] = margin_;
+        lower[i] = rowMargins_[i];
         upper[i] = std::numeric_limits<double>::infinity();
     }
 }

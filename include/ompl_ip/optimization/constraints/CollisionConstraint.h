@@ -68,11 +68,13 @@ namespace ompl_ip
     {
     public:
         /** \brief The constraint for the obstacles of \e scene, margin \e margin, softmin temperature
-            \e temperature, for trajectories shaped like \e evaluation's. */
+            \e temperature, for trajectories shaped like \e evaluation's. With \e stepMargins (T + 1 entries, for
+            the steps 0..T) the rows of step t keep stepMargins[t] instead, and the rows between steps t - 1 and t
+            the larger of both. */
         CollisionConstraint(const ScenePtr &scene, const TrajectoryEvaluation &evaluation, double margin,
                             double temperature, CollisionSampling sampling, bool curvature = true,
                             bool perObstacle = false, double reach = std::numeric_limits<double>::infinity(),
-                            const std::vector<bool> &skippedSteps = {});
+                            const std::vector<bool> &skippedSteps = {}, const std::vector<double> &stepMargins = {});
 
         unsigned int rowCount() const override;
         /** \brief Base (step or midpoint) and obstacle group: the same whichever rows the reach left out. */
@@ -104,8 +106,8 @@ namespace ompl_ip
         /** \brief n. */
         unsigned int n_;
 
-        /** \brief Lower bound m. */
-        double margin_;
+        /** \brief Lower bound m of each row, in the order of rows_. */
+        std::vector<double> rowMargins_;
 
         /** \brief Softmin temperature. */
         double temperature_;
