@@ -78,7 +78,7 @@ foreach(demo ${OMPL_IP_DEMOS})
     get_filename_component(name ${demo} NAME_WE)
     add_executable(demo_${name} ${demo})
     set_target_properties(demo_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-    target_link_libraries(demo_${name} PRIVATE ompl_ip)
+    target_link_libraries(demo_${name} PRIVATE ompl_ip fcl)  # RefineUserPath's own checker uses FCL
     target_compile_options(demo_${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
 endforeach()
 

@@ -36,3 +36,11 @@ add_test(NAME InstalledPackage.ConsumerProjectBuildsAndRuns
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DCONSUMER_CXX_FLAGS=${OMPL_IP_SANITIZE_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(InstalledPackage.ConsumerProjectBuildsAndRuns PROPERTIES TIMEOUT 600)
+
+# The demo of a user's own program (their SE(3) space and FCL checker, RRTConnect refined by ompl_ip): it exits 0 only
+# when every path it prints passes the user's own check and its picture is written.
+add_test(NAME Demos.RefineUserPath
+    COMMAND demo_RefineUserPath ${PROJECT_SOURCE_DIR}/benchmarks/problems/meshes/wall_hole_L_robot.dae
+            ${PROJECT_SOURCE_DIR}/benchmarks/problems/meshes/wall_hole_L_env.dae
+            ${CMAKE_CURRENT_BINARY_DIR}/refine_user_path.svg 10)
+set_tests_properties(Demos.RefineUserPath PROPERTIES TIMEOUT 300)

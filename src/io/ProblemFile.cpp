@@ -1,8 +1,7 @@
 #include "ompl_ip/io/ProblemFile.h"
-#include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/MeshFile.h"
-#include "ompl_ip/robot/MeshSphereCover.h"
+#include "ompl_ip/io/MeshScene.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -286,7 +285,6 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
         else
         {
             robotMesh = meshFile("robot");
-            robotMesh->translate(-mesh_file::robotCentre(*robotMesh, dimension));  // OMPL.app's centring
         }
     }
 
@@ -336,43 +334,23 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
 
     std::vector<OrientedBox> boxes;
     readObstacles(obstacleSection, dimension, boxes, problem.obstacleKeys);
-    const KeypointRobot robot =
-        robotMesh ? coverMeshWithSpheres(*robotMesh, dimension,
-                                         meshSection.has("sphere_count")
-                                             ? meshSection.count("sphere_count", meshSection.number("sphere_count"))
-                                             : kDefaultSphereCount)
-                  : readRobot(robotSection, dimension);
-    SceneMeshes meshes;
-    meshes.robot = robotMesh;
-    if (worldMesh)
+    MeshSceneOptions options;
+    options.name = file;
+    options.omplAppCentring = true;  // a cfg's poses are those of the robot mesh moved by minus its vertex mean
+    options.boxes = boxes;
+    if (meshSection.has("sphere_count"))
+        options.sphereCount = meshSection.count("sphere_count", meshSection.number("sphere_count"));
+    if (meshSection.has("sdf_resolution"))
     {
-        // The optimizer's view: a distance grid over everything a keypoint can reach.
-        const double reach = robot.boundingRadius() + 0.1 * (upper - lower).head(dimension).maxCoeff();
-        const Eigen::Vector3d gridLower = lower - Eigen::Vector3d::Constant(reach),
-                              gridUpper = upper + Eigen::Vector3d::Constant(reach);
-        const double longest = (gridUpper - gridLower).head(dimension).maxCoeff();
-        int resolution = static_cast<int>(std::ceil(longest / (0.5 * robot.minRadius()))) + 1;
-        resolution = std::clamp(resolution, 32, dimension == 2 ? 400 : 128);
-        if (meshSection.has("sdf_resolution"))
-        {
-            resolution = static_cast<int>(meshSection.count("sdf_resolution", meshSection.number("sdf_resolution")));
-            if (resolution < 4)
-                throw InputError(meshSection.where("sdf_resolution") + " = " + meshSection.text("sdf_resolution") +
-                                 ": must be at least 4");
-        }
-        const double slice = robotMesh ? robotMesh->bounds().center().z() : 0.0;
-        meshes.world = worldMesh;
-        // Built when the optimizer first needs it, not for planners that never ask.
-        meshes.worldDistanceFactory = [worldMesh, dimension, gridLower, gridUpper, resolution, slice, file]
-        {
-            auto grid =
-                std::make_shared<MeshDistanceGrid>(*worldMesh, dimension, gridLower, gridUpper, resolution, slice, 3);
-            OMPL_INFORM("%s: the world mesh's distance grid (%zu nodes, spacing %g, %.1f MB) took %.3f s", file.c_str(),
-                        grid->grid().size(), grid->grid().spacing, grid->memoryBytes() / 1e6, grid->buildSeconds());
-            return grid;
-        };
+        const double resolution = meshSection.number("sdf_resolution");
+        if (resolution < 4)
+            throw InputError(meshSection.where("sdf_resolution") + " = " + meshSection.text("sdf_resolution") +
+                             ": must be at least 4");
+        options.sdfResolution = meshSection.count("sdf_resolution", resolution);
     }
-    problem.scene = std::make_shared<Scene>(dimension, lower, upper, boxes, robot, meshes);
+    if (!robotMesh)
+        options.keypointRobot = readRobot(robotSection, dimension);
+    problem.scene = meshScene(dimension, robotMesh, worldMesh, lower, upper, options);
     if (meshSection.has("containment"))
         problem.containment = meshSection.boolean("containment");
 

@@ -2,6 +2,7 @@
 #define OMPL_IP_IO_PROBLEM_FILE_
 
 #include "ompl_ip/geometry/Scene.h"
+#include "ompl_ip/io/MeshScene.h"
 
 #include <ompl/base/OptimizationObjective.h>
 
@@ -41,12 +42,10 @@ namespace ompl_ip
         and turn about z.
 
         Meshes (`[problem] robot`, `world`, relative to the cfg's folder) are read as OMPL.app reads them
-        (mesh_file::load); the robot mesh is moved by minus its vertex mean (z kept for planar problems) and
-        covered by `sphere_count` spheres (coverMeshWithSpheres) for the optimizer; the world mesh gets a
-        MeshDistanceGrid over the bounds widened by the robot's reach, `sdf_resolution` nodes along its longest
-        side (default: a spacing of half the smallest sphere radius, 32 to 400 nodes in 2D, to 128 in 3D; planar
-        worlds are sliced at the robot mesh's mid height). Without `volume.*` keys the bounds are the world
-        mesh's box widened to include the start and goal, as in OMPL.app. */
+        (mesh_file::load) and made a scene by meshScene() with OMPL.app's centring: the robot mesh is moved by
+        minus its vertex mean (z kept for planar problems) and covered by `sphere_count` spheres for the
+        optimizer; the world mesh gets a distance grid of `sdf_resolution` nodes along its longest side. Without
+       `volume.*` keys the bounds are the world mesh's box widened to include the start and goal, as in OMPL.app. */
     struct Problem
     {
         std::string file;                        //!< the file it was read from
@@ -63,9 +62,6 @@ namespace ompl_ip
         BenchmarkSettings benchmark;                 //!< `[benchmark]`
         std::vector<PlannerConfiguration> planners;  //!< `[planner]`, in file order
     };
-
-    /** \brief The number of keypoint spheres covering a robot mesh unless `[meshes] sphere_count` says otherwise. */
-    constexpr unsigned int kDefaultSphereCount = 12;
 
     /** \brief Read a problem file. Throws ompl_ip::InputError whose message names the file, the line, the key
         and the value at fault: malformed INI syntax, a missing required key, a value that is not a finite
