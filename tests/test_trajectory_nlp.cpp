@@ -406,3 +406,35 @@ TEST(CollisionConstraint, RowsBeyondReachAreLeftOut)
     EXPECT_GE(reached.rowCount(), 10u);
     EXPECT_LT(reached.rowCount(), all.rowCount());
 }
+
+TEST(CollisionConstraint, StepMarginsBoundTheRowsOfTheirSteps)
+{
+    const Problem problem = loadProblem(problems + "cartesian_narrow.cfg");
+    const unsigned int T = 5;
+    const Trajectory resting = Trajectory::straightLine(problem.start, problem.start, 3, T);
+    TrajectoryEvaluation evaluation(problem.scene->robot(), resting);
+    const std::vector<double> margins{0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+    const CollisionConstraint constraint(problem.scene, evaluation, 0.01, 1000.0, CollisionSampling::MIDPOINTS, false,
+                                         true, std::numeric_limits<double>::infinity(), {}, margins);
+    const unsigned int groups = 4;
+    ASSERT_EQ(constraint.rowCount(), 2u * T * groups);
+    std::vector<double> lower(constraint.rowCount()), upper(constraint.rowCount());
+    constraint.bounds(lower.data(), upper.data());
+    for (unsigned int base = 0; base < 2 * T; ++base)
+        for (unsigned int g = 0; g < groups; ++g)
+        {
+            // A step row keeps its step's margin; a midpoint row between steps t - 1 and t the larger of both.
+            const double expected = base < T ? margins[base + 1] : std::max(margins[base - T], margins[base - T + 1]);
+            EXPECT_DOUBLE_EQ(lower[base * groups + g], expected) << "base " << base << ", group " << g;
+            EXPECT_EQ(upper[base * groups + g], std::numeric_limits<double>::infinity());
+        }
+    // Without step margins, the one margin everywhere; with the wrong count, refused.
+    const CollisionConstraint uniform(problem.scene, evaluation, 0.01, 1000.0, CollisionSampling::MIDPOINTS, false,
+                                      true);
+    uniform.bounds(lower.data(), upper.data());
+    for (double value : lower)
+        EXPECT_DOUBLE_EQ(value, 0.01);
+    EXPECT_THROW(CollisionConstraint(problem.scene, evaluation, 0.01, 1000.0, CollisionSampling::MIDPOINTS, false, true,
+                                     std::numeric_limits<double>::infinity(), {}, std::vector<double>(T, 0.1)),
+                 ompl::Exception);
+}
