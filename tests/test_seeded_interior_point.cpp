@@ -2,6 +2,8 @@
 // kept, smoother), refusal of invalid input and of no improvement, parameters by name, SimpleSetup,
 // termination, repeated solves and progress properties read from another thread.
 
+#include "common/ProblemDefinition.h"
+
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
@@ -33,21 +35,10 @@ namespace
 {
     const std::string problems = std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/";
 
-    ob::ProblemDefinitionPtr definition(const ob::SpaceInformationPtr &si, const Problem &problem)
-    {
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        const unsigned int d = problem.scene->dimension();
-        ob::ScopedState<> start(si), goal(si);
-        rigid_body::poseToState(problem.start, start.get(), d);
-        rigid_body::poseToState(problem.goal, goal.get(), d);
-        pdef->setStartAndGoalStates(start, goal, 1e-6);
-        return pdef;
-    }
-
     /** An RRTConnect path of \e problem (unsimplified: jumpy, many detours). */
     og::PathGeometric rrtConnectPath(const ob::SpaceInformationPtr &si, const Problem &problem)
     {
-        auto pdef = definition(si, problem);
+        auto pdef = problemDefinition(si, problem);
         og::RRTConnect rrt(si);
         rrt.setProblemDefinition(pdef);
         rrt.setup();
@@ -241,7 +232,7 @@ TEST(SeededInteriorPoint, AStraightSeedToTheGoalStateIsNotRefined)
     {
         SeededInteriorPoint planner(si);
         planner.setPortfolio(portfolio);
-        auto pdef = definition(si, problem);
+        auto pdef = problemDefinition(si, problem);
         planner.setProblemDefinition(pdef);
         planner.setup();
         ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
@@ -259,7 +250,7 @@ TEST(SeededInteriorPoint, StopsOnATrueConditionSolvesRepeatedlyAndReportsProgres
     const Problem problem = loadProblem(problems + "cartesian_maze.cfg");
     auto si = createSpaceInformation(problem.scene);
     auto planner = std::make_shared<SeededInteriorPoint>(si);
-    auto pdef = definition(si, problem);
+    auto pdef = problemDefinition(si, problem);
     planner->setProblemDefinition(pdef);
     planner->setup();
     // A condition that is already true: the seed, the refinement and the direct side all stop at their first
@@ -274,7 +265,7 @@ TEST(SeededInteriorPoint, StopsOnATrueConditionSolvesRepeatedlyAndReportsProgres
     auto seeded = std::make_shared<SeededInteriorPoint>(easySi);
     for (int round = 0; round < 2; ++round)
     {
-        auto easyPdef = definition(easySi, easy);
+        auto easyPdef = problemDefinition(easySi, easy);
         seeded->clear();
         seeded->setProblemDefinition(easyPdef);
         std::atomic<bool> stop{false};
@@ -334,7 +325,7 @@ TEST(SeededInteriorPoint, ThePortfolioSolvesWhatTheSeedPlannerCannot)
         SeededInteriorPoint planner(si);
         planner.setSeedPlanner("RRTConnect[range=0.005]");
         planner.setPortfolio(portfolio);
-        auto pdef = definition(si, problem);
+        auto pdef = problemDefinition(si, problem);
         planner.setProblemDefinition(pdef);
         planner.setup();
         const ob::PlannerStatus status = planner.ob::Planner::solve(3.0);
@@ -363,7 +354,7 @@ TEST(SeededInteriorPoint, AnApproximateSeedIsReportedWithItsPath)
     problem.scene = scene;
     problem.start = rigid_body::planarPose(-1.0, 0.0, 0.0);
     problem.goal = rigid_body::planarPose(1.0, 0.0, 0.0);
-    auto pdef = definition(si, problem);
+    auto pdef = problemDefinition(si, problem);
     SeededInteriorPoint planner(si, scene);
     planner.setProblemDefinition(pdef);
     planner.setup();

@@ -4,6 +4,7 @@
 // PathGeometric::check(); a state space that does not fit the scene is refused; a model that does not fit the
 // checker is said so.
 
+#include "common/ProblemDefinition.h"
 #include "common/UserCheckers.h"
 
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
@@ -33,17 +34,6 @@ using user_checker::Kind;
 namespace
 {
     const std::string problems = std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/";
-
-    ob::ProblemDefinitionPtr definition(const ob::SpaceInformationPtr &si, const Problem &problem)
-    {
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        const unsigned int d = problem.scene->dimension();
-        ob::ScopedState<> start(si), goal(si);
-        rigid_body::poseToState(problem.start, start.get(), d);
-        rigid_body::poseToState(problem.goal, goal.get(), d);
-        pdef->setStartAndGoalStates(start, goal, 1e-6);
-        return pdef;
-    }
 
     ob::ScopedState<> planarState(const ob::SpaceInformationPtr &si, double x, double y, double theta)
     {
@@ -187,7 +177,7 @@ TEST_P(UserChecker, InteriorPointReturnsOnlyPathsTheUsersCheckerAccepts)
     unsigned int solved = 0;
     for (unsigned long seed = 1; seed <= 4; ++seed)
     {
-        auto pdef = definition(p.si, p.problem);
+        auto pdef = problemDefinition(p.si, p.problem);
         InteriorPoint planner(p.si, p.problem.scene);
         planner.setRandomSeed(seed);
         planner.setProblemDefinition(pdef);
@@ -218,7 +208,7 @@ TEST_P(UserChecker, TheSimplifierReturnsOnlyPathsTheUsersCheckerAccepts)
     unsigned int refined = 0;
     for (int run = 0; run < 4; ++run)
     {
-        auto pdef = definition(p.si, p.problem);
+        auto pdef = problemDefinition(p.si, p.problem);
         og::RRTConnect rrt(p.si);
         rrt.setProblemDefinition(pdef);
         rrt.setup();
@@ -249,7 +239,7 @@ TEST_P(UserChecker, SeededInteriorPointReturnsOnlyPathsTheUsersCheckerAccepts)
     const UserProblem p = userProblem("planar_narrow.cfg", GetParam());
     for (int run = 0; run < 3; ++run)
     {
-        auto pdef = definition(p.si, p.problem);
+        auto pdef = problemDefinition(p.si, p.problem);
         SeededInteriorPoint planner(p.si, p.problem.scene);
         planner.setProblemDefinition(pdef);
         planner.setup();
@@ -272,7 +262,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, UserChecker, ::testing::Values(Kind::STRETCHED, 
 TEST(UserChecker, ASpatialProblemToo)
 {
     const UserProblem p = userProblem("cartesian_narrow.cfg", Kind::STRETCHED);
-    auto pdef = definition(p.si, p.problem);
+    auto pdef = problemDefinition(p.si, p.problem);
     InteriorPoint planner(p.si, p.problem.scene);
     planner.setProblemDefinition(pdef);
     planner.setup();
@@ -282,7 +272,7 @@ TEST(UserChecker, ASpatialProblemToo)
     }
     og::PathGeometric path(p.si);
     {
-        auto seedDefinition = definition(p.si, p.problem);
+        auto seedDefinition = problemDefinition(p.si, p.problem);
         og::RRTConnect rrt(p.si);
         rrt.setProblemDefinition(seedDefinition);
         rrt.setup();
@@ -300,7 +290,7 @@ TEST(UserChecker, InteriorPointSaysWhenTheModelDoesNotFitTheChecker)
 {
     const UserProblem p = userProblem("planar_narrow.cfg", Kind::STRETCHED);
     WarningCollector collector;
-    auto pdef = definition(p.si, p.problem);
+    auto pdef = problemDefinition(p.si, p.problem);
     InteriorPoint planner(p.si, p.problem.scene);
     planner.setRandomSeed(1);
     planner.setProblemDefinition(pdef);
