@@ -352,7 +352,8 @@ bool ompl_ip::InteriorPoint::adaptToChecker(const og::PathGeometric &path, const
     const std::string action = raised > 0.0 ? "solving again with the margin at steps " + std::to_string(first) + "-" +
                                                   std::to_string(last) + " raised to " + std::to_string(raised)
                                             : "the margin there is at its cap (" + std::to_string(cap) + ")";
-    if (!warned)
+    // With ompl_ip's own checker the two differ only by its safety margin (MotionChecking::Certified): no news.
+    if (!warned && !acceptance_->checkerIsOurs())
         OMPL_WARN(
             "%s: the optimizer's model (the scene) finds its path free, but the SpaceInformation's validity "
             "checker rejects %s of %zu (the model's clearance there: %g): the scene does not fit the checker's "

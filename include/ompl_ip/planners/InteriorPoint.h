@@ -39,7 +39,8 @@ namespace ompl_ip
         between time steps, the trajectory is refined (twice the time steps, up to max_time_steps) and solved
         again rather than reported. Where the SpaceInformation's checker rejects a path that the scene (the
         optimizer's model of the robot and the world) finds free, the model does not fit the checker's robot: the
-        planner says so once per solve (OMPL_WARN, with the state or segment and the model's clearance there) and
+        planner says so once per solve (OMPL_WARN, with the state or segment and the model's clearance there; at
+        debug level with ompl_ip's own checker, which differs from the scene only by its safety margin) and
         solves again from that path with the margin raised at the rejected stretch (doubled, at most
         kMaxAdaptedMargin robot sizes), instead of repeating the same solve.
 
