@@ -64,7 +64,7 @@ namespace
         unsigned int allCalls = 0, allFailing = 0, allOptimized = 0;
         for (const std::string &file : files)
         {
-            const Problem problem = loadProblem(problems + file);
+            const Problem problem = loadProblem(file.front() == '/' ? file : problems + file);
             const ScenePtr user = user_checker::stretchedScene(*problem.scene, extension);
             const ob::SpaceInformationPtr si = user_checker::userSpaceInformation(*problem.scene, user);
             InteriorPointSimplifier refiner(si, nullptr, nullptr, problem.scene);
@@ -132,7 +132,7 @@ namespace
             extension);
         for (const std::string &file : files)
         {
-            const Problem problem = loadProblem(problems + file);
+            const Problem problem = loadProblem(file.front() == '/' ? file : problems + file);
             unsigned int failing = 0;
             const auto own = planRuns(problem, createSpaceInformation(problem.scene), runs, seconds, failing);
             const ob::SpaceInformationPtr si = user_checker::userSpaceInformation(
@@ -152,7 +152,7 @@ namespace
             "check (ms) | the user's checker (ms) |\n|---|---|---|---|---|\n");
         for (const std::string &file : files)
         {
-            const Problem problem = loadProblem(problems + file);
+            const Problem problem = loadProblem(file.front() == '/' ? file : problems + file);
             const ob::SpaceInformationPtr ours = createSpaceInformation(problem.scene);
             auto pdef = problemDefinition(ours, problem);
             InteriorPoint planner(ours, problem.scene);
@@ -195,7 +195,7 @@ int main(int argc, char **argv)
         "how much farther the user's robot reaches at each end, in robot lengths")(
         "seed", po::value<unsigned long>()->default_value(1), "OMPL's random seed")(
         "problem", po::value<std::vector<std::string>>(),
-        "a problem file under benchmarks/problems/ (repeatable; default: the mode's own list)")(
+        "a problem file, absolute or under benchmarks/problems/ (repeatable; default: the mode's own list)")(
         "verbose", "OMPL's debug messages")("mode", po::value<std::string>(), "refine, plan or overhead");
     po::positional_options_description positional;
     positional.add("mode", 1);
