@@ -31,10 +31,13 @@ foreach(source ${OMPL_IP_TEST_SOURCES})
 endforeach()
 
 # find_package(ompl_ip) from a consumer project against the installed tree, and the installed programs run from
-# the prefix without LD_LIBRARY_PATH.
+# the prefix without LD_LIBRARY_PATH. The consumer searches the build's CMAKE_PREFIX_PATH too and is given its
+# ompl_DIR, so that it finds the OMPL the build found (one built into its own prefix, say) and not another.
 add_test(NAME InstalledPackage.ConsumerProjectBuildsAndRuns
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DCONSUMER_CXX_FLAGS=${OMPL_IP_SANITIZE_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DCONSUMER_CXX_FLAGS=${OMPL_IP_SANITIZE_FLAGS}"
+            "-DCONSUMER_PREFIX_PATH=${CMAKE_PREFIX_PATH}" "-DCONSUMER_OMPL_DIR=${ompl_DIR}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(InstalledPackage.ConsumerProjectBuildsAndRuns PROPERTIES TIMEOUT 600)
 
 # The demo of a user's own program (their SE(3) space and FCL checker, RRTConnect refined by ompl_ip): it exits 0 only

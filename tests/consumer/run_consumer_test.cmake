@@ -2,15 +2,26 @@
 # find_package(ompl_ip), and runs the result; then runs the installed `ompl_ip plan` and demo from the prefix with
 # LD_LIBRARY_PATH unset (they must find the installed library through their relative RPATH) on the installed
 # problem files. Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DCONSUMER_CXX_FLAGS=...] (the
-# sanitizer flags of a sanitized build, as a ;-list: the consumer is built with the same ones).
+# sanitizer flags of a sanitized build, as a ;-list: the consumer is built with the same ones)
+# [-DCONSUMER_PREFIX_PATH=...] (the build's CMAKE_PREFIX_PATH, a ;-list searched after the install prefix)
+# [-DCONSUMER_OMPL_DIR=...] (the build's ompl_DIR: the consumer finds the same OMPL).
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/install")
 string(REPLACE ";" " " consumerFlags "${CONSUMER_CXX_FLAGS}")
 set(run "${CMAKE_COMMAND};-E;env;--unset=LD_LIBRARY_PATH")
 set(problems "${prefix}/share/ompl_ip/problems")
+# Each step below is a ;-list: the consumer's prefix path keeps its own ;s escaped.
+set(consumerPrefixPath "${prefix}")
+if(CONSUMER_PREFIX_PATH)
+    string(REPLACE ";" "\\;" consumerPrefixPath "${prefix};${CONSUMER_PREFIX_PATH}")
+endif()
+set(consumerOmpl "")
+if(CONSUMER_OMPL_DIR)
+    set(consumerOmpl "-Dompl_DIR=${CONSUMER_OMPL_DIR};")
+endif()
 foreach(step
         "${CMAKE_COMMAND};--install;${BUILD_DIR};--prefix;${prefix}"
-        "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/consumer;-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${prefix};-DCMAKE_BUILD_TYPE=Release;-DCMAKE_CXX_FLAGS=${consumerFlags};-DCMAKE_EXE_LINKER_FLAGS=${consumerFlags}"
+        "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/consumer;-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${consumerPrefixPath};${consumerOmpl}-DCMAKE_BUILD_TYPE=Release;-DCMAKE_CXX_FLAGS=${consumerFlags};-DCMAKE_EXE_LINKER_FLAGS=${consumerFlags}"
         "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
         "${WORK_DIR}/build/consumer"
         "${run};${prefix}/bin/ompl_ip;plan;${problems}/planar_easy.cfg;--planner;RRTConnect;--time;5;--seed;1"
