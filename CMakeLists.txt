@@ -16,6 +16,7 @@ option(OMPL_IP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(ompl_ipDependencies)   # finds OMPL, FCL, Eigen, Boost, Ipopt with clear messages
+message(STATUS "ompl_ip: OMPL ${OMPL_VERSION} (${ompl_DIR})")
 
 # Sanitizers for every target of the project (library, programs, tests, benchmarks): tools/run_sanitizers.sh
 # builds the suite with address,undefined and with thread. Third-party libraries stay uninstrumented.
@@ -90,14 +91,18 @@ install(TARGETS ompl_ip EXPORT ompl_ipTargets
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The installed programs find the installed library relative to themselves, in whatever prefix they are installed
-# or moved to, with no LD_LIBRARY_PATH (the build tree keeps CMake's absolute build RPATH).
+# or moved to, with no LD_LIBRARY_PATH (the build tree keeps CMake's absolute build RPATH). The installed library and
+# programs also find the libraries they link from outside the system's folders (an OMPL built into its own prefix)
+# through their install RPATH: a dependency in the system's folders adds nothing to it.
+set_target_properties(ompl_ip PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
 file(RELATIVE_PATH OMPL_IP_BIN_TO_LIB "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
 set(OMPL_IP_PROGRAMS ompl_ip_cli)
 foreach(demo ${OMPL_IP_DEMOS})
     get_filename_component(name ${demo} NAME_WE)
     list(APPEND OMPL_IP_PROGRAMS demo_${name})
 endforeach()
-set_target_properties(${OMPL_IP_PROGRAMS} PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_IP_BIN_TO_LIB}")
+set_target_properties(${OMPL_IP_PROGRAMS} PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_IP_BIN_TO_LIB}"
+    INSTALL_RPATH_USE_LINK_PATH ON)
 install(TARGETS ${OMPL_IP_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The project's problem files (box worlds and its own generated meshes), for the demo and the CLI.
 install(DIRECTORY benchmarks/problems/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_ip/problems
