@@ -121,7 +121,7 @@ else
     echo "test_with_ompl: OMPL $ompl_version configured, built and installed in $(( ($(date +%s) - t0) / 60 )) min" \
         "$(( ($(date +%s) - t0) % 60 )) s" >&2
 fi
-ompl_config=$(find "$prefix" -name omplConfig.cmake -print -quit)
+ompl_config=$(find "$prefix/" -name omplConfig.cmake -print -quit)  # "/": a prefix that is a link too
 [[ -n $ompl_config ]] || { summary "no omplConfig.cmake in $prefix"; exit 1; }
 ompl_dir=$(dirname "$ompl_config")
 
