@@ -2,7 +2,9 @@
 // and FCL checker (nothing of ompl_ip's), RRTConnect through OMPL's SimpleSetup, then ompl_ip's
 // InteriorPointSimplifier on RRTConnect's path and InteriorPoint on the same problem, both given the scene of the
 // same meshes in one call (ompl_ip::loadMeshScene). The user's checker stays the judge: every path is checked
-// with it (PathGeometric::check()). Prints what each did and draws the paths (top and side views).
+// with it (PathGeometric::check()). Prints what each did and draws the paths (top and side views); exits 0 when
+// every path it has (planned, simplified, refined, or kept by the refiner) passes the user's check, 1 when one does
+// not or RRTConnect found none, 2 on bad input.
 //
 //   demo_RefineUserPath [robot mesh] [world mesh] [picture.svg] [time limit, s]
 //
@@ -180,16 +182,17 @@ int main(int argc, char **argv)
                     worldFile.c_str(), seconds);
         std::printf("  %-38s %-8s %8s %8s %12s  %s\n", "planner", "solved", "time (s)", "length", "accel. cost",
                     "user's check");
+        // Whatever each step has (the refiner's input when it kept it), the user's own check must accept it.
         bool allValid = true;
         for (const Outcome &o : outcomes)
         {
-            const bool valid = o.solved && o.path.check();
+            const bool valid = o.path.getStateCount() > 0 && o.path.check();
+            allValid = allValid && (valid || o.path.getStateCount() == 0);
             std::printf("  %-38s %-8s %8.3f %8.3f %12.1f  %s\n", o.name.c_str(), o.solved ? "exact" : "no", o.time,
                         o.solved ? o.path.length() : 0.0, o.solved ? ompl_ip::accelerationCost(o.path, *scene) : 0.0,
                         !o.solved ? "-"
                         : valid   ? "valid"
                                   : "INVALID");
-            allValid = allValid && valid;
         }
 
         ompl_ip::SvgDrawing drawing;

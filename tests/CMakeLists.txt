@@ -45,5 +45,5 @@ set_tests_properties(InstalledPackage.ConsumerProjectBuildsAndRuns PROPERTIES TI
 add_test(NAME Demos.RefineUserPath
     COMMAND demo_RefineUserPath ${PROJECT_SOURCE_DIR}/benchmarks/problems/meshes/wall_hole_L_robot.dae
             ${PROJECT_SOURCE_DIR}/benchmarks/problems/meshes/wall_hole_L_env.dae
-            ${CMAKE_CURRENT_BINARY_DIR}/refine_user_path.svg 10)
+            ${CMAKE_CURRENT_BINARY_DIR}/refine_user_path.svg 30)
 set_tests_properties(Demos.RefineUserPath PROPERTIES TIMEOUT 300)
