@@ -1,6 +1,5 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
-#include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/optimization/TrustRegionSolver.h"
 #include "ompl_ip/planners/KeypointGoal.h"
