@@ -51,15 +51,14 @@ ompl_ip::PathCheck ompl_ip::PathAcceptance::check(const og::PathGeometric &path,
     const std::size_t first = std::min(firstSegment, n - 1);
     // The SpaceInformation's checks, in path order; lastVertex is the last vertex up to which they passed.
     std::optional<std::size_t> lastVertex = n - 1;
-    PathCheck judged;
-    judged.accepted = true;
-    judged.defect = PathCheck::Defect::NONE;
+    result.accepted = true;
+    result.defect = PathCheck::Defect::NONE;
     auto reject = [&](PathCheck::Defect defect, std::size_t index, const std::string &reason)
     {
-        judged.accepted = false;
-        judged.defect = defect;
-        judged.index = index;
-        judged.reason = reason;
+        result.accepted = false;
+        result.defect = defect;
+        result.index = index;
+        result.reason = reason;
     };
     if (!si_->isValid(path.getState(first)))
     {
@@ -86,8 +85,8 @@ ompl_ip::PathCheck ompl_ip::PathAcceptance::check(const og::PathGeometric &path,
             const unsigned int segments = std::max(1u, si_->getStateSpace()->validSegmentCount(a, b));
             reject(PathCheck::Defect::MOTION, i,
                    "the SpaceInformation's motion validator rejects segment " + std::to_string(i));
-            judged.lastValidFraction = std::clamp(lastValid.second, 0.0, 1.0);
-            judged.invalidFraction = std::min(1.0, judged.lastValidFraction + 1.0 / segments);
+            result.lastValidFraction = std::clamp(lastValid.second, 0.0, 1.0);
+            result.invalidFraction = std::min(1.0, result.lastValidFraction + 1.0 / segments);
             lastVertex = i;
             break;
         }
@@ -104,21 +103,16 @@ ompl_ip::PathCheck ompl_ip::PathAcceptance::check(const og::PathGeometric &path,
                 prefix.append(path.getState(i));
             checked = &prefix;
         }
-        judged.verification = verifier_.verify(*checked, first);
-        const PathVerification &v = judged.verification;
+        result.verification = verifier_.verify(*checked, first);
+        const PathVerification &v = result.verification;
         if (!v.valid)
         {
-            result = judged;
-            result.accepted = false;
-            result.defect = PathCheck::Defect::INDEPENDENT;
-            result.index = v.firstInvalidSegment;
+            reject(PathCheck::Defect::INDEPENDENT, v.firstInvalidSegment, "the independent check: " + v.reason);
             result.lastValidFraction = v.lastValidFraction;
             result.invalidFraction = v.invalidFraction;
-            result.reason = "the independent check: " + v.reason;
-            return result;
         }
     }
-    return judged;
+    return result;
 }
 
 void ompl_ip::requireSceneSpace(const ob::SpaceInformation &si, const Scene &scene, const std::string &who)

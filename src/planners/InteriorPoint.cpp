@@ -451,24 +451,23 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     struct Check
     {
         og::PathGeometric path;
-        bool reached{false}, valid{false};
+        bool reached{false};
         double distance{0.0};
         PathCheck acceptance;
     };
     auto check = [&](const Trajectory &result)
     {
-        Check c{result.toPath(si_), false, false, 0.0, PathCheck()};
+        Check c{result.toPath(si_), false, 0.0, PathCheck()};
         if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
             rigid_body::poseToState(goalPose, c.path.getState(c.path.getStateCount() - 1), d);
         c.reached = pdef_->getGoal()->isSatisfied(c.path.getState(c.path.getStateCount() - 1), &c.distance);
         c.acceptance = acceptance_->check(c.path);
-        c.valid = c.acceptance.accepted;
         return c;
     };
     const auto accept = [&](const Trajectory &result)
     {
         const Check c = check(result);
-        return c.reached && c.valid;
+        return c.reached && c.acceptance.accepted;
     };
 
     // With swept rows, every other restart solves their relaxation, the rows at the steps and midpoints: the swept
@@ -520,7 +519,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             break;
         Check c = check(result);
         og::PathGeometric &path = c.path;
-        const bool reached = c.reached, valid = c.valid;
+        const bool reached = c.reached, valid = c.acceptance.accepted;
         const double distance = c.distance;
         const std::string &reason = c.acceptance.reason;
         const bool converged = endsAtUsableIterate(lastResult_.status);
