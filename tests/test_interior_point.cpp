@@ -384,6 +384,7 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"heat_resolution", "80"},
                                                        {"heat_inflation", "0.5"},
                                                        {"collision_model", "mesh"},
+                                                       {"mesh_patches", "4"},
                                                        {"geometry_length_scale", "0.5"}};
     std::vector<std::string> declared;
     planner->params().getParamNames(declared);

@@ -56,25 +56,28 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
                                   : *std::max_element(settings.stepMargins.begin(), settings.stepMargins.end());
         const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + margin
                                                         : std::numeric_limits<double>::infinity();
-        // With the robot's mesh clearance: the steps where the sphere cover (fatter than the robot) cannot keep the
-        // margin are constrained on the mesh itself, the others on the cheap spheres.
-        std::vector<bool> onMesh(initial.steps() + 1, false);
-        std::vector<unsigned int> meshSteps;
         if (settings.meshClearance)
-            for (unsigned int t = 1; t <= initial.steps(); ++t)
-                if (scene->keypointClearance(MeshClearanceConstraint::pose(evaluation, t)) < settings.margin)
-                {
-                    onMesh[t] = true;
-                    meshSteps.push_back(t);
-                }
-        if (!meshSteps.empty())
-            nlp->addConstraint(std::make_shared<MeshClearanceConstraint>(settings.meshClearance, evaluation,
-                                                                         settings.margin, meshSteps));
-        auto collision = std::make_shared<CollisionConstraint>(
-            scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
-            settings.constraintCurvature, settings.collisionPerObstacle, reach, onMesh, settings.stepMargins);
-        if (collision->rowCount() > 0)
-            nlp->addConstraint(collision);
+        {
+            // The robot's real geometry, at the steps and halfway between them (MeshClearanceConstraint).
+            const bool halfway = settings.collisionSampling != CollisionSampling::STEPS;
+            auto rows = std::make_shared<MeshClearanceConstraint>(
+                settings.meshClearance, evaluation,
+                settings.meshWitnesses
+                    ? *settings.meshWitnesses
+                    : MeshClearanceConstraint::witnesses(*settings.meshClearance, evaluation, halfway),
+                settings.margin, reach, halfway, settings.stepMargins);
+            if (rows->rowCount() > 0)
+                nlp->addConstraint(rows);
+        }
+        else
+        {
+            auto collision = std::make_shared<CollisionConstraint>(
+                scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
+                settings.constraintCurvature, settings.collisionPerObstacle, reach, std::vector<bool>{},
+                settings.stepMargins);
+            if (collision->rowCount() > 0)
+                nlp->addConstraint(collision);
+        }
     }
     if (settings.maxStep >= 0.0 && !!scene->hasObstacles())
     {

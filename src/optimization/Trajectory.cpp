@@ -5,7 +5,9 @@
 
 #include <ompl/base/ScopedState.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 ompl_ip::Trajectory::Trajectory(unsigned int dimension, unsigned int steps)
     : dimension_(dimension),
@@ -97,7 +99,7 @@ ompl_ip::Trajectory ompl_ip::Trajectory::resampled(unsigned int steps) const
 }
 
 ompl_ip::Trajectory ompl_ip::Trajectory::fromPath(const ompl::geometric::PathGeometric &path, unsigned int dimension,
-                                                  unsigned int steps)
+                                                  unsigned int steps, bool keepVertices)
 {
     OMPL_IP_REQUIRE(path.getStateCount() >= 1, "Cannot make a trajectory of an empty path");
     const ompl::base::SpaceInformationPtr &si = path.getSpaceInformation();
@@ -106,6 +108,38 @@ ompl_ip::Trajectory ompl_ip::Trajectory::fromPath(const ompl::geometric::PathGeo
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
         cumulative.push_back(cumulative.back() + si->distance(path.getState(i), path.getState(i + 1)));
     const double total = cumulative.back();
+    const std::size_t segments = path.getStateCount() - 1;
+    if (keepVertices && segments >= 1 && steps >= segments && total > 0.0)
+    {
+        // Steps per segment: one each, the rest by the largest remainders of the lengths' shares.
+        std::vector<unsigned int> share(segments, 1);
+        std::vector<std::pair<double, std::size_t>> remainders;
+        unsigned int given = static_cast<unsigned int>(segments);
+        for (std::size_t i = 0; i < segments; ++i)
+        {
+            const double exact = (steps - segments) * (cumulative[i + 1] - cumulative[i]) / total;
+            share[i] += static_cast<unsigned int>(std::floor(exact));
+            given += static_cast<unsigned int>(std::floor(exact));
+            remainders.emplace_back(exact - std::floor(exact), i);
+        }
+        std::sort(remainders.begin(), remainders.end(), std::greater<>());
+        for (std::size_t k = 0; given < steps; ++k, ++given)
+            ++share[remainders[k % segments].second];
+        Trajectory trajectory(dimension, steps);
+        ompl::base::ScopedState<> state(si);
+        double angle = rigid_body::yaw(rigid_body::stateToPose(path.getState(0), dimension));
+        unsigned int t = 0;
+        for (std::size_t i = 0; i < segments; ++i)
+            for (unsigned int k = 0; k < share[i] + (i + 1 == segments ? 1 : 0); ++k, ++t)
+            {
+                si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1),
+                                                 static_cast<double>(k) / share[i], state.get());
+                trajectory.setPose(t, rigid_body::stateToPose(state.get(), dimension), angle);
+                if (dimension == 2)
+                    angle = trajectory.q_(2, t);
+            }
+        return trajectory;
+    }
 
     Trajectory trajectory(dimension, steps);
     ompl::base::ScopedState<> state(si);

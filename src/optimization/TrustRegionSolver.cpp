@@ -1,4 +1,5 @@
 #include "ompl_ip/optimization/TrustRegionSolver.h"
+#include "ompl_ip/optimization/constraints/MeshClearanceConstraint.h"
 
 #include <ompl/util/Console.h>
 
@@ -94,6 +95,39 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         roundSettings.trustRadius = std::max(roundSettings.trustRadius, 1.25 * travel / trajectory.steps());
     }
     const double largestRadius = trustRegion_.growthLimit * roundSettings.trustRadius;
+    // Rows linearized at FCL's witnesses (MeshClearanceConstraint) are a model only near their centre: a round's
+    // end is accepted when FCL's own distances keep half the margin there (or, from an infeasible centre, when they
+    // fall short by less than before), and otherwise the round is undone and the region halved, as TrajOpt's
+    // trust region shrinks after a step its model mispredicted.
+    const bool linearized = sequence && settings_.meshClearance != nullptr;
+    const bool halfway = settings_.collisionSampling != CollisionSampling::STEPS;
+    using Witnesses = std::vector<ClearanceWitness>;
+    // FCL is asked only where a patch can have come within the next round's reach since it was last asked (the
+    // lower bound of the rest is their distance).
+    auto witnessesAt = [&](const Trajectory &at, const Trajectory *centre, const Witnesses *known)
+    {
+        const TrajectoryEvaluation evaluation(scene_->robot(), at);
+        if (!centre || !known || centre->steps() != at.steps())
+            return std::make_shared<const Witnesses>(
+                MeshClearanceConstraint::witnesses(*settings_.meshClearance, evaluation, halfway));
+        const double reach = 2.0 * std::sqrt(3.0) * trustRegion_.growth * roundSettings.trustRadius +
+                             (roundSettings.stepMargins.empty() ? roundSettings.margin
+                                                                : *std::max_element(roundSettings.stepMargins.begin(),
+                                                                                    roundSettings.stepMargins.end()));
+        return std::make_shared<const Witnesses>(
+            MeshClearanceConstraint::witnesses(*settings_.meshClearance, evaluation, halfway, *known,
+                                               TrajectoryEvaluation(scene_->robot(), *centre), reach));
+    };
+    auto meshViolation = [&](const Witnesses &witnesses, const Trajectory &at)
+    {
+        return MeshClearanceConstraint::meshViolation(witnesses, at.steps(), settings_.meshClearance->patchCount(),
+                                                      roundSettings.margin, roundSettings.stepMargins);
+    };
+    const double meshTolerance = 0.5 * roundSettings.margin;
+    const double smallestRadius = roundSettings.trustRadius / 64.0;
+    // FCL's witnesses at the centre, the rows of the next round.
+    std::shared_ptr<const Witnesses> centreWitnesses = linearized ? witnessesAt(trajectory, nullptr, nullptr) : nullptr;
+    double centreViolation = linearized ? meshViolation(*centreWitnesses, trajectory) : 0.0, centreObjective = 0.0;
     Multipliers previous;
     double barrier = 0.0, previousViolation = 0.0;
     double violationBefore = std::numeric_limits<double>::infinity();  // the round before the last one's
@@ -105,6 +139,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         if (anchor)
             anchor(trajectory);
         const auto buildBegin = std::chrono::steady_clock::now();
+        roundSettings.meshWitnesses = centreWitnesses;
         auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal_);
         const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildBegin).count();
         IpoptOptions options = options_;
@@ -200,6 +235,30 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         Trajectory result = nlp->trajectory();
         // How far the result moved from the centre of its region (positions; rotations times the lever arm).
         const double moved = distanceMoved(trajectory, result, d, scale);
+        if (linearized && total.status != OptimizationStatus::STOPPED && total.status != OptimizationStatus::FAILED)
+        {
+            auto witnesses = witnessesAt(result, &trajectory, centreWitnesses.get());
+            const double violation = meshViolation(*witnesses, result);
+            const bool accepted =
+                violation <= meshTolerance || (centreViolation > meshTolerance && violation < 0.9 * centreViolation);
+            OMPL_DEBUG("TrustRegionSolver: round %u (radius %g) moved %g; FCL's distances fall short by %g (%s)",
+                       rounds_, roundSettings.trustRadius, moved, violation, accepted ? "accepted" : "undone");
+            if (!accepted)
+            {
+                // The centre stays; the next round starts cold in half the region.
+                total.objective = centreObjective;
+                total.constraintViolation = centreViolation <= meshTolerance ? 0.0 : centreViolation;
+                previous = Multipliers();
+                roundSettings.trustRadius *= 0.5;
+                if (polish || roundSettings.trustRadius < smallestRadius)
+                    break;
+                continue;
+            }
+            centreWitnesses = std::move(witnesses);
+            centreViolation = violation;
+            centreObjective = total.objective;
+            total.constraintViolation = violation <= meshTolerance ? 0.0 : violation;
+        }
         result.rebase();
         trajectory = result;
         if (accept && sequence && total.constraintViolation <= options_.constraintTolerance)
@@ -233,8 +292,11 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             roundSettings.trustRadius = std::min(trustRegion_.growth * roundSettings.trustRadius, largestRadius);
     }
     total.multipliers = Multipliers();
+    // Linearized rows keep their margin at the steps and halfway between them only: the sequence's end may still
+    // clip an obstacle between, where a feasible round end before it did not.
     const bool lost = total.status == OptimizationStatus::STOPPED || total.status == OptimizationStatus::FAILED ||
-                      total.constraintViolation > options_.constraintTolerance;
+                      total.constraintViolation > options_.constraintTolerance ||
+                      (linearized && accept && !feasibleEnds.empty() && !accept(trajectory));
     if (accept && lost && !feasibleEnds.empty())
     {
         std::stable_sort(feasibleEnds.begin(), feasibleEnds.end(),

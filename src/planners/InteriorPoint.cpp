@@ -2,6 +2,7 @@
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/optimization/TrustRegionSolver.h"
+#include "ompl_ip/optimization/constraints/MeshClearanceConstraint.h"
 #include "ompl_ip/planners/KeypointGoal.h"
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/robot/RigidBodyState.h"
@@ -108,7 +109,9 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
                               "straight,stationary,flow");
     declareParam<unsigned int>("heat_resolution", this, &P::setHeatResolution, &P::getHeatResolution, "0:10:200");
     declareParam<double>("heat_inflation", this, &P::setHeatInflation, &P::getHeatInflation, "0.:0.1:1.");
-    declareParam<std::string>("collision_model", this, &P::setCollisionModel, &P::getCollisionModel, "spheres,mesh");
+    declareParam<std::string>("collision_model", this, &P::setCollisionModel, &P::getCollisionModel,
+                              "auto,spheres,mesh");
+    declareParam<unsigned int>("mesh_patches", this, &P::setMeshPatches, &P::getMeshPatches, "1:1:64");
     declareParam<double>("geometry_length_scale", this, &P::setGeometryLengthScale, &P::getGeometryLengthScale,
                          "0.05:0.05:5.");
 
@@ -202,8 +205,8 @@ void ompl_ip::InteriorPoint::setup()
     requireSceneSpace(*si_, *scene_, getName());
     if (!acceptance_ || acceptance_->spaceInformation() != si_)
         acceptance_ = std::make_unique<PathAcceptance>(si_, scene_);
-    if (meshCollision_ && scene_->meshes().robot && !meshClearance_)
-        meshClearance_ = std::make_shared<MeshClearance>(scene_);
+    if (collisionModel_ != "spheres" && scene_->meshes().robot && !meshClearance_)
+        meshClearance_ = std::make_shared<MeshClearance>(scene_, meshPatches_);
     // The goal-independent part of the geodesic field (grid, operators, factorizations) belongs to setup, as
     // OMPL's planners do their precomputation there; solve() only solves for the goal, within its time.
     if (needsGeodesicField())
@@ -320,12 +323,24 @@ bool ompl_ip::InteriorPoint::pathIsValid(const og::PathGeometric &path, std::str
     return check.accepted;
 }
 
+double ompl_ip::InteriorPoint::coverBlockedFraction(const Trajectory &trajectory, double margin) const
+{
+    const TrajectoryEvaluation evaluation(scene_->robot(), trajectory);
+    unsigned int blocked = 0;
+    for (unsigned int t = 0; t <= trajectory.steps(); ++t)
+        blocked += scene_->keypointClearance(MeshClearanceConstraint::pose(evaluation, t)) < margin ? 1 : 0;
+    return static_cast<double>(blocked) / (trajectory.steps() + 1);
+}
+
 bool ompl_ip::InteriorPoint::adaptToChecker(const og::PathGeometric &path, const PathCheck &check,
                                             MotionProblemSettings &settings, bool &warned) const
 {
     const bool motion = check.defect == PathCheck::Defect::MOTION;
+    // The mesh model keeps its margin at the steps and halfway between them: a motion it lets clip an obstacle
+    // between those is what a larger margin there fixes. The sphere model disagreeing with the checker at a place
+    // it finds blocked itself is no case for a larger margin.
     if ((!motion && check.defect != PathCheck::Defect::STATE) || path.getStateCount() < 2 ||
-        !acceptance_->modelAccepts(path))
+        (!settings.meshClearance && !acceptance_->modelAccepts(path)))
         return false;
     const std::size_t T = path.getStateCount() - 1;
     if (settings.stepMargins.size() != T + 1)
@@ -414,10 +429,10 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
 
     // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
     MotionProblemSettings settings = scaledSettings();
-    if (meshCollision_ && scene_->meshes().robot)
+    if (scene_->meshes().robot && collisionModel_ != "spheres")
     {
         if (!meshClearance_)
-            meshClearance_ = std::make_shared<MeshClearance>(scene_);
+            meshClearance_ = std::make_shared<MeshClearance>(scene_, meshPatches_);
         settings.meshClearance = meshClearance_;
     }
     settings.posturalPose = goalPose;  // the goal state, or for a keypoint goal the start's orientation there
@@ -442,9 +457,35 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     }
 
     std::vector<Trajectory> alternatives;  // the flow's other candidates, solved before random restarts
-    Trajectory trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_))
-                                         : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
+    // Automatic: the sphere cover, unless it cannot keep the margin along much of a spatial path given (it blocks
+    // the passage the path passes). In the plane the cover's trust-region rounds push it out of the few states where
+    // it blocks OMPL.app's reference paths, faster than the mesh model (benchmarks/README.md).
+    if (settings.meshClearance && collisionModel_ == "auto" &&
+        !(initialPath_ && d == 3 &&
+          coverBlockedFraction(Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_), true),
+                               settings.margin) > kCoverBlockedFraction))
+        settings.meshClearance = nullptr;
+    // The mesh model's rows are exact on the path given: its vertices are kept as steps, so that no step or
+    // halfway pose cuts one of its corners.
+    const bool keepVertices = settings.meshClearance != nullptr;
+    Trajectory trajectory = initialPath_
+                                ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_), keepVertices)
+                                : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
     anchor(trajectory);
+    if (settings.meshClearance && initialPath_)
+    {
+        // The margin fits the passages of the path to refine: at most half its smallest clearance on the real
+        // geometry (the default margin of a robot 395 across is 3.95; alpha-1.5's passage keeps 0.26).
+        double clearance = std::numeric_limits<double>::infinity();
+        for (const ClearanceWitness &witness : MeshClearanceConstraint::witnesses(
+                 *settings.meshClearance, TrajectoryEvaluation(scene_->robot(), trajectory),
+                 settings.collisionSampling != CollisionSampling::STEPS))
+            clearance = std::min(clearance, witness.distance);
+        const double margin = std::max(kSmallestMargin * lengthUnit(), std::min(settings.margin, 0.5 * clearance));
+        if (margin < settings.margin)
+            OMPL_DEBUG("%s: margin %g (the initial path keeps %g)", getName().c_str(), margin, clearance);
+        settings.margin = margin;
+    }
 
     // A trajectory as the path OMPL gets (ending exactly at a goal state), whether it reaches the goal (and how
     // far from it it ends) and whether it is valid (and if not, why).
@@ -544,6 +585,17 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             approximate = path;
             approximateDistance = distance;
         }
+        if (!valid && reached && settings.meshClearance && result.steps() < maxTimeSteps_)
+        {
+            // The mesh model's rows hold at the steps and halfway between them only: where the checker finds the
+            // path clipping between those, the steps are too long for the passage. Twice the steps, from the path
+            // given (valid, where the result is not) or else from the result.
+            const unsigned int steps = std::min(2 * result.steps(), maxTimeSteps_);
+            trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, steps, true) : result.resampled(steps);
+            anchor(trajectory);
+            resampleStepMargins(trajectory.steps());
+            continue;
+        }
         if (!valid && reached && adaptToChecker(path, c.acceptance, settings, warnedDisagreement))
         {
             // The checker's robot does not fit the model at this stretch: the same trajectory, a larger margin there.
@@ -551,9 +603,9 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             anchor(trajectory);
             continue;
         }
+        // The optimum clips an obstacle between steps: refine the same trajectory rather than report it.
         if (converged && !valid && reached && result.steps() < maxTimeSteps_)
         {
-            // The optimum clips an obstacle between steps: refine the same trajectory rather than report it.
             trajectory = result.resampled(std::min(2 * result.steps(), maxTimeSteps_));
             anchor(trajectory);
             resampleStepMargins(trajectory.steps());

@@ -208,13 +208,21 @@ void ompl_ip::InteriorPoint::setHeatInflation(double fraction)
 
 void ompl_ip::InteriorPoint::setCollisionModel(const std::string &model)
 {
-    if (model != "spheres" && model != "mesh")
-        throw InputError("InteriorPoint: unknown collision_model '" + model + "' (spheres or mesh)");
-    meshCollision_ = model == "mesh";
+    if (model != "spheres" && model != "mesh" && model != "auto")
+        throw InputError("InteriorPoint: unknown collision_model '" + model + "' (spheres, mesh or auto)");
+    collisionModel_ = model;
     meshClearance_.reset();
 }
 
 void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
 {
     settings_.geometryLengthScale = positive("geometry_length_scale", rho);
+}
+
+void ompl_ip::InteriorPoint::setMeshPatches(unsigned int patches)
+{
+    if (patches < 1)
+        throw InputError("InteriorPoint: mesh_patches must be at least 1, not " + std::to_string(patches));
+    meshPatches_ = patches;
+    meshClearance_.reset();
 }

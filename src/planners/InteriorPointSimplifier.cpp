@@ -135,7 +135,10 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     // The answer when the optimizer gives nothing better, ready before it runs (it may run to the end of ptc).
     og::PathGeometric shortcut = initial;
     const og::PathGeometric *fallback = prepareFallback(shortcut, ptc) ? &shortcut : nullptr;
-    optimizer_->setInitialPath(initial);
+    // The optimizer starts from a path the acceptance passes: the repaired shortcut when there is one (OMPL's
+    // shortcuts are checked at its resolution only, and clip corners the exact rows then start inside), else the
+    // input.
+    optimizer_->setInitialPath(fallback ? shortcut : (shortcut_ ? path : initial));
     ob::PlannerStatus status;
     try
     {

@@ -28,23 +28,47 @@ namespace ompl_ip
         J. Schulman et al., "Motion planning with sequential convex optimization and convex collision checking",
         IJRR 33(9), 2014).
 
-        Apart, FCL's distance query gives the gap and both nearest points; the gradient of the distance with respect
-        to the pose is that of the robot's nearest point moving along the normal, the witness held fixed in the body
-        frame (exact wherever the nearest features do not switch). Intersecting, FCL's contacts of the colliding
-        triangle pairs give a penetration depth and a normal: the deepest contact is the witness.
+        <b>Patches.</b> The robot mesh is split into \e patches pieces of nearby triangles (k-means on the triangle
+        centroids), each its own BVH, and each patch has its own distance: one contact per patch rather than one
+        for the whole body, as Tesseract keeps several contacts per link, so that a body between two walls sees
+        both, and a row does not jump from one end of the body to the other when the nearest pair switches.
+        compute(pose) is the smallest over the patches, the whole robot's signed distance.
 
-        One query costs an FCL distance query between the two BVHs (OBBRSS), 15 to 300 times a collision query on
-        OMPL.app's meshes: the optimizer asks only at the time steps that are near an obstacle. Thread-safe (queries
-        only read the shared geometry). FCL types do not appear in this header. */
+        <b>Apart</b>, FCL's distance query gives the gap and both nearest points; the gradient of the distance with
+        respect to the pose is that of the robot's nearest point moving along the normal, the witness held fixed in
+        the body frame (exact wherever the nearest features do not switch).
+
+        <b>Intersecting</b>, FCL's contacts of the colliding triangle pairs give a penetration depth and a normal:
+        the deepest contact is the witness. OMPL.app's worlds are open triangle soups, so there is no "inside" of an
+        obstacle: a state collides when a robot triangle meets a world triangle (what OMPL.app's check and FCL
+        find), and the penetration is how far the triangles overlap, not how deep the robot sits in a solid. A
+        robot entirely inside a closed part of the world without touching a triangle is free by this measure, as
+        it is for OMPL.app's check; the optimizer only reaches such a place through a wall, which the rows between
+        steps and the path's check forbid.
+
+        One query costs an FCL distance query between two BVHs (OBBRSS); obstacles whose box is farther than the
+        best gap found so far plus the patch's bounding radius are skipped. Thread-safe (queries only read the
+        shared geometry). FCL types do not appear in this header. */
     class MeshClearance
     {
     public:
-        /** \brief The clearance of \e scene's robot mesh (required: throws ompl_ip::Exception without one). */
-        explicit MeshClearance(ScenePtr scene);
+        /** \brief The clearance of \e scene's robot mesh (required: throws ompl_ip::Exception without one) in
+            \e patches patches (at least 1; at most one per triangle). */
+        explicit MeshClearance(ScenePtr scene, unsigned int patches = 1);
         ~MeshClearance();
 
-        /** \brief The witness at \e pose (+infinity distance, zero normal, without obstacles). */
+        /** \brief The robot's witness at \e pose: the smallest over the patches (+infinity distance, zero normal,
+            without obstacles). */
         ClearanceWitness compute(const Eigen::Isometry3d &pose) const;
+
+        /** \brief Patch \e patch's witness at \e pose. */
+        ClearanceWitness compute(const Eigen::Isometry3d &pose, unsigned int patch) const;
+
+        /** \brief How many patches the robot is split into. */
+        unsigned int patchCount() const;
+
+        /** \brief The centre (body frame) and radius of a ball that contains patch \e patch. */
+        std::pair<Eigen::Vector3d, double> patchBall(unsigned int patch) const;
 
         /** \brief The scene. */
         const ScenePtr &scene() const { return scene_; }

@@ -66,6 +66,8 @@ namespace ompl_ip
         double trustRadius{0.0};  //!< > 0: every variable within this of the initial trajectory (rotations / L)
         MeshClearancePtr
             meshClearance;  //!< set: collision rows on the robot's mesh (MeshClearanceConstraint), not its spheres
+        std::shared_ptr<const std::vector<ClearanceWitness>>
+            meshWitnesses;  //!< with meshClearance: FCL's witnesses at the initial trajectory, when known already
     };
 
     /** \brief The motion optimization problem (paper, Tables I and II) for \e scene from \e initial (whose q_0

@@ -27,9 +27,12 @@ namespace ompl_ip
         Trajectory(unsigned int dimension, unsigned int steps);
 
         /** \brief Resample an OMPL path to \e steps + 1 configurations evenly spaced along its length (OMPL's
-            interpolation between its states), keeping its first and last states exactly. */
+            interpolation between its states), keeping its first and last states exactly. With \e keepVertices
+            (and at least as many steps as segments) every state of the path is a step too, each segment getting
+            steps in proportion to its length: every step and every motion between steps then lies on the path, and
+            is free wherever the path is. */
         static Trajectory fromPath(const ompl::geometric::PathGeometric &path, unsigned int dimension,
-                                   unsigned int steps);
+                                   unsigned int steps, bool keepVertices = false);
 
         /** \brief The straight line in C-space from \e start to \e goal (linear position, shortest rotation). */
         static Trajectory straightLine(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goal,

@@ -57,6 +57,14 @@ namespace ompl_ip
     class InteriorPoint : public ompl::base::Planner
     {
     public:
+        /** \brief The smallest margin the mesh collision model takes from an initial path's clearance, in robot
+            sizes. */
+        static constexpr double kSmallestMargin = 1e-5;
+
+        /** \brief With collision_model `auto`, a spatial path to refine is optimized on the mesh model when the
+            sphere cover falls short of the margin at more than this fraction of its steps. */
+        static constexpr double kCoverBlockedFraction = 0.02;
+
         /** \brief The largest margin, in robot sizes, that adapting to a disagreeing checker raises a stretch's
             margin to. */
         static constexpr double kMaxAdaptedMargin = 0.25;
@@ -246,12 +254,22 @@ namespace ompl_ip
         double getGeometryLengthScale() const { return settings_.geometryLengthScale; }
 
         /** \brief What the collision rows constrain for a mesh robot: `spheres` (its sphere cover on the world's
-            distance grid: cheap, smooth, conservative, but fatter than the robot) or `mesh` (the robot mesh itself,
-            FCL's signed distance linearized per step, MeshClearanceConstraint). Robots of keypoint spheres always
-            use their spheres. */
+            distance grid: cheap, smooth, conservative, but fatter than the robot), `mesh` (the robot mesh itself in
+            patches, FCL's signed distance linearized at its witnesses each trust-region round,
+            MeshClearanceConstraint), or `auto` (the default: `mesh` when refining a spatial path along which the
+            sphere cover cannot keep the margin at more than kCoverBlockedFraction of the steps, i.e. where the cover
+            blocks a passage the path passes; `spheres` otherwise). Robots of keypoint spheres always use their spheres.
+         */
         void setCollisionModel(const std::string &model);
-        /** \brief `spheres` or `mesh`. */
-        std::string getCollisionModel() const { return meshCollision_ ? "mesh" : "spheres"; }
+        /** \brief `spheres`, `mesh` or `auto`. */
+        std::string getCollisionModel() const { return collisionModel_; }
+
+        /** \brief With the mesh collision model: into how many patches the robot mesh is split, each with its own
+            contact per step (MeshClearance; default 8). */
+        void setMeshPatches(unsigned int patches);
+
+        /** \brief See setMeshPatches(). */
+        unsigned int getMeshPatches() const { return meshPatches_; }
 
         /** \brief Ipopt's print level (0: silent). */
         void setPrintLevel(int level) { ipopt_.printLevel = level; }
@@ -437,6 +455,9 @@ namespace ompl_ip
             that no keypoint moves more than twice its diameter in one step. */
         unsigned int stepsAlong(const ompl::geometric::PathGeometric &path) const;
 
+        /** \brief The fraction of the steps of \e trajectory where the sphere cover falls short of \e margin. */
+        double coverBlockedFraction(const Trajectory &trajectory, double margin) const;
+
         /** \brief When the SpaceInformation's checker rejects a state or motion of \e path (\e check) that the
             scene finds free: warns once per solve (\e warned), and doubles \e settings' margin at the steps of the
             rejected stretch (settings.stepMargins, one per step of \e path), up to kMaxAdaptedMargin robot sizes.
@@ -470,7 +491,10 @@ namespace ompl_ip
         unsigned int heatResolution_{0};
 
         /** \brief Whether a mesh robot's collision rows are on its mesh. */
-        bool meshCollision_{false};
+        std::string collisionModel_{"auto"};
+
+        /** \brief Patches of the mesh collision model. */
+        unsigned int meshPatches_{8};
 
         /** \brief The robot mesh's clearance (built by setup() when meshCollision_ and the robot has a mesh). */
         MeshClearancePtr meshClearance_;
