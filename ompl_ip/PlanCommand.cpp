@@ -242,6 +242,14 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
             .add("rounds", integerProperty(*planner, "rounds INTEGER"))
             .add("goal_distance", pdef->hasSolution() ? pdef->getSolutionDifference() : NAN)
             .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
+        // Which part gave the path: SeededInteriorPoint's "seed", "refinement", "direct" or "direct, shortcut";
+        // InteriorPoint's is "direct"; another planner's its own name.
+        if (auto seeded = std::dynamic_pointer_cast<SeededInteriorPoint>(planner))
+            json.add("source", seeded->lastSource());
+        else if (std::dynamic_pointer_cast<InteriorPoint>(planner))
+            json.add("source", exact ? "direct" : "");
+        else
+            json.add("source", planner->getName());
         if (!repair.reason.empty())
             json.add("invalid_reason", repair.reason);
         std::cout << json.str() << std::endl;

@@ -82,7 +82,9 @@ int ompl_ip::cli::refine(const std::vector<std::string> &arguments)
     RepairResult repair;
     if (!before.valid)
         repair = PathRepair(si, problem.scene).repair(path, ptc);
-    const bool refined = repair.valid || before.valid ? refiner.refine(path, ptc) : false;
+    // The refiner gets the time left as a limit (it plans its stages by it).
+    const double left = timeLimit - ompl::time::seconds(ompl::time::now() - begin);
+    const bool refined = (repair.valid || before.valid) && left > 0.0 ? refiner.refine(path, left) : false;
     const PathMetrics after = measurePath(si, problem.scene, path);
     const RefinementResult &result = refiner.lastResult();
     const double elapsed = ompl::time::seconds(ompl::time::now() - begin);

@@ -77,6 +77,7 @@ TEST(CliPlan, SolvesTheEasyProblemAndWritesItsOutputs)
     EXPECT_NE(r.out.find("\"exact\": true"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"valid\": true"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"planner\": \"RRTConnect\""), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"source\": \"RRTConnect\""), std::string::npos) << r.out;
     for (const char *key :
          {"status", "solved", "time", "length", "smoothness", "clearance_min", "states", "iterations"})
         EXPECT_NE(r.out.find(std::string("\"") + key + "\":"), std::string::npos) << key;
@@ -100,6 +101,11 @@ TEST(CliPlan, WithoutAPlannerItPlansWithOursAndPrintsTheSetupApart)
     ASSERT_EQ(json.exitCode, 0) << json.out << json.err;
     EXPECT_NE(json.out.find("\"planner\": \"SeededInteriorPoint\""), std::string::npos) << json.out;
     EXPECT_NE(json.out.find("\"setup_time\":"), std::string::npos) << json.out;
+    // Which part of SeededInteriorPoint gave the path.
+    const bool named = json.out.find("\"source\": \"seed\"") != std::string::npos ||
+                       json.out.find("\"source\": \"refinement") != std::string::npos ||
+                       json.out.find("\"source\": \"direct") != std::string::npos;
+    EXPECT_TRUE(named) << json.out;
 
     // Without --json: one line naming the planner, the outcome, and setup and solve times apart.
     const CliResult text = runCli("plan '" + problems + "planar_easy.cfg' --time 60 --seed 1");

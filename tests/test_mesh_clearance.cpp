@@ -8,8 +8,10 @@
 #include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/MeshClearance.h"
+#include "ompl_ip/geometry/PathAcceptance.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/optimization/constraints/MeshClearanceConstraint.h"
+#include "ompl_ip/planners/InteriorPointSimplifier.h"
 #include "ompl_ip/robot/MeshSphereCover.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 #include "ompl_ip/robot/Rotation.h"
@@ -316,5 +318,57 @@ TEST(Trajectory, FromPathKeepsEveryVertexAsAStepWhenAsked)
         // Fewer steps than segments: evenly spaced as without.
         const Trajectory few = Trajectory::fromPath(path, d, 1, true);
         EXPECT_EQ(few.steps(), 1u);
+    }
+}
+
+namespace
+{
+    /** A wall |x| < 0.1 with a slot |y| < 0.1 through it (meshes over |z| < 2), and a bar robot 0.6 x 0.1 x 0.1
+        along x: through the slot the bar keeps 0.05 either side, which its sphere cover does not. */
+    ScenePtr slotScene(unsigned int dimension)
+    {
+        auto world = std::make_shared<TriangleMesh>(
+            TriangleMesh::box(Eigen::Vector3d(0.2, 1.9, 4.0), Eigen::Isometry3d(Eigen::Translation3d(0.0, 1.05, 0.0))));
+        world->append(TriangleMesh::box(Eigen::Vector3d(0.2, 1.9, 4.0)),
+                      Eigen::Isometry3d(Eigen::Translation3d(0.0, -1.05, 0.0)));
+        auto robot = std::make_shared<TriangleMesh>(TriangleMesh::box(Eigen::Vector3d(0.6, 0.1, 0.1)));
+        SceneMeshes meshes;
+        meshes.world = world;
+        meshes.worldDistance = std::make_shared<MeshDistanceGrid>(*world, dimension, Eigen::Vector3d::Constant(-3),
+                                                                  Eigen::Vector3d::Constant(3), 60);
+        meshes.robot = robot;
+        return std::make_shared<Scene>(dimension, Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2),
+                                       std::vector<OrientedBox>{}, coverMeshWithSpheres(*robot, dimension, 3), meshes);
+    }
+}  // namespace
+
+TEST(MeshCollisionModel, RefinesAPathThroughASlotTheSphereCoverBlocks)
+{
+    for (unsigned int d : {2u, 3u})
+    {
+        const ScenePtr scene = slotScene(d);
+        auto si = createSpaceInformation(scene);
+        og::PathGeometric path(si);
+        ob::ScopedState<> state(si);
+        for (const Eigen::Vector2d &p :
+             {Eigen::Vector2d(-1.5, 0.0), Eigen::Vector2d(-1.0, 0.8), Eigen::Vector2d(-0.6, 0.0),
+              Eigen::Vector2d(0.6, 0.0), Eigen::Vector2d(1.0, -0.8), Eigen::Vector2d(1.5, 0.0)})
+        {
+            rigid_body::poseToState(Eigen::Isometry3d(Eigen::Translation3d(p.x(), p.y(), 0.0)), state.get(), d);
+            path.append(state.get());
+        }
+        const PathAcceptance acceptance(si, scene);
+        ASSERT_TRUE(acceptance.check(path).accepted);
+        // Through the slot the cover cannot keep its margin: the sphere model has no feasible start there.
+        EXPECT_LT(scene->keypointClearance(Eigen::Isometry3d::Identity()), 0.0);
+
+        InteriorPointSimplifier refiner(si);
+        refiner.optimizer().setCollisionModel(d == 3 ? "auto" : "mesh");  // auto takes the mesh for this path
+        refiner.optimizer().setRandomSeed(1);
+        og::PathGeometric refined = path;
+        ASSERT_TRUE(refiner.refine(refined, 30.0)) << refiner.lastResult().reason;
+        EXPECT_TRUE(refiner.lastResult().optimized) << d << "D: " << refiner.lastResult().reason;
+        EXPECT_TRUE(acceptance.check(refined).accepted) << d << "D";
+        EXPECT_LT(refined.length(), path.length()) << d << "D";
     }
 }

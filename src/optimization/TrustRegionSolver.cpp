@@ -235,6 +235,13 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         Trajectory result = nlp->trajectory();
         // How far the result moved from the centre of its region (positions; rotations times the lever arm).
         const double moved = distanceMoved(trajectory, result, d, scale);
+        if (linearized && ptc())
+        {
+            // Out of time: FCL's check of the round would run past the limit; the centre is the answer.
+            total.objective = centreObjective;
+            total.constraintViolation = centreViolation <= meshTolerance ? 0.0 : centreViolation;
+            break;
+        }
         if (linearized && total.status != OptimizationStatus::STOPPED && total.status != OptimizationStatus::FAILED)
         {
             auto witnesses = witnessesAt(result, &trajectory, centreWitnesses.get());
@@ -301,7 +308,9 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     {
         std::stable_sort(feasibleEnds.begin(), feasibleEnds.end(),
                          [](const FeasibleEnd &a, const FeasibleEnd &b) { return a.objective < b.objective; });
-        for (std::size_t i = 0; i < feasibleEnds.size() && i < kFallbackChecks; ++i)
+        // Past the time limit, only the best: each check costs a PathAcceptance of the whole path.
+        const std::size_t checks = ptc() ? 1 : kFallbackChecks;
+        for (std::size_t i = 0; i < feasibleEnds.size() && i < checks; ++i)
             if (accept(feasibleEnds[i].trajectory))
             {
                 OMPL_DEBUG(

@@ -457,33 +457,48 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     }
 
     std::vector<Trajectory> alternatives;  // the flow's other candidates, solved before random restarts
-    // Automatic: the sphere cover, unless it cannot keep the margin along much of a spatial path given (it blocks
-    // the passage the path passes). In the plane the cover's trust-region rounds push it out of the few states where
+    // Automatic: the sphere cover, unless it penetrates the world along much of a spatial path given (it blocks the
+    // passage the path passes). In the plane the cover's trust-region rounds push it out of the few states where
     // it blocks OMPL.app's reference paths, faster than the mesh model (benchmarks/README.md).
-    if (settings.meshClearance && collisionModel_ == "auto" &&
-        !(initialPath_ && d == 3 &&
-          coverBlockedFraction(Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_), true),
-                               settings.margin) > kCoverBlockedFraction))
-        settings.meshClearance = nullptr;
+    if (settings.meshClearance && collisionModel_ == "auto")
+    {
+        const double blocked =
+            initialPath_ && d == 3
+                ? coverBlockedFraction(Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_, true), true),
+                                       0.0)
+                : 0.0;
+        OMPL_DEBUG("%s: the sphere cover penetrates the world at %.1f %% of the steps of the path given: the %s model",
+                   getName().c_str(), 100.0 * blocked, blocked > kCoverBlockedFraction ? "mesh" : "sphere");
+        if (blocked <= kCoverBlockedFraction)
+            settings.meshClearance = nullptr;
+    }
     // The mesh model's rows are exact on the path given: its vertices are kept as steps, so that no step or
     // halfway pose cuts one of its corners.
     const bool keepVertices = settings.meshClearance != nullptr;
-    Trajectory trajectory = initialPath_
-                                ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_), keepVertices)
-                                : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
+    Trajectory trajectory =
+        initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_, keepVertices), keepVertices)
+                     : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
     anchor(trajectory);
     if (settings.meshClearance && initialPath_)
     {
         // The margin fits the passages of the path to refine: at most half its smallest clearance on the real
         // geometry (the default margin of a robot 395 across is 3.95; alpha-1.5's passage keeps 0.26).
         double clearance = std::numeric_limits<double>::infinity();
-        for (const ClearanceWitness &witness : MeshClearanceConstraint::witnesses(
-                 *settings.meshClearance, TrajectoryEvaluation(scene_->robot(), trajectory),
-                 settings.collisionSampling != CollisionSampling::STEPS))
-            clearance = std::min(clearance, witness.distance);
+        std::size_t where = 0;
+        const std::vector<ClearanceWitness> witnesses = MeshClearanceConstraint::witnesses(
+            *settings.meshClearance, TrajectoryEvaluation(scene_->robot(), trajectory),
+            settings.collisionSampling != CollisionSampling::STEPS);
+        for (std::size_t i = 0; i < witnesses.size(); ++i)
+            if (witnesses[i].distance < clearance)
+            {
+                clearance = witnesses[i].distance;
+                where = i / settings.meshClearance->patchCount();
+            }
         const double margin = std::max(kSmallestMargin * lengthUnit(), std::min(settings.margin, 0.5 * clearance));
         if (margin < settings.margin)
-            OMPL_DEBUG("%s: margin %g (the initial path keeps %g)", getName().c_str(), margin, clearance);
+            OMPL_DEBUG("%s: margin %g (the initial path keeps %g, least at %s %zu of %u)", getName().c_str(), margin,
+                       clearance, where < trajectory.steps() ? "step" : "halfway pose",
+                       where < trajectory.steps() ? where + 1 : where - trajectory.steps() + 1, trajectory.steps());
         settings.margin = margin;
     }
 
@@ -590,7 +605,9 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             // The mesh model's rows hold at the steps and halfway between them only: where the checker finds the
             // path clipping between those, the steps are too long for the passage. Twice the steps, from the path
             // given (valid, where the result is not) or else from the result.
-            const unsigned int steps = std::min(2 * result.steps(), maxTimeSteps_);
+            const unsigned int steps =
+                std::max(std::min(2 * result.steps(), maxTimeSteps_),
+                         initialPath_ ? static_cast<unsigned int>(initialPath_->getStateCount() - 1) : 0u);
             trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, steps, true) : result.resampled(steps);
             anchor(trajectory);
             resampleStepMargins(trajectory.steps());

@@ -292,7 +292,7 @@ bool ompl_ip::InteriorPoint::straightLineIsFree(const Trajectory &trajectory) co
     return true;
 }
 
-unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path) const
+unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path, bool everyVertex) const
 {
     const KeypointRobot &robot = scene_->robot();
     double travel = 0.0;  // how far the keypoints move along the path, at most
@@ -301,8 +301,9 @@ unsigned int ompl_ip::InteriorPoint::stepsAlong(const og::PathGeometric &path) c
                                                 rigid_body::stateToPose(path.getState(i + 1), scene_->dimension()),
                                                 robot.leverArm());
     const double steps = std::ceil(travel / (4.0 * robot.minRadius()));
-    return static_cast<unsigned int>(
+    const auto clamped = static_cast<unsigned int>(
         std::clamp(steps, static_cast<double>(timeSteps_), static_cast<double>(std::max(timeSteps_, maxTimeSteps_))));
+    return everyVertex ? std::max(clamped, static_cast<unsigned int>(path.getStateCount() - 1)) : clamped;
 }
 
 ompl_ip::Trajectory ompl_ip::InteriorPoint::firstTrajectory()

@@ -10,6 +10,7 @@
 #include <ompl/util/Time.h>
 
 #include <cmath>
+#include <limits>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -90,7 +91,49 @@ bool ompl_ip::InteriorPointSimplifier::fallBack(og::PathGeometric &path, const o
 
 bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, double maxTime)
 {
+    timeLimit_ = maxTime;
+    struct Reset  // the limit belongs to this call only
+    {
+        double &limit;
+        ~Reset() { limit = std::numeric_limits<double>::infinity(); }
+    } reset{timeLimit_};
     return refine(path, ob::timedPlannerTerminationCondition(maxTime));
+}
+
+ob::PlannerStatus ompl_ip::InteriorPointSimplifier::solveByModel(const ob::PlannerTerminationCondition &ptc,
+                                                                 const ompl::time::point &begin)
+{
+    // With collision_model auto, a spatial mesh robot is tried on its cheap sphere cover first, for a share of the
+    // time, then on the optimizer's own choice (the mesh where the cover blocks the path): the cover refines most
+    // of OMPL.app's paths in a second or two, where it does not block them, and fails slowly where it does.
+    if (optimizer_->getCollisionModel() != "auto" || scene_->dimension() != 3 || !scene_->meshes().robot)
+        return optimizer_->solve(ptc);
+    const double share = std::isfinite(timeLimit_) ? kSphereShare * timeLimit_ : kSphereSeconds;
+    optimizer_->setCollisionModel("spheres");
+    ob::PlannerStatus status;
+    try
+    {
+        status = optimizer_->solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(share)));
+    }
+    catch (...)
+    {
+        optimizer_->setCollisionModel("auto");
+        throw;
+    }
+    optimizer_->setCollisionModel("auto");
+    if (status == ob::PlannerStatus::EXACT_SOLUTION || ptc())
+        return status;
+    OMPL_DEBUG("InteriorPointSimplifier: the sphere cover gave no valid path in %g s; the optimizer's own model next",
+               share);
+    optimizer_->clear();
+    optimizer_->getProblemDefinition()->clearSolutionPaths();
+    if (!std::isfinite(timeLimit_))
+        return optimizer_->solve(ptc);
+    // The mesh model's last checks (FCL's distances of a round, the acceptance of its path) are not interruptible:
+    // its solve ends kCheckReserve of the time before the limit.
+    const double left = (1.0 - kCheckReserve) * timeLimit_ - ompl::time::seconds(ompl::time::now() - begin);
+    return optimizer_->solve(
+        ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(std::max(0.0, left))));
 }
 
 bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc)
@@ -142,7 +185,7 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     ob::PlannerStatus status;
     try
     {
-        status = optimizer_->solve(ptc);
+        status = solveByModel(ptc, begin);
     }
     catch (...)
     {

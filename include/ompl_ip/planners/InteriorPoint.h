@@ -62,7 +62,7 @@ namespace ompl_ip
         static constexpr double kSmallestMargin = 1e-5;
 
         /** \brief With collision_model `auto`, a spatial path to refine is optimized on the mesh model when the
-            sphere cover falls short of the margin at more than this fraction of its steps. */
+            sphere cover penetrates the world at more than this fraction of its steps. */
         static constexpr double kCoverBlockedFraction = 0.02;
 
         /** \brief The largest margin, in robot sizes, that adapting to a disagreeing checker raises a stretch's
@@ -257,7 +257,7 @@ namespace ompl_ip
             distance grid: cheap, smooth, conservative, but fatter than the robot), `mesh` (the robot mesh itself in
             patches, FCL's signed distance linearized at its witnesses each trust-region round,
             MeshClearanceConstraint), or `auto` (the default: `mesh` when refining a spatial path along which the
-            sphere cover cannot keep the margin at more than kCoverBlockedFraction of the steps, i.e. where the cover
+            sphere cover penetrates the world at more than kCoverBlockedFraction of the steps, i.e. where the cover
             blocks a passage the path passes; `spheres` otherwise). Robots of keypoint spheres always use their spheres.
          */
         void setCollisionModel(const std::string &model);
@@ -452,8 +452,9 @@ namespace ompl_ip
                                               const TrustRegionSolver::Accept &accept);
 
         /** \brief The time steps for a trajectory along \e path: time_steps, or more (up to max_time_steps) so
-            that no keypoint moves more than twice its diameter in one step. */
-        unsigned int stepsAlong(const ompl::geometric::PathGeometric &path) const;
+            that no keypoint moves more than twice its diameter in one step; with \e everyVertex at least one per
+            segment of the path (Trajectory::fromPath's keepVertices). */
+        unsigned int stepsAlong(const ompl::geometric::PathGeometric &path, bool everyVertex = false) const;
 
         /** \brief The fraction of the steps of \e trajectory where the sphere cover falls short of \e margin. */
         double coverBlockedFraction(const Trajectory &trajectory, double margin) const;

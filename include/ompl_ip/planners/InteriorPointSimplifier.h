@@ -10,7 +10,9 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Time.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -47,7 +49,14 @@ namespace ompl_ip
         refused; a clip between those checks is no obstacle to refining it, since the result passes PathAcceptance
         or is not used. The optimizer is an InteriorPoint whose parameters are all settable (optimizer(), params());
         it starts with the Euclidean attractor (the path already found its way, and the goal is an exact state) and
-        no restarts.
+        no restarts. It starts from the repaired shortcut when there is one (else from the input), keeping its
+        vertices as steps on the mesh model.
+
+        Collision model (InteriorPoint's `collision_model`): with `auto` (the default) a spatial mesh robot is
+        optimized on its sphere cover first, for kSphereShare of the time, and where that gives no valid path on
+        the optimizer's own choice, the robot mesh (MeshClearanceConstraint) where the cover penetrates the world
+        along the path; that solve ends kCheckReserve of the time before the limit. Planar robots, and `spheres` or
+        `mesh` named, are solved once on that model.
 
         The space information must come from ompl_ip::createSpaceInformation(), or the scene be given: then the
         scene is the optimizer's model of the SpaceInformation's checker, which stays the judge of every path. */
@@ -95,7 +104,28 @@ namespace ompl_ip
         /** \brief Whether a cost \e after is better than \e before (beyond rounding) in the chosen objective. */
         bool better(double after, double before) const;
 
+        /** \brief With collision_model auto, the share of refine(path, maxTime)'s time a spatial mesh robot is
+            optimized on its sphere cover first (solveByModel()). */
+        static constexpr double kSphereShare = 0.2;
+
+        /** \brief The same for refine(path, ptc), whose time is not known: seconds. */
+        static constexpr double kSphereSeconds = 4.0;
+
+        /** \brief The share of refine(path, maxTime)'s time left, after the optimizer's solve on its own choice of
+            model, for the checks it cannot interrupt. */
+        static constexpr double kCheckReserve = 0.1;
+
     private:
+        /** \brief The optimizer's solve() on the initial path set: with collision_model auto and a spatial mesh
+            robot, first on the sphere cover for kSphereShare of the time, then (if that gave no valid path) on the
+            optimizer's own choice of model, ending kCheckReserve before the limit of refine(path, maxTime). The call
+            began at \e begin. */
+        ompl::base::PlannerStatus solveByModel(const ompl::base::PlannerTerminationCondition &ptc,
+                                               const ompl::time::point &begin);
+
+        /** \brief The time limit of the running refine(path, maxTime) (infinite for refine(path, ptc)). */
+        double timeLimit_{std::numeric_limits<double>::infinity()};
+
         /** \brief Refuses \e reason: fills result_ and returns false. */
         bool refuse(const std::string &reason);
 
