@@ -120,12 +120,12 @@ int main(int argc, char **argv)
                     std::printf(
                         "{\"problem\": \"%s\", \"seed\": %u, \"input_length\": %.4f, \"straight_line\": %.4f, "
                         "\"simplifier_length\": %.4f, \"simplifier_valid\": %s, \"simplifier_time\": %.3f, "
-                        "\"refined_length\": %.4f, \"refined_valid\": %s, \"optimized\": %s, "
+                        "\"refined_length\": %.4f, \"refined_valid\": %s, \"optimized\": %s, \"shortcut_after\": %s, "
                         "\"refine_time\": %.3f, \"iterations\": %u, \"steps\": %u, \"reason\": \"%s\"}\n",
                         problem.name.c_str(), seed, input.length(), straight, simplified.length(),
                         simplifiedOk ? "true" : "false", simplifyTime, refined.length(), refinedOk ? "true" : "false",
-                        result.optimized ? "true" : "false", result.time, result.iterations, result.steps,
-                        result.reason.c_str());
+                        result.optimized ? "true" : "false", result.shortcutAfter ? "true" : "false", result.time,
+                        result.iterations, result.steps, result.reason.c_str());
                 std::fflush(stdout);
             }
             if (table)

@@ -126,6 +126,11 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     const double meshTolerance = 0.5 * roundSettings.margin;
     const double smallestRadius = roundSettings.trustRadius / 64.0;
     // FCL's witnesses at the centre, the rows of the next round.
+    if (linearized && ptc())
+    {
+        total.status = OptimizationStatus::STOPPED;  // FCL's witnesses are not interruptible: none past the limit
+        return total;
+    }
     std::shared_ptr<const Witnesses> centreWitnesses = linearized ? witnessesAt(trajectory, nullptr, nullptr) : nullptr;
     double centreViolation = linearized ? meshViolation(*centreWitnesses, trajectory) : 0.0, centreObjective = 0.0;
     Multipliers previous;

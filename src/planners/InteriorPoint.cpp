@@ -479,6 +479,8 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_, keepVertices), keepVertices)
                      : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
     anchor(trajectory);
+    if (settings.meshClearance && ptc())
+        return ob::PlannerStatus::TIMEOUT;  // FCL's witnesses below are not interruptible
     if (settings.meshClearance && initialPath_)
     {
         // The margin fits the passages of the path to refine: at most half its smallest clearance on the real

@@ -207,5 +207,20 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     result_.refined = true;
     result_.optimized = true;
     result_.costAfter = after;
+    // The optimizer minimizes acceleration, not length: OMPL's shortcuts of its path, kept where they pass the
+    // acceptance and are better.
+    if (shortcut_ && !ptc())
+    {
+        og::PathGeometric shorter = refined;
+        og::PathSimplifier simplifier(si_, goal_, objective_);
+        simplifier.reduceVertices(shorter);
+        ompl_compatibility::partialShortcutPath(simplifier, shorter);
+        if (better(cost(shorter), after) && repair_->acceptance().check(shorter).accepted)
+        {
+            path = shorter;
+            result_.costAfter = cost(shorter);
+            result_.shortcutAfter = true;
+        }
+    }
     return true;
 }

@@ -23,6 +23,7 @@ namespace ompl_ip
     {
         bool refined{false};         //!< whether the path was replaced
         bool optimized{false};       //!< whether the replacement is the optimizer's (else OMPL's shortcut of the input)
+        bool shortcutAfter{false};   //!< whether the optimizer's path was then shortened by OMPL's shortcuts
         std::string reason;          //!< why it was not (empty when it was)
         double costBefore{0.0};      //!< the input path's cost in the chosen objective
         double costAfter{0.0};       //!< the optimized path's cost (the input's when there was none)
