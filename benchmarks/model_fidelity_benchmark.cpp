@@ -12,6 +12,8 @@
 //
 //   model_fidelity_benchmark [--patches P] [--max-states N] FILE.cfg FILE.path [FILE.cfg FILE.path ...]
 
+#include "common/Arguments.h"
+
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/MeshClearance.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
@@ -98,19 +100,9 @@ int main(int argc, char **argv)
     options.add_options()("patches", po::value(&patches)->default_value(8), "patches of the mesh model")(
         "max-states", po::value(&maxStates)->default_value(1000), "states per path, evenly subsampled")(
         "files", po::value(&files), "problem and path files, in pairs");
-    po::positional_options_description positional;
-    positional.add("files", -1);
-    po::variables_map vm;
-    try
-    {
-        po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
-        po::notify(vm);
-    }
-    catch (const po::error &e)
-    {
-        std::fprintf(stderr, "%s\n", e.what());
+    const auto vm = benchmark_arguments::parse(argc, argv, options, "model_fidelity_benchmark", "files", -1);
+    if (!vm)
         return 2;
-    }
     if (files.empty() || files.size() % 2 != 0 || patches < 1)
     {
         std::fprintf(stderr, "usage: model_fidelity_benchmark [--patches P] [--max-states N] FILE.cfg FILE.path ...\n");

@@ -5,6 +5,7 @@
 //
 //   omplapp_reference FILE.cfg [--planner RRTConnect] [--time 20] [--seeds 1,2,3] [--simplify-time 1]
 
+#include "common/Arguments.h"
 #include "common/OmplAppWay.h"
 
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -35,19 +36,11 @@ int main(int argc, char **argv)
         ("seeds", po::value<std::string>()->default_value("1"), "random seeds, comma separated, one run each")
         ("simplify-time", po::value<double>()->default_value(1.0), "time for OMPL's simplifier, 0 to skip it");
     // clang-format on
-    po::positional_options_description positional;
-    positional.add("problem", 1);
-    po::variables_map vm;
-    try
-    {
-        po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
-        po::notify(vm);
-    }
-    catch (const po::error &e)
-    {
-        std::cerr << "omplapp_reference: " << e.what() << "\n";
+    const std::optional<po::variables_map> parsed =
+        benchmark_arguments::parse(argc, argv, options, "omplapp_reference", "problem", 1);
+    if (!parsed)
         return 2;
-    }
+    const po::variables_map &vm = *parsed;
     if (vm.count("help") || !vm.count("problem"))
     {
         std::cout << options;

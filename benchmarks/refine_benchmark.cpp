@@ -6,6 +6,8 @@
 //
 //   refine_benchmark [--time S] [--seeds N] [--params k=v,...] [--table] FILE.cfg FILE.path [FILE.cfg FILE.path ...]
 
+#include "common/Arguments.h"
+
 #include "ompl_ip/geometry/PathAcceptance.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/PathFile.h"
@@ -49,19 +51,9 @@ int main(int argc, char **argv)
         "seeds", po::value(&seeds)->default_value(1), "seeds per problem (1..N)")(
         "params", po::value(&params), "InteriorPoint parameters, key=value,...")(
         "table", "print a Markdown table of the medians")("files", po::value(&files), "problem and path files");
-    po::positional_options_description positional;
-    positional.add("files", -1);
-    po::variables_map vm;
-    try
-    {
-        po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
-        po::notify(vm);
-    }
-    catch (const po::error &e)
-    {
-        std::fprintf(stderr, "%s\n", e.what());
+    const auto vm = benchmark_arguments::parse(argc, argv, options, "refine_benchmark", "files", -1);
+    if (!vm)
         return 2;
-    }
     if (files.empty() || files.size() % 2 != 0 || seeds < 1)
     {
         std::fprintf(stderr,
@@ -69,7 +61,7 @@ int main(int argc, char **argv)
                      "FILE.path ...\n");
         return 2;
     }
-    const bool table = vm.count("table") > 0;
+    const bool table = vm->count("table") > 0;
     ompl::RNG::setSeed(1);  // once, before any sampling: seed k is the k-th run of the sequence
     if (table)
         std::printf(

@@ -13,6 +13,7 @@
 //       What PathAcceptance::check() costs per call on InteriorPoint's path with ompl_ip's checker (the
 //       SpaceInformation's checks and the independent one) and with the user's (the user's checks alone).
 
+#include "common/Arguments.h"
 #include "common/ProblemDefinition.h"
 #include "common/UserCheckers.h"
 
@@ -197,19 +198,11 @@ int main(int argc, char **argv)
         "problem", po::value<std::vector<std::string>>(),
         "a problem file, absolute or under benchmarks/problems/ (repeatable; default: the mode's own list)")(
         "verbose", "OMPL's debug messages")("mode", po::value<std::string>(), "refine, plan or overhead");
-    po::positional_options_description positional;
-    positional.add("mode", 1);
-    po::variables_map vm;
-    try
-    {
-        po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
-        po::notify(vm);
-    }
-    catch (const po::error &e)
-    {
-        std::cerr << e.what() << "\n" << options << "\n";
+    const std::optional<po::variables_map> parsed =
+        benchmark_arguments::parse(argc, argv, options, "user_checker_benchmark", "mode", 1);
+    if (!parsed)
         return 2;
-    }
+    const po::variables_map &vm = *parsed;
     const std::string mode = vm.count("mode") ? vm["mode"].as<std::string>() : "";
     if (vm.count("help") || (mode != "refine" && mode != "plan" && mode != "overhead"))
     {

@@ -212,7 +212,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             options.numericOptions.emplace("mu_init", mu);
             // How far the warm iterate is pushed off its bounds and the multipliers off zero (warmPush): near
             // enough to keep the last round's point. Larger pushes shorten the first Newton steps' cut by the
-            // fraction-to-the-boundary rule on some scenes and lose others (benchmarks/README.md, issue 12).
+            // fraction-to-the-boundary rule on some scenes and lose others (benchmarks/README.md).
             const double push = trustRegion_.warmPush;
             options.numericOptions.emplace("warm_start_bound_push", push);
             options.numericOptions.emplace("warm_start_bound_frac", push);

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -42,12 +43,12 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     // between opposite walls, and trust-region solves, so that Newton steps stay where the linearized
     // constraints hold.
     settings_.collisionPerObstacle = true;
-    // Swept rows (issue 13): the keypoints' whole motion between steps keeps the margin, so no converged path
+    // Swept rows: the keypoints' whole motion between steps keeps the margin, so no converged path
     // passes through a wall thinner than a step (cartesian_maze's baffles), and no solve is repeated with twice
     // the steps for it.
     settings_.collisionSampling = CollisionSampling::SWEPT;
     settings_.trustRadius = 0.2;
-    // In the plane (issue 12, sixth pass): the softmin's curvature in the Hessian (a 6 x 6 block per swept row, cheap
+    // In the plane: the softmin's curvature in the Hessian (a 6 x 6 block per swept row, cheap
     // once the distances of the Jacobian are re-used) keeps a turning body's rows accurate over a larger region,
     // so the first region can be half as large again and the rounds end sooner: planar_narrow 50 -> 33 iterations,
     // no long tail, and a rod trap that the larger region alone would lose is kept. In SE(3) the same defaults
@@ -460,24 +461,22 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     // Automatic: the sphere cover, unless it penetrates the world along much of a spatial path given (it blocks the
     // passage the path passes). In the plane the cover's trust-region rounds push it out of the few states where
     // it blocks OMPL.app's reference paths, faster than the mesh model (benchmarks/README.md).
+    // On the mesh model the path given keeps its vertices as steps: its rows are exact on the path, and no step or
+    // halfway pose cuts one of its corners.
+    std::optional<Trajectory> kept;
+    if (settings.meshClearance && initialPath_)
+        kept = Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_, true), true);
     if (settings.meshClearance && collisionModel_ == "auto")
     {
-        const double blocked =
-            initialPath_ && d == 3
-                ? coverBlockedFraction(Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_, true), true),
-                                       0.0)
-                : 0.0;
+        const double blocked = kept && d == 3 ? coverBlockedFraction(*kept, 0.0) : 0.0;
         OMPL_DEBUG("%s: the sphere cover penetrates the world at %.1f %% of the steps of the path given: the %s model",
                    getName().c_str(), 100.0 * blocked, blocked > kCoverBlockedFraction ? "mesh" : "sphere");
         if (blocked <= kCoverBlockedFraction)
             settings.meshClearance = nullptr;
     }
-    // The mesh model's rows are exact on the path given: its vertices are kept as steps, so that no step or
-    // halfway pose cuts one of its corners.
-    const bool keepVertices = settings.meshClearance != nullptr;
-    Trajectory trajectory =
-        initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_, keepVertices), keepVertices)
-                     : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
+    Trajectory trajectory = settings.meshClearance && kept ? *std::move(kept)
+                            : initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_))
+                                           : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
     anchor(trajectory);
     if (settings.meshClearance && ptc())
         return ob::PlannerStatus::TIMEOUT;  // FCL's witnesses below are not interruptible

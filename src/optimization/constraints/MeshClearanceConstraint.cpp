@@ -3,6 +3,7 @@
 #include "ompl_ip/util/Exception.h"
 
 #include <algorithm>
+#include <limits>
 
 ompl_ip::MeshClearanceConstraint::MeshClearanceConstraint(MeshClearancePtr clearance,
                                                           const TrajectoryEvaluation &evaluation, double margin,
@@ -170,16 +171,29 @@ void ompl_ip::MeshClearanceConstraint::pattern(std::vector<int> &rows, std::vect
     }
 }
 
-Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> ompl_ip::MeshClearanceConstraint::halfwayJacobian(
-    const TrajectoryEvaluation &evaluation, unsigned int t, const Eigen::Vector3d &b) const
+ompl_ip::MeshClearanceConstraint::HalfwayFrame ompl_ip::MeshClearanceConstraint::halfwayFrame(
+    const TrajectoryEvaluation &evaluation, unsigned int t)
 {
-    const unsigned int d = evaluation.dimension();
+    HalfwayFrame frame{halfwayPose(evaluation, t), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+    if (evaluation.dimension() == 2)
+        return frame;
+    const Eigen::Vector3d v = rotation::log(evaluation.rotation(t - 1).transpose() * evaluation.rotation(t));
+    const Eigen::Matrix3d half = rotation::rightJacobian(0.5 * v);
+    const Eigen::Matrix3d leftInverse = rotation::rightJacobian(-v).inverse();  // J_l(v) = J_r(-v)
+    const Eigen::Matrix3d rightInverse = rotation::rightJacobian(v).inverse();
+    frame.previous = (rotation::exp(0.5 * v).transpose() - 0.5 * half * leftInverse) * evaluation.rightJacobian(t - 1);
+    frame.next = (0.5 * half * rightInverse) * evaluation.rightJacobian(t);
+    return frame;
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> ompl_ip::MeshClearanceConstraint::halfwayJacobian(
+    const HalfwayFrame &frame, unsigned int dimension, const Eigen::Vector3d &b) const
+{
     Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> J = Eigen::MatrixXd::Zero(3, 2 * n_);
-    J.block(0, 0, d, d).diagonal().setConstant(0.5);
-    J.block(0, n_, d, d).diagonal().setConstant(0.5);
-    const Eigen::Isometry3d halfway = halfwayPose(evaluation, t);
-    const Eigen::Vector3d arm = halfway.linear() * b;
-    if (d == 2)
+    J.block(0, 0, dimension, dimension).diagonal().setConstant(0.5);
+    J.block(0, n_, dimension, dimension).diagonal().setConstant(0.5);
+    const Eigen::Vector3d arm = frame.pose.linear() * b;
+    if (dimension == 2)
     {
         // d(Rz(theta) b)/dtheta = e_z x (Rz b); the halfway yaw is the mean.
         const Eigen::Vector3d turn(-arm.y(), arm.x(), 0.0);
@@ -187,15 +201,9 @@ Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> ompl_ip::MeshClearanceConstra
         J.col(n_ + 2) = 0.5 * turn;
         return J;
     }
-    const Eigen::Matrix3d &previous = evaluation.rotation(t - 1);
-    const Eigen::Vector3d v = rotation::log(previous.transpose() * evaluation.rotation(t));
-    const Eigen::Matrix3d half = rotation::rightJacobian(0.5 * v);
-    const Eigen::Matrix3d leftInverse = rotation::rightJacobian(-v).inverse();  // J_l(v) = J_r(-v)
-    const Eigen::Matrix3d rightInverse = rotation::rightJacobian(v).inverse();
-    const Eigen::Matrix3d arms = -halfway.linear() * rotation::skew(b);
-    J.block<3, 3>(0, 3) =
-        arms * (rotation::exp(0.5 * v).transpose() - 0.5 * half * leftInverse) * evaluation.rightJacobian(t - 1);
-    J.block<3, 3>(0, n_ + 3) = arms * (0.5 * half * rightInverse) * evaluation.rightJacobian(t);
+    const Eigen::Matrix3d arms = -frame.pose.linear() * rotation::skew(b);
+    J.block<3, 3>(0, 3) = arms * frame.previous;
+    J.block<3, 3>(0, n_ + 3) = arms * frame.next;
     return J;
 }
 
@@ -204,14 +212,17 @@ void ompl_ip::MeshClearanceConstraint::evaluate(const TrajectoryEvaluation &eval
 {
     const unsigned int d = evaluation.dimension();
     std::size_t entry = 0;
+    // Rows come base by base (one per patch): a halfway pose's frame is computed once for all its rows.
+    unsigned int framed = std::numeric_limits<unsigned int>::max();
+    HalfwayFrame frame{Eigen::Isometry3d::Identity(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
     for (std::size_t r = 0; r < rows_.size(); ++r)
     {
         const Row &row = rows_[r];
-        values[r] = row.offset + row.normal.dot(basePose(evaluation, steps_, row.base) * row.bodyPoint);
-        if (!jacobian)
-            continue;
         if (row.base < steps_)
         {
+            values[r] = row.offset + row.normal.dot(pose(evaluation, row.base + 1) * row.bodyPoint);
+            if (!jacobian)
+                continue;
             // The witness point held in the body frame: d(R b + p)/dq = [I | d(R b)/d(rotation)].
             Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6> J =
                 evaluation.rotatedVectorJacobian(row.base + 1, row.bodyPoint);
@@ -221,7 +232,15 @@ void ompl_ip::MeshClearanceConstraint::evaluate(const TrajectoryEvaluation &eval
             continue;
         }
         const unsigned int t = row.base - steps_ + 1;
-        const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> J = halfwayJacobian(evaluation, t, row.bodyPoint);
+        if (row.base != framed)
+        {
+            frame = halfwayFrame(evaluation, t);
+            framed = row.base;
+        }
+        values[r] = row.offset + row.normal.dot(frame.pose * row.bodyPoint);
+        if (!jacobian)
+            continue;
+        const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> J = halfwayJacobian(frame, d, row.bodyPoint);
         for (unsigned int j = (t == 1 ? n_ : 0); j < 2 * n_; ++j)
             jacobian[entry++] = row.normal.dot(J.col(j));
     }

@@ -121,10 +121,21 @@ namespace ompl_ip
         static double baseMargin(unsigned int steps, unsigned int base, double margin,
                                  const std::vector<double> &stepMargins);
 
-        /** \brief d(world point of body point \e b)/d(q_{t-1}, q_t) at the halfway pose of (t - 1, t): 3 x 2n, the
-            first n columns for q_{t-1}. */
-        Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> halfwayJacobian(const TrajectoryEvaluation &evaluation,
-                                                                           unsigned int t,
+        /** \brief What every row of one halfway pose (t - 1, t) shares: the pose, and in SE(3) the factors F with
+            d(M b)/d(omega) = -M [b]x F for the rotation coordinates of step t - 1 (previous) and t (next). */
+        struct HalfwayFrame
+        {
+            Eigen::Isometry3d pose;
+            Eigen::Matrix3d previous, next;
+        };
+
+        /** \brief The halfway frame of (t - 1, t) of \e evaluation. */
+        static HalfwayFrame halfwayFrame(const TrajectoryEvaluation &evaluation, unsigned int t);
+
+        /** \brief d(world point of body point \e b)/d(q_{t-1}, q_t) at \e frame: 3 x 2n, the first n columns for
+            q_{t-1}. */
+        Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> halfwayJacobian(const HalfwayFrame &frame,
+                                                                           unsigned int dimension,
                                                                            const Eigen::Vector3d &b) const;
     };
 }  // namespace ompl_ip
