@@ -6,10 +6,15 @@
 // error |phi - D| / D (mean, 90th percentile), the share of nodes where the field is shorter than 0.8 D (it would
 // lead through a wall: a leak), and the share Dijkstra reaches but the field does not.
 //
-//   field_accuracy_benchmark [--resolution N] FILE.cfg...   (e.g. $OMPLAPP_RESOURCES/2D/Maze_planar.cfg; N: the
-//                                                            planner's heat_resolution, 0 = automatic)
+//   field_accuracy_benchmark [--resolution N] [--rasterization node_margin|exact_links] FILE.cfg...
+//     (e.g. $OMPLAPP_RESOURCES/2D/Maze_planar.cfg; N: the planner's heat_resolution, 0 = automatic; the
+//     rasterization of the compared field, GridRasterization: the planner's own, node_margin, by default)
+//
+// The compared field is built again from the planner's grid and goal with the rasterization asked for; "field (s)" is
+// what that took (heat method and distance), "setup (s)" the planner's setup.
 
 #include "ompl_ip/geodesic/GeodesicField.h"
+#include "ompl_ip/geodesic/GridRasterization.h"
 #include "ompl_ip/geodesic/GridShortestPaths.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
@@ -34,7 +39,9 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto usage = []
     {
-        std::fprintf(stderr, "usage: field_accuracy_benchmark [--resolution N] FILE.cfg...\n");
+        std::fprintf(stderr,
+                     "usage: field_accuracy_benchmark [--resolution N] [--rasterization node_margin|exact_links] "
+                     "FILE.cfg...\n");
         return 2;
     };
     if (argc < 2)
@@ -43,9 +50,12 @@ int main(int argc, char **argv)
         if (std::string(argv[a]) == "--help" || std::string(argv[a]) == "-h")
             return usage();
     std::printf(
-        "| problem | d | field nodes | spacing | setup (s) | Dijkstra nodes | Dijkstra (s) | compared | mean "
-        "error | 90th pct error | leaks | unreached |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| problem | d | rasterization | field nodes | spacing | setup (s) | field (s) | Dijkstra nodes | Dijkstra (s) "
+        "| "
+        "compared | mean error | 90th pct error | leaks | unreached |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     unsigned int resolution = 0;
+    ompl_ip::GridRasterization rasterization = ompl_ip::GridRasterization::NODE_MARGIN;
     for (int a = 1; a < argc; ++a)
     {
         if (std::string(argv[a]) == "--resolution" && a + 1 < argc)
@@ -58,6 +68,20 @@ int main(int argc, char **argv)
                 return usage();
             }
             resolution = static_cast<unsigned int>(std::stoul(value));
+            continue;
+        }
+        if (std::string(argv[a]) == "--rasterization" && a + 1 < argc)
+        {
+            const std::string value = argv[++a];
+            if (value != "node_margin" && value != "exact_links")
+            {
+                std::fprintf(stderr,
+                             "field_accuracy_benchmark: --rasterization is node_margin or exact_links, not '%s'\n",
+                             value.c_str());
+                return usage();
+            }
+            rasterization = value == "node_margin" ? ompl_ip::GridRasterization::NODE_MARGIN
+                                                   : ompl_ip::GridRasterization::EXACT_LINKS;
             continue;
         }
         try
@@ -76,10 +100,22 @@ int main(int argc, char **argv)
             const ompl::time::point setupBegin = ompl::time::now();
             planner.setup();
             const double setupTime = ompl::time::seconds(ompl::time::now() - setupBegin);
-            const ompl_ip::GeodesicFieldPtr field = planner.problemField();
-            if (!field)
+            const ompl_ip::GeodesicFieldPtr plannerField = planner.problemField();
+            if (!plannerField)
                 throw std::runtime_error("no geodesic field");
+            // The planner's grid covers the scene's bounds with its resolution along the longest side.
+            const ompl_ip::RegularGrid &plannerGrid = plannerField->interpolation().grid();
+            ompl_ip::HeatMethodSettings settings;
+            settings.resolution = *std::max_element(plannerGrid.counts.begin(), plannerGrid.counts.end());
+            settings.inflation = planner.getHeatInflation() * problem.scene->robot().minRadius();
+            settings.rasterization = rasterization;
+            const ompl::time::point fieldBegin = ompl::time::now();
+            auto field = std::make_shared<const ompl_ip::GeodesicField>(
+                std::make_shared<const ompl_ip::HeatMethodDistance>(*problem.scene, settings), plannerField->goal());
+            const double fieldTime = ompl::time::seconds(ompl::time::now() - fieldBegin);
             const ompl_ip::RegularGrid &coarse = field->interpolation().grid();
+            if (coarse.counts != plannerGrid.counts || (coarse.origin - plannerGrid.origin).norm() > 1e-9)
+                throw std::runtime_error("the compared field's grid is not the planner's");
 
             // The reference grid: half the spacing, over the same box; free where the grown obstacles are not.
             ompl_ip::RegularGrid fine = coarse;
@@ -127,10 +163,14 @@ int main(int argc, char **argv)
                                  errors.end());
                 p90 = errors[static_cast<std::size_t>(0.9 * (compared - 1))];
             }
-            std::printf("| %s | %u | %zu | %.4g | %.2f | %zu | %.2f | %zu | %.1f %% | %.1f %% | %.2f %% | %.2f %% |\n",
-                        problem.name.c_str(), d, coarse.size(), coarse.spacing, setupTime, fine.size(), dijkstraTime,
-                        compared, 100.0 * mean, 100.0 * p90, compared ? 100.0 * leaks / compared : 0.0,
-                        100.0 * unreached / std::max<std::size_t>(1, compared + unreached));
+            std::printf(
+                "| %s | %u | %s | %zu | %.4g | %.2f | %.2f | %zu | %.2f | %zu | %.1f %% | %.1f %% | %.2f %% | "
+                "%.2f %% |\n",
+                problem.name.c_str(), d,
+                rasterization == ompl_ip::GridRasterization::NODE_MARGIN ? "node margin" : "exact links", coarse.size(),
+                coarse.spacing, setupTime, fieldTime, fine.size(), dijkstraTime, compared, 100.0 * mean, 100.0 * p90,
+                compared ? 100.0 * leaks / compared : 0.0,
+                100.0 * unreached / std::max<std::size_t>(1, compared + unreached));
             std::fflush(stdout);
         }
         catch (const std::exception &e)

@@ -613,3 +613,93 @@ TEST(HeatMethodDistance, PassageResolutionFollowsAMeshRobotsNarrowestExtent)
     EXPECT_EQ(HeatMethodDistance::passageResolution(*mesh, inflation, 10, 20), 20);
     EXPECT_EQ(HeatMethodDistance::passageResolution(*mesh, 0.3, 10, 400), 400) << "no spacing is small enough";
 }
+
+namespace
+{
+    /** A 3D world mesh of \e boxes (extents, centre) in [-1, 1]^3, its distance grid 0.025 apart (finer than the
+        heat grids of the tests below, 0.1 apart). */
+    ScenePtr boxWorld3D(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> &boxes)
+    {
+        auto world = std::make_shared<TriangleMesh>();
+        for (const auto &[extents, centre] : boxes)
+            world->append(TriangleMesh::box(extents, Eigen::Isometry3d(Eigen::Translation3d(centre))));
+        SceneMeshes meshes;
+        meshes.world = world;
+        meshes.worldDistance = std::make_shared<MeshDistanceGrid>(*world, 3, Eigen::Vector3d::Constant(-1.2),
+                                                                  Eigen::Vector3d::Constant(1.2), 97);
+        return std::make_shared<Scene>(3, Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0),
+                                       std::vector<OrientedBox>{}, KeypointRobot::bar(3, 0.2, 0.04, 3), meshes);
+    }
+
+    /** The heat method of \e scene on a grid 0.1 apart over [-1, 1]^3, obstacles grown by 0.02. */
+    HeatMethodDistance heatGrid3D(const Scene &scene, GridRasterization rasterization)
+    {
+        HeatMethodSettings settings;
+        settings.resolution = 21;
+        settings.inflation = 0.02;
+        settings.rasterization = rasterization;
+        return HeatMethodDistance(scene, settings);
+    }
+}  // namespace
+
+TEST(HeatMethodDistance, ExactLinksKeepNodesNextToAThinWallAndCutTheLinkThroughIt)
+{
+    // A wall 0.01 thick at x = 0.05, between the nodes x = 0 and x = 0.1 (0.045 from it, more than the inflation).
+    const ScenePtr scene = boxWorld3D({{Eigen::Vector3d(0.01, 3.0, 3.0), Eigen::Vector3d(0.05, 0.0, 0.0)}});
+    const Eigen::Vector3d source(-0.5, 0.0, 0.0), near(0.0, 0.0, 0.0), across(0.1, 0.0, 0.0), far(0.5, 0.0, 0.0);
+
+    const HeatMethodDistance margin = heatGrid3D(*scene, GridRasterization::NODE_MARGIN);
+    EXPECT_TRUE(margin.links().empty());
+    const std::size_t nearNode = margin.grid().index(10, 10, 10), acrossNode = margin.grid().index(11, 10, 10);
+    ASSERT_NEAR((margin.grid().position(10, 10, 10) - near).norm(), 0.0, 1e-12);
+    EXPECT_EQ(margin.freeNodes()[nearNode], 0) << "within half a spacing plus the error bound of the wall";
+
+    const HeatMethodDistance exact = heatGrid3D(*scene, GridRasterization::EXACT_LINKS);
+    ASSERT_EQ(exact.links().size(), exact.grid().size() * 3);
+    EXPECT_EQ(exact.freeNodes()[nearNode], 1);
+    EXPECT_EQ(exact.freeNodes()[acrossNode], 1);
+    EXPECT_EQ(exact.links()[nearNode * 3 + 0], 0) << "the wall cuts the link between x = 0 and x = 0.1";
+    EXPECT_EQ(exact.links()[nearNode * 3 + 1], 1) << "along the wall the link stays";
+    const Eigen::VectorXd phi = exact.distance(source);
+    EXPECT_NEAR(phi[static_cast<Eigen::Index>(nearNode)], 0.5, 0.05);
+    EXPECT_DOUBLE_EQ(phi[static_cast<Eigen::Index>(exact.sourceNode(far))], phi.maxCoeff()) << "no leak";
+    EXPECT_DOUBLE_EQ(phi[static_cast<Eigen::Index>(acrossNode)], phi.maxCoeff());
+}
+
+TEST(HeatMethodDistance, ExactLinksOpenAHoleTheNodeMarginCloses)
+{
+    // A plate 0.2 thick at x = 0 with a square hole 0.16 wide: its centre line is 0.08 from the rim, less than the
+    // node margin (0.02 + 0.05 + 0.025) and more than the inflation plus half a spacing (0.07).
+    const double rim = 0.08, side = 1.5;
+    const double arm = side - rim;
+    const ScenePtr scene = boxWorld3D({{Eigen::Vector3d(0.2, arm, 2 * side), Eigen::Vector3d(0, rim + arm / 2, 0)},
+                                       {Eigen::Vector3d(0.2, arm, 2 * side), Eigen::Vector3d(0, -rim - arm / 2, 0)},
+                                       {Eigen::Vector3d(0.2, 2 * rim, arm), Eigen::Vector3d(0, 0, rim + arm / 2)},
+                                       {Eigen::Vector3d(0.2, 2 * rim, arm), Eigen::Vector3d(0, 0, -rim - arm / 2)}});
+    const Eigen::Vector3d source(-0.5, 0.0, 0.0), far(0.5, 0.0, 0.0);
+
+    const HeatMethodDistance margin = heatGrid3D(*scene, GridRasterization::NODE_MARGIN);
+    const Eigen::VectorXd closed = margin.distance(source);
+    EXPECT_DOUBLE_EQ(closed[static_cast<Eigen::Index>(margin.sourceNode(far))], closed.maxCoeff());
+
+    const HeatMethodDistance exact = heatGrid3D(*scene, GridRasterization::EXACT_LINKS);
+    const Eigen::VectorXd open = exact.distance(source);
+    EXPECT_NEAR(open[static_cast<Eigen::Index>(exact.sourceNode(far))], 1.0, 0.1) << "straight through the hole";
+    // Through the plate elsewhere: nothing (the node 0.3 off the axis behind the plate is reached around, farther).
+    const std::size_t behind = exact.sourceNode(Eigen::Vector3d(0.2, 0.3, 0.0));
+    EXPECT_GT(open[static_cast<Eigen::Index>(behind)], std::hypot(0.5, 0.0) + std::hypot(0.2, 0.3) - 0.05);
+}
+
+TEST(HeatMethodDistance, RasterizationChecksItsGridAndLinks)
+{
+    const ScenePtr scene = boxWorld3D({{Eigen::Vector3d(0.01, 3.0, 3.0), Eigen::Vector3d(0.05, 0.0, 0.0)}});
+    const RegularGrid grid =
+        RegularGrid::covering(3, Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0), 21);
+    EXPECT_THROW(rasterizeScene(*scene, grid, Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0), 22, 0.02,
+                                GridRasterization::EXACT_LINKS),
+                 ompl_ip::Exception);
+    GridOccupancy occupancy = rasterizeScene(*scene, grid, Eigen::Vector3d::Constant(-1.0),
+                                             Eigen::Vector3d::Constant(1.0), 21, 0.02, GridRasterization::EXACT_LINKS);
+    occupancy.links.pop_back();
+    EXPECT_THROW(HeatMethodDistance(grid, occupancy), ompl_ip::Exception);
+}

@@ -19,10 +19,10 @@ namespace
     using Triplets = std::vector<Eigen::Triplet<double>>;
 
     /** Conjugate gradients preconditioned by one V-cycle of aggregation multigrid, for the 3D Poisson problem.
-        Levels: the free nodes are grouped by 2 x 2 x 2 blocks of the grid, coarse operators are Galerkin products
-        P^T A P with piecewise-constant P (graph Laplacians again), down to a few thousand unknowns solved by sparse
-        Cholesky. Smoothing: one forward Gauss-Seidel sweep before and one backward sweep after the coarse
-        correction, which is scaled by 1.8 (piecewise-constant interpolation underestimates it), so the cycle is a
+        Levels: the free nodes are grouped by the connected pieces of 2 x 2 x 2 blocks of the grid, coarse operators are
+       Galerkin products P^T A P with piecewise-constant P (graph Laplacians again), down to a few thousand unknowns
+       solved by sparse Cholesky. Smoothing: one forward Gauss-Seidel sweep before and one backward sweep after the
+       coarse correction, which is scaled by 1.8 (piecewise-constant interpolation underestimates it), so the cycle is a
         symmetric positive definite preconditioner. Without multigrid (\e multigrid false in compute()), it is
         conjugate gradients with a diagonal preconditioner (the 3D heat step). */
     class MultigridCg
@@ -41,18 +41,22 @@ namespace
             {
                 Level &fine = levels_.back();
                 const int n = static_cast<int>(fine.A.rows());
-                // Aggregates: 2 x 2 x 2 blocks of coordinates.
+                // Aggregates: the connected pieces of 2 x 2 x 2 blocks of coordinates (a block that a wall cuts
+                // makes one aggregate per side: one constant across the wall would be a poor coarse correction).
                 std::vector<std::array<int, 3>> coarseCoordinates;
                 fine.aggregate.assign(n, -1);
                 std::vector<std::pair<std::array<int, 3>, int>> keys(n);
                 for (int i = 0; i < n; ++i)
                     keys[i] = {{{coordinates[i][0] / 2, coordinates[i][1] / 2, coordinates[i][2] / 2}}, i};
                 std::sort(keys.begin(), keys.end());
+                std::vector<int> position(n), piece, id;
                 for (int q = 0; q < n; ++q)
+                    position[keys[q].second] = q;
+                for (int begin = 0, end = 0; begin < n; begin = end)
                 {
-                    if (q == 0 || keys[q].first != keys[q - 1].first)
-                        coarseCoordinates.push_back(keys[q].first);
-                    fine.aggregate[keys[q].second] = static_cast<int>(coarseCoordinates.size()) - 1;
+                    while (end < n && keys[end].first == keys[begin].first)
+                        ++end;
+                    splitBlock(fine.A, keys, position, begin, end, fine.aggregate, coarseCoordinates, piece, id);
                 }
                 const int nc = static_cast<int>(coarseCoordinates.size());
                 if (nc == n)
@@ -149,6 +153,44 @@ namespace
         int iterations() const { return iterations_; }
 
     private:
+        /** Aggregates of the nodes keys[begin, end) (one block): one per connected piece of the block under
+            \e A's off-diagonal entries, numbered on from the size of \e coordinates, each with the block's
+            coordinates (\e piece and \e id: scratch). */
+        static void splitBlock(const RowMatrix &A, const std::vector<std::pair<std::array<int, 3>, int>> &keys,
+                               const std::vector<int> &position, int begin, int end, std::vector<int> &aggregate,
+                               std::vector<std::array<int, 3>> &coordinates, std::vector<int> &piece,
+                               std::vector<int> &id)
+        {
+            const int size = end - begin;
+            piece.resize(size);
+            for (int m = 0; m < size; ++m)
+                piece[m] = m;
+            const auto root = [&](int m)
+            {
+                while (piece[m] != m)
+                    m = piece[m];
+                return m;
+            };
+            for (int m = 0; m < size; ++m)
+                for (RowMatrix::InnerIterator it(A, keys[begin + m].second); it; ++it)
+                {
+                    const int other = position[it.col()] - begin;
+                    if (other > m && other < size && it.value() != 0.0)
+                        piece[root(other)] = root(m);
+                }
+            id.assign(size, -1);
+            for (int m = 0; m < size; ++m)
+            {
+                int &slot = id[root(m)];
+                if (slot < 0)
+                {
+                    slot = static_cast<int>(coordinates.size());
+                    coordinates.push_back(keys[begin].first);
+                }
+                aggregate[keys[begin + m].second] = slot;
+            }
+        }
+
         struct Level
         {
             RowMatrix A;
@@ -328,20 +370,23 @@ ompl_ip::HeatMethodDistance::HeatMethodDistance(const Scene &scene, const HeatMe
     const Eigen::Vector3d margin = Eigen::Vector3d::Constant(settings.margin);
     grid_ = RegularGrid::covering(scene.dimension(), scene.lowerBound() - margin, scene.upperBound() + margin,
                                   settings.resolution);
-    // Conservatively: a node is free only when no obstacle is within half a spacing of it (plus the distance
-    // field's error), so that no wall, however thin, can pass between two neighbouring free nodes (the stencils
-    // link axis neighbours only): the field never leaks through a wall thinner than a cell.
-    double errorBound = 0.0;
-    for (const SignedDistanceFieldPtr &field : scene.obstacleDistances())
-        errorBound = std::max(errorBound, field->errorBound());
     const double inflation = settings.inflation < 0.0 ? scene.robot().minRadius() : settings.inflation;
-    free_ = freeMask(grid_, scene, inflation + 0.5 * grid_.spacing + errorBound);
+    GridOccupancy occupancy = rasterizeScene(scene, grid_, scene.lowerBound() - margin, scene.upperBound() + margin,
+                                             settings.resolution, inflation, settings.rasterization);
+    free_ = std::move(occupancy.free);
+    links_ = std::move(occupancy.links);
     setup();
 }
 
 ompl_ip::HeatMethodDistance::HeatMethodDistance(const RegularGrid &grid, std::vector<std::uint8_t> free,
                                                 double timeFactor)
     : grid_(grid), free_(std::move(free)), timeFactor_(timeFactor)
+{
+    setup();
+}
+
+ompl_ip::HeatMethodDistance::HeatMethodDistance(const RegularGrid &grid, GridOccupancy occupancy, double timeFactor)
+    : grid_(grid), free_(std::move(occupancy.free)), links_(std::move(occupancy.links)), timeFactor_(timeFactor)
 {
     setup();
 }
@@ -389,6 +434,8 @@ void ompl_ip::HeatMethodDistance::setup()
     OMPL_IP_REQUIRE(grid_.dimension == 2 || grid_.dimension == 3, "HeatMethodDistance: the grid must be 2D or 3D");
     OMPL_IP_REQUIRE(grid_.spacing > 0.0, "HeatMethodDistance: the grid spacing must be positive");
     OMPL_IP_REQUIRE(free_.size() == grid_.size(), "HeatMethodDistance: the free mask must have one entry per node");
+    OMPL_IP_REQUIRE(links_.empty() || links_.size() == grid_.size() * grid_.dimension,
+                    "HeatMethodDistance: the links must have one entry per node and axis");
     OMPL_IP_REQUIRE(timeFactor_ > 0.0 && std::isfinite(timeFactor_),
                     "HeatMethodDistance: the time factor must be positive");
     ops_ = std::make_unique<Operators>();
@@ -425,9 +472,9 @@ void ompl_ip::HeatMethodDistance::setup()
                 for (unsigned int a = 0; a < dim; ++a)
                 {
                     int *slot = &ops.neighbours[(static_cast<std::size_t>(c) * dim + a) * 2];
-                    if (ijk[a] > 0)
+                    if (ijk[a] > 0 && (links_.empty() || links_[(v - stride[a]) * dim + a]))
                         slot[0] = ops.compact[v - stride[a]];
-                    if (ijk[a] + 1 < grid_.counts[a])
+                    if (ijk[a] + 1 < grid_.counts[a] && (links_.empty() || links_[v * dim + a]))
                         slot[1] = ops.compact[v + stride[a]];
                 }
             }

@@ -30,10 +30,11 @@ namespace
         split({ab, bc, ca}, longest, pieces, depth + 1);
     }
 
-    /** The radius a sphere at \e centre needs to contain \e piece. */
-    double reach(const Eigen::Vector3d &centre, const Piece &piece)
+    /** The square of the radius a sphere at \e centre needs to contain \e piece. */
+    double squaredReach(const Eigen::Vector3d &centre, const Piece &piece)
     {
-        return std::max({(piece[0] - centre).norm(), (piece[1] - centre).norm(), (piece[2] - centre).norm()});
+        return std::max(
+            {(piece[0] - centre).squaredNorm(), (piece[1] - centre).squaredNorm(), (piece[2] - centre).squaredNorm()});
     }
 }  // namespace
 
@@ -56,6 +57,7 @@ ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, u
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         split({project(mesh.corner(t, 0)), project(mesh.corner(t, 1)), project(mesh.corner(t, 2))}, longest, pieces);
     std::vector<Eigen::Vector3d> centroids;
+    centroids.reserve(pieces.size());
     for (const Piece &p : pieces)
         centroids.push_back((p[0] + p[1] + p[2]) / 3.0);
     const std::size_t k = std::min<std::size_t>(count, pieces.size());
@@ -83,9 +85,20 @@ ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, u
     for (int round = 0; round < 20; ++round)
     {
         for (std::size_t i = 0; i < pieces.size(); ++i)
+        {
+            // From sphere 1: a piece the last round gave to another sphere does not go back to sphere 0 (the
+            // covers the planner was measured with come from this rule).
+            double best = (centroids[i] - centres[owner[i]]).squaredNorm();
             for (std::size_t s = 1; s < k; ++s)
-                if ((centroids[i] - centres[s]).squaredNorm() < (centroids[i] - centres[owner[i]]).squaredNorm())
+            {
+                const double candidate = (centroids[i] - centres[s]).squaredNorm();
+                if (candidate < best)
+                {
+                    best = candidate;
                     owner[i] = s;
+                }
+            }
+        }
         std::vector<Eigen::Vector3d> sum(k, Eigen::Vector3d::Zero());
         std::vector<double> members(k, 0.0);
         for (std::size_t i = 0; i < pieces.size(); ++i)
@@ -104,7 +117,9 @@ ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, u
     {
         std::fill(radius.begin(), radius.end(), 0.0);
         for (std::size_t i = 0; i < pieces.size(); ++i)
-            radius[owner[i]] = std::max(radius[owner[i]], reach(centres[owner[i]], pieces[i]));
+            radius[owner[i]] = std::max(radius[owner[i]], squaredReach(centres[owner[i]], pieces[i]));
+        for (double &r : radius)
+            r = std::sqrt(r);
     };
     radii();
     // Keep the best round (smallest sum of radii): the rounds need not improve monotonically.
@@ -116,9 +131,18 @@ ompl_ip::KeypointRobot ompl_ip::coverMeshWithSpheres(const TriangleMesh &mesh, u
     {
         // Each piece to the sphere whose centre needs the smallest radius to hold it.
         for (std::size_t i = 0; i < pieces.size(); ++i)
+        {
+            double best = squaredReach(centres[owner[i]], pieces[i]);
             for (std::size_t s = 0; s < k; ++s)
-                if (reach(centres[s], pieces[i]) < reach(centres[owner[i]], pieces[i]))
+            {
+                const double candidate = squaredReach(centres[s], pieces[i]);
+                if (candidate < best)
+                {
+                    best = candidate;
                     owner[i] = s;
+                }
+            }
+        }
         std::vector<Eigen::AlignedBox3d> boxes(k);
         for (std::size_t i = 0; i < pieces.size(); ++i)
             for (const Eigen::Vector3d &c : pieces[i])

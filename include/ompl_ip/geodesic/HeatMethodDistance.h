@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_GEODESIC_HEAT_METHOD_DISTANCE_
 #define OMPL_IP_GEODESIC_HEAT_METHOD_DISTANCE_
 
+#include "ompl_ip/geodesic/GridRasterization.h"
 #include "ompl_ip/geodesic/RegularGrid.h"
 
 #include <Eigen/Core>
@@ -21,6 +22,7 @@ namespace ompl_ip
         double timeFactor{1.0};  //!< the heat flows for t = timeFactor * h^2 (h: the node spacing)
         double inflation{-1.0};  //!< obstacles grown by this much (< 0: the robot's smallest keypoint radius)
         double margin{0.0};      //!< the grid covers the scene bounds widened by this much on every side
+        GridRasterization rasterization{GridRasterization::NODE_MARGIN};  //!< how obstacles are put on the grid
     };
 
     /** \brief The geodesic distance through the free workspace from a source point to every node of a regular 2D
@@ -31,16 +33,17 @@ namespace ompl_ip
         increasing distance; the distance solves the Poisson problem \f$ \Delta\phi = \nabla\cdot X \f$ and is shifted
         so that \f$ \phi(s) = 0 \f$.
 
-        Discretisation (the grid's nodes; blocked nodes, i.e. obstacle nodes, are removed):
-        - \f$ \Delta \f$ is the 5-point (2D) / 7-point (3D) stencil over free neighbours only: zero flux (Neumann)
-          across obstacle faces and the grid's border, for the heat step and the Poisson step alike. Crane et al.
-          (their §3.3) suggest averaging the Neumann and Dirichlet heat; on our cases (test_heat_method) the mean was
+        Discretisation (the grid's nodes; blocked nodes, i.e. obstacle nodes, are removed, and so are the links
+        between free neighbours that an obstacle cuts, GridRasterization):
+        - \f$ \Delta \f$ is the 5-point (2D) / 7-point (3D) stencil over linked free neighbours only: zero flux
+          (Neumann) across obstacle faces and the grid's border, for the heat step and the Poisson step alike. Crane et
+       al. (their §3.3) suggest averaging the Neumann and Dirichlet heat; on our cases (test_heat_method) the mean was
           no better than Neumann alone (wall 1.58 % against 1.52 %, maze 3.16 % against 3.29 %, planar_narrow 0.38 %
           against 0.36 %; Dirichlet alone 1.79 %, 3.04 %, 0.72 %), so Neumann alone it is: one operator, one
           solve. The error left is the heat's: at t = h^2 it rounds every obstacle corner a path wraps, adding about
           3 h behind it (given the exact flow, the Poisson step alone is within 0.05 h).
-        - \f$ \nabla \f$ is the central difference on each axis, one-sided where a neighbour is blocked or outside the
-          grid, zero on an axis with no free neighbour.
+        - \f$ \nabla \f$ is the central difference on each axis, one-sided where a neighbour is blocked, unlinked or
+       outside the grid, zero on an axis with no free neighbour.
         - \f$ \nabla\cdot \f$ is minus the adjoint of that gradient, so the right-hand side of the Poisson problem
           sums to zero over every connected component of the free nodes and the (singular) Neumann Poisson problem
           is consistent. It is made definite by pinning one node per component (a unit diagonal term added at the
@@ -50,13 +53,13 @@ namespace ompl_ip
           cells from the source that see it in a straight line (r: their straight distance); the source node is
           then set to 0.
         - Solvers: in 2D sparse Cholesky (Eigen's SimplicialLDLT, AMD ordering) of both operators. In 3D, conjugate
-          gradients: for the Poisson problem preconditioned by an aggregation multigrid V-cycle (2 x 2 x 2 blocks,
-          Galerkin coarse operators, Gauss-Seidel smoothing; about 12 iterations to 1e-8 on 64^3), warm-started
-          from the straight distance; for the heat step with a diagonal preconditioner, until every reachable node
-          is positive with a componentwise relative residual below 1e-6 (the heat falls by tens of orders of
-          magnitude across the grid, and a normwise test would stop long before the far field converged; a global
-          preconditioner mixes rounding noise of the peak into it). The constructor builds every operator and
-          factorization or hierarchy; distance() only solves.
+          gradients: for the Poisson problem preconditioned by an aggregation multigrid V-cycle (the connected pieces of
+       2 x 2 x 2 blocks, Galerkin coarse operators, Gauss-Seidel smoothing; about 12 iterations to 1e-8 on 64^3),
+       warm-started from the straight distance; for the heat step with a diagonal preconditioner, until every reachable
+       node is positive with a componentwise relative residual below 1e-6 (the heat falls by tens of orders of magnitude
+       across the grid, and a normwise test would stop long before the far field converged; a global preconditioner
+       mixes rounding noise of the peak into it). The constructor builds every operator and factorization or hierarchy;
+       distance() only solves.
 
         Blocked nodes and free nodes in components the source cannot reach get the largest reachable distance
         plus blockedOffset() (10 h), so that the field rises into obstacles.
@@ -69,15 +72,18 @@ namespace ompl_ip
     {
     public:
         /** \brief A grid over \e scene's bounds widened by \e settings.margin, with \e settings.resolution nodes along
-            the longest side; nodes whose signed distance to the obstacles is <= the inflation plus half the node
-            spacing (plus the distance fields' error bound) are blocked, so that no wall thinner than a cell lets
-            the heat through between neighbouring free nodes. Builds and factorizes the operators. Throws
-            ompl_ip::Exception on bad settings. */
+            the longest side, its nodes and links rasterized as \e settings.rasterization says (GridRasterization:
+            no wall thinner than a cell lets the heat through between linked free nodes either way). Builds and
+            factorizes the operators. Throws ompl_ip::Exception on bad settings. */
         HeatMethodDistance(const Scene &scene, const HeatMethodSettings &settings = HeatMethodSettings());
 
         /** \brief The same on an explicit \e grid and free mask \e free (one entry per node, 1 = free, 0 = blocked),
             heat time t = \e timeFactor h^2. Throws ompl_ip::Exception when \e free has the wrong size. */
         HeatMethodDistance(const RegularGrid &grid, std::vector<std::uint8_t> free, double timeFactor = 1.0);
+
+        /** \brief The same with the links of \e occupancy (GridOccupancy::links; empty: every two free neighbours
+            are linked). Throws ompl_ip::Exception when its masks have the wrong size. */
+        HeatMethodDistance(const RegularGrid &grid, GridOccupancy occupancy, double timeFactor = 1.0);
 
         /** \brief Releases the factorizations. */
         ~HeatMethodDistance();
@@ -102,6 +108,10 @@ namespace ompl_ip
 
         /** \brief One entry per node: 1 = free, 0 = blocked. */
         const std::vector<std::uint8_t> &freeNodes() const { return free_; }
+
+        /** \brief One entry per node and axis: 1 when the node and its neighbour along +axis are linked
+            (GridOccupancy::links); empty when every two free neighbours are. */
+        const std::vector<std::uint8_t> &links() const { return links_; }
 
         /** \brief The heat time t used by distance(). */
         double time() const { return timeFactor_ * grid_.spacing * grid_.spacing; }
@@ -148,6 +158,9 @@ namespace ompl_ip
 
         /** \brief Free mask, one entry per node. */
         std::vector<std::uint8_t> free_;
+
+        /** \brief Links per node and axis (empty: all free neighbours). */
+        std::vector<std::uint8_t> links_;
 
         /** \brief t / h^2. */
         double timeFactor_;
