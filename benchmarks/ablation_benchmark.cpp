@@ -18,6 +18,7 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/KeypointGoal.h"
 #include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -31,6 +32,7 @@
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     double limit = 5.0;
     int shard = 0, shards = 1;

@@ -20,6 +20,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -36,6 +37,7 @@
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto usage = []
     {

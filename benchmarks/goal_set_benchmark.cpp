@@ -11,6 +11,7 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -27,6 +28,7 @@ using ompl_ip::benchmarks::median;
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(1);
     const std::optional<double> limitArgument = ompl_ip::benchmarks::timeLimitArgument(

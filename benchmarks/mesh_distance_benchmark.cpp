@@ -10,6 +10,7 @@
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/util/Console.h>
 
@@ -200,6 +201,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     printSummary();
     for (const char *name : kProblems)

@@ -20,6 +20,7 @@
 #include "ompl_ip/io/PathFile.h"
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <boost/program_options.hpp>
 #include <ompl/util/Console.h>
@@ -91,6 +92,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     namespace po = boost::program_options;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     unsigned int patches = 8;

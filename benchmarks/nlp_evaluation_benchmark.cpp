@@ -6,6 +6,7 @@
 
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/MotionProblem.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <benchmark/benchmark.h>
 
@@ -88,4 +89,13 @@ BENCHMARK(CartesianMazeSE3)
     ->Complexity(benchmark::oN)
     ->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -9,6 +9,7 @@
 
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
@@ -39,6 +40,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(1);
     int samples = 20000;

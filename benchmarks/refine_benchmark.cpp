@@ -14,6 +14,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/planners/InteriorPointSimplifier.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <boost/program_options.hpp>
 #include <ompl/geometric/PathSimplifier.h>
@@ -39,6 +40,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     namespace po = boost::program_options;
     namespace og = ompl::geometric;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);

@@ -18,6 +18,7 @@
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/SeededInteriorPoint.h"
 #include "ompl_ip/robot/RigidBodyState.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
@@ -63,6 +64,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     const int cycles = argc > 1 ? std::atoi(argv[1]) : 1000;
     const std::string cfg =
         argc > 2 ? argv[2] : std::string(OMPL_IP_SOURCE_DIR) + "/benchmarks/problems/planar_narrow.cfg";

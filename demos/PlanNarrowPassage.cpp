@@ -11,6 +11,7 @@
 #include <ompl_ip/planners/InteriorPoint.h>
 #include <ompl_ip/planners/PlannerRegistry.h>
 #include <ompl_ip/robot/RigidBodyState.h>
+#include <ompl_ip/util/AllocatorSettings.h>
 #include <ompl_ip/viz/SvgWriter.h>
 
 #include <ompl/geometric/SimpleSetup.h>
@@ -63,6 +64,9 @@ namespace
 
 int main(int argc, char **argv)
 {
+    // Opt-in, before any factorization: blocks of the solver's size come from glibc's heap and are reused
+    // (ompl_ip/util/AllocatorSettings.h); the library leaves the process's allocator as it is otherwise.
+    ompl_ip::keepAllocatorWorkspace();
     const std::string cfg = argc > 1 ? argv[1] : "benchmarks/problems/planar_narrow.cfg";
     const std::string svg = argc > 2 ? argv[2] : "planar_narrow.svg";
     const double seconds = argc > 3 ? std::atof(argv[3]) : 10.0;

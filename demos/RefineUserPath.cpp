@@ -15,6 +15,7 @@
 #include <ompl_ip/optimization/PathMetrics.h>
 #include <ompl_ip/planners/InteriorPoint.h>
 #include <ompl_ip/planners/InteriorPointSimplifier.h>
+#include <ompl_ip/util/AllocatorSettings.h>
 #include <ompl_ip/viz/SvgWriter.h>
 
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -108,6 +109,9 @@ namespace
 
 int main(int argc, char **argv)
 {
+    // Opt-in, before any factorization: blocks of the solver's size come from glibc's heap and are reused
+    // (ompl_ip/util/AllocatorSettings.h); the library leaves the process's allocator as it is otherwise.
+    ompl_ip::keepAllocatorWorkspace();
     const std::string robotFile = argc > 1 ? argv[1] : "benchmarks/problems/meshes/wall_hole_L_robot.dae";
     const std::string worldFile = argc > 2 ? argv[2] : "benchmarks/problems/meshes/wall_hole_L_env.dae";
     const std::string svg = argc > 3 ? argv[3] : "refine_user_path.svg";

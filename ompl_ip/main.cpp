@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "ompl_ip/util/Exception.h"
+#include "ompl_ip/util/AllocatorSettings.h"
 
 #include <ompl/util/Console.h>
 
@@ -38,6 +39,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
     StderrOutputHandler handler;
     ompl::msg::useOutputHandler(&handler);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

@@ -9,6 +9,26 @@
 
 using namespace ompl_ip;
 
+#if defined(__SANITIZE_ADDRESS__)
+#define OMPL_IP_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define OMPL_IP_ADDRESS_SANITIZER 1
+#endif
+#endif
+
+#ifdef OMPL_IP_ADDRESS_SANITIZER
+TEST(AllocatorSettings, AddressSanitizersAllocatorRefusesTheSettingsAndTheProgramRunsOn)
+{
+    // AddressSanitizer's allocator takes no mallopt: the call says so and changes nothing.
+    EXPECT_FALSE(keepAllocatorWorkspace());
+    EXPECT_FALSE(keepAllocatorWorkspace()) << "a second call reports what the first found";
+    void *block = std::malloc(std::size_t(2) << 20);
+    ASSERT_NE(block, nullptr);
+    std::memset(block, 1, std::size_t(2) << 20);
+    std::free(block);
+}
+#else
 TEST(AllocatorSettings, FactorizationSizedBlocksComeFromTheHeap)
 {
     ASSERT_TRUE(keepAllocatorWorkspace()) << "glibc refused a setting";
@@ -30,3 +50,4 @@ TEST(AllocatorSettings, FactorizationSizedBlocksComeFromTheHeap)
     EXPECT_EQ(mallinfo2().hblks, mappedBefore + 1);
     std::free(large);
 }
+#endif

@@ -1,6 +1,5 @@
 #include "ompl_ip/optimization/TrajectoryOptimizer.h"
 #include "IpoptAdapter.h"
-#include "ompl_ip/util/AllocatorSettings.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/util/Console.h>
@@ -90,7 +89,6 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
     // serialized process-wide, from the application's creation to its destruction (the lock outlives `app`).
     static std::mutex mumpsMutex;
     const std::lock_guard<std::mutex> lock(mumpsMutex);
-    keepAllocatorWorkspace();
     auto it = options.stringOptions.find("linear_solver");
     if (it != options.stringOptions.end() && it->second != "mumps")
         OMPL_IP_THROW("Ipopt's linear_solver must be mumps on this stack, not " + it->second);

@@ -6,7 +6,6 @@
 #include "ompl_ip/planners/KeypointGoal.h"
 #include "ompl_ip/planners/PathPlannerData.h"
 #include "ompl_ip/robot/RigidBodyState.h"
-#include "ompl_ip/util/AllocatorSettings.h"
 #include "ompl_ip/util/Exception.h"
 #include "ompl_ip/util/ParameterValue.h"
 
@@ -191,9 +190,6 @@ void ompl_ip::InteriorPoint::setInitialPath(const og::PathGeometric &path)
 void ompl_ip::InteriorPoint::setup()
 {
     ob::Planner::setup();
-    // Before the heat method's and the solver's factorizations (AllocatorSettings.h: what it saves, and why it
-    // is set before any of them).
-    keepAllocatorWorkspace();
     if (!scene_)
     {
         auto checker = std::dynamic_pointer_cast<FclStateValidityChecker>(si_->getStateValidityChecker());

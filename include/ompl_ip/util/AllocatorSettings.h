@@ -20,7 +20,9 @@ namespace ompl_ip
     };
 
     /** \brief Keep the allocator's workspace across factorizations: set glibc's mmap threshold, top pad and trim
-        threshold (AllocatorSettings), once per process; later calls do nothing.
+        threshold (AllocatorSettings), once per process; later calls do nothing. Opt-in: the library never calls it
+        (the settings are the host program's to choose); `ompl_ip`'s command line, its demos and benchmark programs
+        call it first thing in main(), and a program of one's own may do the same.
 
         Every MUMPS factorization (and every sparse factorization of the heat method) allocates and frees blocks of
         0.5–8 MiB. By default glibc maps each such block for itself and unmaps it when freed, so every
@@ -30,7 +32,8 @@ namespace ompl_ip
         planar_narrow solve took 55 ms or 80 ms by that history alone). Set explicitly, blocks up to 32 MiB come
         from the heap and are reused; the heap grows 16 MiB at a time and gives back only what exceeds 1 GiB.
         The settings are process-wide (they affect the whole program's allocations, in the same way). Returns
-        whether glibc accepted all three (a warning names one it refused). */
+        whether glibc accepted all three (a warning names one it refused; AddressSanitizer's allocator refuses
+        them all, and the program then runs on with its allocator as it was). */
     bool keepAllocatorWorkspace();
 }  // namespace ompl_ip
 
