@@ -52,8 +52,12 @@ if(OMPL_IP_WARNINGS_AS_ERRORS)
     list(APPEND OMPL_IP_WARNING_FLAGS -Werror)
 endif()
 
-# ---------------------------------------------------------------- the library
+# ---------------------------------------------------------------- the libraries
+# ompl_ip: planners, optimization, geometry, geodesic, robot, io, util (the child process that holds assimp's
+# import stays here). ompl_ip_viz: SVG pictures (src/viz). ompl_ip_tools: the isolated benchmark (src/tools). A
+# host that only plans links ompl_ip alone.
 file(GLOB_RECURSE OMPL_IP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+list(FILTER OMPL_IP_SOURCES EXCLUDE REGEX "/src/(viz|tools)/")
 add_library(ompl_ip ${OMPL_IP_SOURCES})
 add_library(ompl_ip::ompl_ip ALIAS ompl_ip)
 target_include_directories(ompl_ip PUBLIC
@@ -66,11 +70,21 @@ target_compile_options(ompl_ip PRIVATE ${OMPL_IP_WARNING_FLAGS})
 set_target_properties(ompl_ip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
     POSITION_INDEPENDENT_CODE ON)
 
+foreach(part viz tools)
+    file(GLOB OMPL_IP_${part}_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/*.cpp")
+    add_library(ompl_ip_${part} ${OMPL_IP_${part}_SOURCES})
+    add_library(ompl_ip::ompl_ip_${part} ALIAS ompl_ip_${part})
+    target_link_libraries(ompl_ip_${part} PUBLIC ompl_ip)
+    target_compile_options(ompl_ip_${part} PRIVATE ${OMPL_IP_WARNING_FLAGS})
+    set_target_properties(ompl_ip_${part} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+        POSITION_INDEPENDENT_CODE ON INSTALL_RPATH_USE_LINK_PATH ON)
+endforeach()
+
 # ---------------------------------------------------------------- the command-line program
 file(GLOB OMPL_IP_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ompl_ip/*.cpp")
 add_executable(ompl_ip_cli ${OMPL_IP_CLI_SOURCES})
 set_target_properties(ompl_ip_cli PROPERTIES OUTPUT_NAME ompl_ip RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(ompl_ip_cli PRIVATE ompl_ip Boost::program_options)
+target_link_libraries(ompl_ip_cli PRIVATE ompl_ip ompl_ip_viz ompl_ip_tools Boost::program_options)
 target_compile_options(ompl_ip_cli PRIVATE ${OMPL_IP_WARNING_FLAGS})
 
 # ---------------------------------------------------------------- demos
@@ -79,13 +93,13 @@ foreach(demo ${OMPL_IP_DEMOS})
     get_filename_component(name ${demo} NAME_WE)
     add_executable(demo_${name} ${demo})
     set_target_properties(demo_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-    target_link_libraries(demo_${name} PRIVATE ompl_ip fcl)  # RefineUserPath's own checker uses FCL
+    target_link_libraries(demo_${name} PRIVATE ompl_ip ompl_ip_viz fcl)  # RefineUserPath's own checker uses FCL
     target_compile_options(demo_${name} PRIVATE ${OMPL_IP_WARNING_FLAGS})
 endforeach()
 
 # ---------------------------------------------------------------- install and the exported package
 include(CMakePackageConfigHelpers)
-install(TARGETS ompl_ip EXPORT ompl_ipTargets
+install(TARGETS ompl_ip ompl_ip_viz ompl_ip_tools EXPORT ompl_ipTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -5,7 +5,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/PathMetrics.h"
 #include "ompl_ip/planners/InteriorPoint.h"
-#include "ompl_ip/planners/IsolatedBenchmark.h"
+#include "ompl_ip/tools/IsolatedBenchmark.h"
 #include "ompl_ip/planners/PathRepair.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/planners/SeededInteriorPoint.h"

@@ -4,7 +4,7 @@ include(GoogleTest)
 add_library(ompl_ip_test_common STATIC common/FiniteDifference.cpp common/CliRunner.cpp common/TestMain.cpp)
 target_compile_definitions(ompl_ip_test_common PRIVATE OMPL_IP_CLI="$<TARGET_FILE:ompl_ip_cli>")
 target_include_directories(ompl_ip_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(ompl_ip_test_common PUBLIC ompl_ip GTest::gtest)
+target_link_libraries(ompl_ip_test_common PUBLIC ompl_ip ompl_ip_viz ompl_ip_tools GTest::gtest)
 target_compile_options(ompl_ip_test_common PRIVATE ${OMPL_IP_WARNING_FLAGS})
 
 # OMPL.app's own problems are read from a folder of the user's (their licence forbids redistribution): the tests

@@ -4,7 +4,7 @@
 
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
-#include "ompl_ip/planners/IsolatedBenchmark.h"
+#include "ompl_ip/tools/IsolatedBenchmark.h"
 #include "ompl_ip/robot/RigidBodyState.h"
 
 #include <ompl/base/Planner.h>

@@ -1,8 +1,10 @@
-// Plans through a gap with OMPL's RRTConnect in a scene built with ompl_ip, from an installed ompl_ip.
+// Plans through a gap with OMPL's RRTConnect in a scene built with ompl_ip, from an installed ompl_ip, and draws the
+// scene with ompl_ip_viz.
 
 #include <ompl_ip/geometry/PathVerifier.h>
 #include <ompl_ip/geometry/SceneSpaceInformation.h>
 #include <ompl_ip/robot/RigidBodyState.h>
+#include <ompl_ip/viz/SvgWriter.h>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -28,6 +30,11 @@ int main()
         return 1;
     const auto verification =
         ompl_ip::PathVerifier(si, scene).verify(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
-    std::cout << "consumer: solved, valid = " << verification.valid << "\n";
+    ompl_ip::SvgDrawing drawing;
+    drawing.scene = scene;
+    const bool drawn = ompl_ip::renderSvg(drawing).find("<svg") != std::string::npos;
+    std::cout << "consumer: solved, valid = " << verification.valid << ", drawn = " << drawn << "\n";
+    if (!drawn)
+        return 1;
     return verification.valid ? 0 : 1;
 }

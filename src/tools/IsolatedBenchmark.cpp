@@ -1,4 +1,4 @@
-#include "ompl_ip/planners/IsolatedBenchmark.h"
+#include "ompl_ip/tools/IsolatedBenchmark.h"
 #include "ompl_ip/util/ChildProcess.h"
 #include "ompl_ip/util/Exception.h"
 
