@@ -5,11 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
-ompl_ip::IpoptAdapter::IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
-                                    const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options,
-                                    const Multipliers *warmStart, const TrajectoryOptimizer::Budget &budget)
-    : nlp_(nlp), ptc_(ptc), progress_(progress), options_(options), budget_(budget), warmStart_(warmStart)
+ompl_ip::IpoptAdapter::IpoptAdapter(TrajectoryNlp &nlp, ompl::base::PlannerTerminationCondition ptc,
+                                    TrajectoryOptimizer::Progress progress, IpoptOptions options,
+                                    const Multipliers *warmStart, TrajectoryOptimizer::Budget budget)
+    : nlp_(nlp),
+      ptc_(std::move(ptc)),
+      progress_(std::move(progress)),
+      options_(std::move(options)),
+      budget_(std::move(budget)),
+      warmStart_(warmStart)
 {
 }
 

@@ -18,10 +18,12 @@ namespace ompl_ip
     class IpoptAdapter : public Ipopt::TNLP
     {
     public:
-        IpoptAdapter(TrajectoryNlp &nlp, const ompl::base::PlannerTerminationCondition &ptc,
-                     const TrajectoryOptimizer::Progress &progress, const IpoptOptions &options,
-                     const Multipliers *warmStart = nullptr,
-                     const TrajectoryOptimizer::Budget &budget = TrajectoryOptimizer::Budget());
+        /** \brief Solves \e nlp (which must outlive the adapter), keeping its own copies of the termination
+            condition, the progress callback, the options and the budget (any of them may be a temporary);
+            \e warmStart, when not null, must outlive the solve. */
+        IpoptAdapter(TrajectoryNlp &nlp, ompl::base::PlannerTerminationCondition ptc,
+                     TrajectoryOptimizer::Progress progress, IpoptOptions options, const Multipliers *warmStart,
+                     TrajectoryOptimizer::Budget budget);
 
         bool get_nlp_info(Ipopt::Index &n, Ipopt::Index &m, Ipopt::Index &nnz_jac_g, Ipopt::Index &nnz_h_lag,
                           IndexStyleEnum &index_style) override;
@@ -85,15 +87,15 @@ namespace ompl_ip
         };
 
         TrajectoryNlp &nlp_;
-        const ompl::base::PlannerTerminationCondition &ptc_;
-        const TrajectoryOptimizer::Progress &progress_;
+        ompl::base::PlannerTerminationCondition ptc_;
+        TrajectoryOptimizer::Progress progress_;
         unsigned int iterations_{0};
         double evaluationTime_{0.0};
         bool finalized_{false};
-        const IpoptOptions &options_;
+        IpoptOptions options_;
         std::vector<double> objectives_;  //!< objective of every feasible iteration in a row
         bool stalled_{false};
-        const TrajectoryOptimizer::Budget &budget_;
+        TrajectoryOptimizer::Budget budget_;
         bool budgetEnded_{false};
         const Multipliers *warmStart_;  //!< the multipliers to start from, or null
         Multipliers multipliers_;       //!< the final point's
