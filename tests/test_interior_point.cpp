@@ -349,7 +349,6 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
                                                        {"postural_weight", "0.1"},
                                                        {"margin", "0.02"},
                                                        {"softmin_temperature", "500"},
-                                                       {"collision_midpoints", "0"},
                                                        {"constraint_curvature", "1"},
                                                        {"max_step", "0.3"},
                                                        {"collision_per_obstacle", "1"},
@@ -398,7 +397,6 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     EXPECT_EQ(ip->getTimeSteps(), 30u);
     EXPECT_DOUBLE_EQ(ip->getMargin(), 0.02);
     EXPECT_EQ(ip->getHessianMode(), "limited_memory");
-    EXPECT_FALSE(ip->getCollisionMidpoints());
     EXPECT_EQ(ip->getCollisionSampling(), "steps");
     EXPECT_EQ(ip->getRoundIterations(), 15);
     EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);

@@ -70,7 +70,6 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     declareParam<double>("margin", this, &P::setMargin, &P::getMargin, "0.:0.005:0.1");
     declareParam<double>("softmin_temperature", this, &P::setSoftminTemperature, &P::getSoftminTemperature,
                          "10.:10.:2000.");
-    declareParam<bool>("collision_midpoints", this, &P::setCollisionMidpoints, &P::getCollisionMidpoints, "0,1");
     declareParam<std::string>("collision_sampling", this, &P::setCollisionSampling, &P::getCollisionSampling,
                               "steps,midpoints,swept");
     declareParam<bool>("constraint_curvature", this, &P::setConstraintCurvature, &P::getConstraintCurvature, "0,1");

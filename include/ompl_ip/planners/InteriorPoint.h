@@ -27,22 +27,25 @@ namespace ompl_ip
 
         \par Short description
         The motion planning problem is solved as one nonlinear program over a discrete trajectory
-        (KOMO-style cliques, C-space acceleration objective, one softmin collision inequality per time step and
-        per midpoint, an equality goal constraint) by Ipopt's primal-dual interior-point method with a sparse
-        constraint Jacobian and a banded Gauss-Newton Hessian. It starts from the straight line in C-space (or
-        a path given by setInitialPath(), or with the default flow initialization the best of several orientations
-        along the geodesic flow's route); when a solve fails, it restarts from the other candidates, then from
-        routes through other passages, then from random perturbations, until the termination condition fires.
-        Every result is checked by PathAcceptance (the SpaceInformation's own isValid() and checkMotion(), whatever
-        checker the user installed, and with ompl_ip's own checker the independent PathVerifier on the true
-        geometry): only a path that passes is reported as an exact solution. If the optimum clips an obstacle
-        between time steps, the trajectory is refined (twice the time steps, up to max_time_steps) and solved
-        again rather than reported. Where the SpaceInformation's checker rejects a path that the scene (the
-        optimizer's model of the robot and the world) finds free, the model does not fit the checker's robot: the
-        planner says so once per solve (OMPL_WARN, with the state or segment and the model's clearance there; at
-        debug level with ompl_ip's own checker, which differs from the scene only by its safety margin) and
-        solves again from that path with the margin raised at the rejected stretch (doubled, at most
-        kMaxAdaptedMargin robot sizes), instead of repeating the same solve.
+        (KOMO-style cliques, C-space acceleration objective, collision inequalities, an equality goal constraint)
+        by Ipopt's primal-dual interior-point method with a sparse constraint Jacobian and a banded Gauss-Newton
+        Hessian, in trust-region rounds. The collision rows are, by default, one softmin row per time step and
+        obstacle over the robot's keypoint spheres, swept over the motion between steps (the paper's formulation,
+        one row per step and midpoint over every pair, is a setting: setCollisionPerObstacle(false),
+        setCollisionSampling("midpoints")); for a mesh robot refining a given path they can instead be the real
+        mesh's distances, linearized at FCL's witnesses every round (collision_model). It starts from the straight line
+       in C-space (or a path given by setInitialPath(), or with the default flow initialization the best of several
+       orientations along the geodesic flow's route); when a solve fails, it restarts from the other candidates, then
+       from routes through other passages, then from random perturbations, until the termination condition fires. Every
+       result is checked by PathAcceptance (the SpaceInformation's own isValid() and checkMotion(), whatever checker the
+       user installed, and with ompl_ip's own checker the independent PathVerifier on the true geometry): only a path
+       that passes is reported as an exact solution. If the optimum clips an obstacle between time steps, the trajectory
+       is refined (twice the time steps, up to max_time_steps) and solved again rather than reported. Where the
+       SpaceInformation's checker rejects a path that the scene (the optimizer's model of the robot and the world) finds
+       free, the model does not fit the checker's robot: the planner says so once per solve (OMPL_WARN, with the state
+       or segment and the model's clearance there; at debug level with ompl_ip's own checker, which differs from the
+       scene only by its safety margin) and solves again from that path with the margin raised at the rejected stretch
+       (doubled, at most kMaxAdaptedMargin robot sizes), instead of repeating the same solve.
 
         Goals: ompl::base::GoalState (the trajectory ends exactly at the goal state), KeypointGoal (the end
         effector at a point, orientation free), and any other GoalSampleableRegion (a sampled goal state).
@@ -131,13 +134,6 @@ namespace ompl_ip
         }
         /** \brief Where collisions are constrained. */
         std::string getCollisionSampling() const { return toString(settings_.collisionSampling); }
-        /** \brief The older switch between "midpoints" (true) and "steps" (false). */
-        void setCollisionMidpoints(bool midpoints)
-        {
-            settings_.collisionSampling = midpoints ? CollisionSampling::MIDPOINTS : CollisionSampling::STEPS;
-        }
-        /** \brief Whether anything between the steps is constrained (midpoints or swept). */
-        bool getCollisionMidpoints() const { return settings_.collisionSampling != CollisionSampling::STEPS; }
         /** \brief Add the softmin's curvature to the Hessian of the Lagrangian. */
         void setConstraintCurvature(bool curvature) { settings_.constraintCurvature = curvature; }
         /** \brief Whether the softmin's curvature is added. */
@@ -168,7 +164,7 @@ namespace ompl_ip
         /** \brief Ipopt's convergence tolerance. */
         double getTolerance() const { return ipopt_.tolerance; }
         /** \brief A solve (or a round) stops once it is feasible and its objective changed by less than
-            stall_tolerance (relative) over this many iterations (5). */
+            stall_tolerance (relative) over this many iterations (5 in SE(3), 3 in SE(2)). */
         void setStallIterations(int iterations);
         /** \brief The stall test's window. */
         int getStallIterations() const { return ipopt_.stallIterations; }
@@ -238,8 +234,10 @@ namespace ompl_ip
         void setInitialization(const std::string &initialization);
         /** \brief The first trajectory: `straight`, `stationary` or `flow`. */
         std::string getInitialization() const;
-        /** \brief Nodes of the heat-method grid along the longest side of the bounds (0: from the narrowest passage
-            the robot fits through, HeatMethodDistance::passageResolution(), 100 to 400 in 2D, 64 in 3D). */
+        /** \brief Nodes of the heat-method grid along the longest side of the bounds (0: automatic; for a mesh
+            robot the resolution at which a passage as narrow as the robot mesh's smallest extent keeps free nodes,
+            HeatMethodDistance::passageResolution(), 100 to 400 in 2D and 64 in 3D; for a robot of keypoint
+            spheres 100 in 2D and 64 in 3D). */
         void setHeatResolution(unsigned int resolution);
         /** \brief Nodes of the heat-method grid along the longest side. */
         unsigned int getHeatResolution() const { return heatResolution_; }
@@ -275,12 +273,6 @@ namespace ompl_ip
         void setPrintLevel(int level) { ipopt_.printLevel = level; }
         /** \brief Ipopt's print level. */
         int getPrintLevel() const { return ipopt_.printLevel; }
-
-        /** \brief All Ipopt options (for options that have no planner parameter). */
-        IpoptOptions &ipoptOptions() { return ipopt_; }
-
-        /** \brief The motion problem's settings (for the terms that have no planner parameter). */
-        MotionProblemSettings &problemSettings() { return settings_; }
 
         /** \brief The result of the last Ipopt solve. */
         const OptimizationResult &lastResult() const { return lastResult_; }
@@ -362,9 +354,6 @@ namespace ompl_ip
         void setEdgeIterations(int iterations);
         /** \brief The iterations at its region's edge that end a round (0: none do). */
         int getEdgeIterations() const { return trustRegion_.edgeIterations; }
-
-        /** \brief How the trust-region rounds are driven (for the knobs that have no planner parameter). */
-        TrustRegionSettings &trustRegionSettings() { return trustRegion_; }
 
         /** \brief The scene planned in. */
         const ScenePtr &scene() const { return scene_; }
