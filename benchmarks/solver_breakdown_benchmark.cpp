@@ -61,7 +61,8 @@ namespace
             rows.insert(rows.end(), patternRows_.begin(), patternRows_.end());
             columns.insert(columns.end(), patternColumns_.begin(), patternColumns_.end());
         }
-        void evaluate(const ompl_ip::TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override
+        void evaluate(const ompl_ip::TrajectoryEvaluation &evaluation, ompl_ip::TermData & /*data*/, double *values,
+                      double *jacobian) const override
         {
             std::fill(values, values + rows_, 0.0);
             for (std::size_t e = 0; e < patternRows_.size(); ++e)

@@ -208,7 +208,7 @@ TEST(MeshClearanceConstraint, RowsAreFclsDistancesAtTheirTrajectory)
         const MeshClearanceConstraint rows(clearance, evaluation, 0.01);
         ASSERT_EQ(rows.rowCount(), 2 * T * 3);
         Eigen::VectorXd g(rows.rowCount());
-        rows.evaluate(evaluation, g.data(), nullptr);
+        rows.evaluateOnce(evaluation, g.data(), nullptr);
         for (unsigned int t = 1; t <= T; ++t)
             for (unsigned int p = 0; p < 3; ++p)
             {

@@ -264,18 +264,22 @@ TEST(CollisionConstraint, SoftminCurvatureMatchesFiniteDifferencesAtTheProductio
         tolerance.relative = 1e-4;
         EXPECT_TRUE(test::jacobianMatches(expected, x, tolerance));
 
-        // The same curvature from the term directly: after the NLP's evaluation at x (re-using its distances) and
-        // for another evaluation at the same x (computed afresh).
+        // The same curvature from the term directly: after an evaluation of its Jacobian at x with the same data
+        // (re-using its distances) and with fresh data at the same x (computed afresh).
         std::vector<int> patternRows, patternColumns;
         constraint->curvaturePattern(patternRows, patternColumns);
         std::vector<double> kept(patternRows.size()), fresh(patternRows.size());
         nlp.setVariables(x.data());
-        std::vector<double> values(nlp.constraintCount());
-        nlp.constraints(values.data());
-        constraint->curvature(nlp.evaluation(), lambda.data(), kept.data());
+        const std::unique_ptr<TermData> data = constraint->createData(), freshData = constraint->createData();
+        std::vector<double> values(constraint->rowCount());
+        std::vector<int> rows, columns;
+        constraint->pattern(rows, columns);
+        std::vector<double> jacobianValues(rows.size());
+        constraint->evaluate(nlp.evaluation(), *data, values.data(), jacobianValues.data());
+        constraint->curvature(nlp.evaluation(), *data, lambda.data(), kept.data());
         TrajectoryEvaluation other(problem.scene->robot(), initial);
         other.update(x.data());
-        constraint->curvature(other, lambda.data(), fresh.data());
+        constraint->curvature(other, *freshData, lambda.data(), fresh.data());
         for (std::size_t e = 0; e < kept.size(); ++e)
             EXPECT_NEAR(kept[e], fresh[e], 1e-12 * (1.0 + std::abs(fresh[e]))) << "entry " << e;
     }
@@ -288,7 +292,7 @@ TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurva
     TrajectoryEvaluation evaluation(problem.scene->robot(), still);
     auto cost = CliqueCost::acceleration(1.0, evaluation, 0.45);
     Eigen::VectorXd r(cost->residualCount());
-    cost->evaluate(evaluation, r.data(), nullptr);
+    cost->evaluateOnce(evaluation, r.data(), nullptr);
     EXPECT_LT(r.norm(), 1e-12);
     EXPECT_EQ(cost->residualCount(), 11u * 3u);  // T + 1 cliques, rest at both ends
 
@@ -304,7 +308,7 @@ TEST(CliqueCost, AccelerationVanishesOnlyForRestingTrajectoriesAndGrowsWithCurva
             bent.configurations()(1, t) += a * std::sin(M_PI * t / 10.0);
         const Eigen::MatrixXd x = bent.configurations().rightCols(10);
         moving.update(x.data());
-        movingCost->evaluate(moving, r.data(), nullptr);
+        movingCost->evaluateOnce(moving, r.data(), nullptr);
         return r.squaredNorm();
     };
     const double straight = costOf(0.0), low = costOf(0.2), high = costOf(0.5);
@@ -328,7 +332,7 @@ TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)
     const CollisionConstraint single(problem.scene, evaluation, 0.0, 1000.0, CollisionSampling::STEPS, false, false);
     ASSERT_EQ(single.rowCount(), T);
     Eigen::VectorXd values(single.rowCount()), jacobian(single.rowCount() * n);
-    single.evaluate(evaluation, values.data(), jacobian.data());
+    single.evaluateOnce(evaluation, values.data(), jacobian.data());
     // The softmin lies below the minimum by at most log(pairs) / beta: 16 equally close pairs here.
     EXPECT_LE(values[0], 0.175 - 0.05);
     EXPECT_GE(values[0], 0.175 - 0.05 - std::log(16.0) / 1000.0 - 1e-9);
@@ -340,7 +344,7 @@ TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)
     ASSERT_EQ(perObstacle.rowCount(), T * M);
     values.resize(perObstacle.rowCount());
     jacobian.resize(perObstacle.rowCount() * n);
-    perObstacle.evaluate(evaluation, values.data(), jacobian.data());
+    perObstacle.evaluateOnce(evaluation, values.data(), jacobian.data());
     const Eigen::Vector3d away[4] = {{0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};  // box.1 .. box.4 of the cfg
     for (unsigned int t = 0; t < T; ++t)
         for (std::size_t j = 0; j < M; ++j)

@@ -193,7 +193,7 @@ TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
             EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
         }
         EXPECT_NE(result.status, OptimizationStatus::FAILED);
-        EXPECT_GT(solver.rounds(), 1u);
+        EXPECT_GT(result.rounds, 1u);
         EXPECT_LT(result.constraintViolation, 1e-3);
         EXPECT_GE(result.time, result.evaluationTime + result.linearSolverTime);
         ompl::geometric::PathGeometric path = trajectory.toPath(si);
@@ -224,7 +224,7 @@ namespace
         EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
         EXPECT_LT(result.constraintViolation, 1e-4);
         EXPECT_TRUE(PathVerifier(si, narrow.problem.scene).verify(trajectory.toPath(si)).valid);
-        return {solver.rounds(), result.iterations, result.objective};
+        return {result.rounds, result.iterations, result.objective};
     }
 }  // namespace
 
@@ -298,20 +298,20 @@ TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)
         Trajectory trajectory = narrow.initial;
         const OptimizationResult result = solver.solve(
             trajectory, ptc, [&iterations](unsigned int, double, double) { ++iterations; }, {}, accept);
-        ASSERT_GE(solver.rounds(), 4u);
+        ASSERT_GE(result.rounds, 4u);
         ASSERT_FALSE(offered.empty());
         EXPECT_LE(offered.size(), accepting ? 1u : TrustRegionSolver::kFallbackChecks);
         if (accepting)
         {
             EXPECT_EQ(result.status, OptimizationStatus::FEASIBLE);
-            EXPECT_TRUE(solver.fellBack());
+            EXPECT_TRUE(result.fellBack);
             EXPECT_LE(result.constraintViolation, options.constraintTolerance);
             EXPECT_TRUE(trajectory.configurations().isApprox(offered.front().configurations()));
         }
         else
         {
             EXPECT_EQ(result.status, OptimizationStatus::STOPPED);
-            EXPECT_FALSE(solver.fellBack());
+            EXPECT_FALSE(result.fellBack);
         }
     }
 }

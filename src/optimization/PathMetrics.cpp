@@ -20,7 +20,7 @@ double ompl_ip::accelerationCost(const ompl::geometric::PathGeometric &path, con
     evaluation.update(x.data());
     const auto cost = CliqueCost::acceleration(1.0, evaluation, std::max(scene.robot().leverArm(), 1e-3));
     Eigen::VectorXd residuals(cost->residualCount());
-    cost->evaluate(evaluation, residuals.data(), nullptr);
+    cost->evaluateOnce(evaluation, residuals.data(), nullptr);
     // Leave out the cliques of the rest at both ends (clique 0 and T): a path has no timing of its own, and
     // starting from rest at the uniform arc-length speed would dominate the figure.
     const Eigen::Index width = residuals.size() / (trajectory.steps() + 1);

@@ -37,6 +37,7 @@ void ompl_ip::TrajectoryNlp::addCost(CostTermPtr term)
 {
     OMPL_IP_REQUIRE(!setup_, "Terms are added before setup()");
     CostBlock block;
+    block.data = term->createData();
     block.term = std::move(term);
     costs_.push_back(std::move(block));
 }
@@ -70,6 +71,7 @@ void ompl_ip::TrajectoryNlp::setup()
         term->pattern(rows, columns);
         checkPattern(term->name(), rows, columns, term->rowCount());
         ConstraintBlock block{term,
+                              term->createData(),
                               constraintRows_,
                               static_cast<unsigned int>(jacobianRows_.size()),
                               static_cast<unsigned int>(rows.size()),
@@ -80,7 +82,7 @@ void ompl_ip::TrajectoryNlp::setup()
             jacobianColumns_.push_back(columns[e]);
         }
         constraintRows_ += term->rowCount();
-        constraintBlocks_.push_back(block);
+        constraintBlocks_.push_back(std::move(block));
     }
     constraintValues_.resize(constraintRows_);
     constraintLower_.resize(constraintRows_);
@@ -174,7 +176,7 @@ void ompl_ip::TrajectoryNlp::evaluateCosts()
     if (costsCurrent_)
         return;
     for (CostBlock &block : costs_)
-        block.term->evaluate(evaluation_, block.residuals.data(), block.jacobian.data());
+        block.term->evaluate(evaluation_, *block.data, block.residuals.data(), block.jacobian.data());
     costsCurrent_ = true;
 }
 
@@ -183,8 +185,8 @@ void ompl_ip::TrajectoryNlp::evaluateConstraints()
     OMPL_IP_REQUIRE(setup_, "TrajectoryNlp::setup() must run before evaluation");
     if (constraintsCurrent_)
         return;
-    for (const ConstraintBlock &block : constraintBlocks_)
-        block.term->evaluate(evaluation_, constraintValues_.data() + block.firstRow,
+    for (ConstraintBlock &block : constraintBlocks_)
+        block.term->evaluate(evaluation_, *block.data, constraintValues_.data() + block.firstRow,
                              jacobianValues_.data() + block.firstEntry);
     constraintsCurrent_ = true;
 }
@@ -251,7 +253,7 @@ void ompl_ip::TrajectoryNlp::hessianValues(double objectiveFactor, const double 
     {
         if (block.curvatureIndex.empty())
             continue;
-        block.term->curvature(evaluation_, multipliers + block.firstRow, curvatureValues_.data());
+        block.term->curvature(evaluation_, *block.data, multipliers + block.firstRow, curvatureValues_.data());
         for (std::size_t e = 0; e < block.curvatureIndex.size(); ++e)
             values[block.curvatureIndex[e]] += curvatureValues_[e];
     }

@@ -67,8 +67,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                                                               const TrajectoryOptimizer::Progress &progress,
                                                               const Anchor &anchor, const Accept &accept) const
 {
-    rounds_ = 0;
-    fellBack_ = false;
+    unsigned int rounds = 0;
     // The feasible round ends so far, for when the sequence ends worse than one of them.
     struct FeasibleEnd
     {
@@ -129,6 +128,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
     if (linearized && ptc())
     {
         total.status = OptimizationStatus::STOPPED;  // FCL's witnesses are not interruptible: none past the limit
+        total.rounds = rounds;
         return total;
     }
     std::shared_ptr<const Witnesses> centreWitnesses = linearized ? witnessesAt(trajectory, nullptr, nullptr) : nullptr;
@@ -222,7 +222,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         }
         OptimizationResult round =
             TrajectoryOptimizer::optimize(*nlp, ptc, options, progress, warmStart ? &warm : nullptr, budget);
-        ++rounds_;
+        ++rounds;
         const unsigned int iterations = total.iterations + round.iterations, roundIterations = round.iterations;
         const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime,
                      linear = total.linearSolverTime + round.linearSolverTime, built = total.buildTime + build;
@@ -254,7 +254,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
             const bool accepted =
                 violation <= meshTolerance || (centreViolation > meshTolerance && violation < 0.9 * centreViolation);
             OMPL_DEBUG("TrustRegionSolver: round %u (radius %g) moved %g; FCL's distances fall short by %g (%s)",
-                       rounds_, roundSettings.trustRadius, moved, violation, accepted ? "accepted" : "undone");
+                       rounds, roundSettings.trustRadius, moved, violation, accepted ? "accepted" : "undone");
             if (!accepted)
             {
                 // The centre stays; the next round starts cold in half the region.
@@ -278,7 +278,7 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
         OMPL_DEBUG(
             "TrustRegionSolver: round %u (radius %g, %s, %zu rows): %s after %u iterations, moved %g, "
             "objective %g, violation %g (ipopt %d)",
-            rounds_, roundSettings.trustRadius, warmStart ? "warm" : "cold", keys.size(), toString(total.status),
+            rounds, roundSettings.trustRadius, warmStart ? "warm" : "cold", keys.size(), toString(total.status),
             roundIterations, moved, total.objective, total.constraintViolation, total.ipoptStatus);
         if (!sequence || polish || total.status == OptimizationStatus::STOPPED ||
             total.status == OptimizationStatus::FAILED)
@@ -326,9 +326,10 @@ ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajec
                 total.status = OptimizationStatus::FEASIBLE;
                 total.objective = feasibleEnds[i].objective;
                 total.constraintViolation = feasibleEnds[i].violation;
-                fellBack_ = true;
+                total.fellBack = true;
                 break;
             }
     }
+    total.rounds = rounds;
     return total;
 }

@@ -306,7 +306,7 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
     };
     const TrustRegionSolver solver(scene_, settings, goal, ipopt_, trustRegion_);
     OptimizationResult result = solver.solve(trajectory, ptc, progress, anchor, accept);
-    rounds_ += solver.rounds();
+    rounds_ += result.rounds;
     return result;
 }
 

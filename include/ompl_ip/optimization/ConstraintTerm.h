@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_OPTIMIZATION_CONSTRAINT_TERM_
 #define OMPL_IP_OPTIMIZATION_CONSTRAINT_TERM_
 
+#include "ompl_ip/optimization/TermData.h"
 #include "ompl_ip/optimization/TrajectoryEvaluation.h"
 
 #include <cstdint>
@@ -38,8 +39,21 @@ namespace ompl_ip
         /** \brief Append the Jacobian's entries as (row, variable column) pairs, in evaluation order. */
         virtual void pattern(std::vector<int> &rows, std::vector<int> &columns) const = 0;
 
-        /** \brief Write the values and, when \e jacobian is not null, the Jacobian values in pattern order. */
-        virtual void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const = 0;
+        /** \brief The term's data for one NLP (TermData): its scratch and caches, passed to every evaluate() and
+            curvature() of that NLP. */
+        virtual std::unique_ptr<TermData> createData() const { return std::make_unique<TermData>(); }
+
+        /** \brief Write the values and, when \e jacobian is not null, the Jacobian values in pattern order;
+            \e data is what createData() made. */
+        virtual void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
+                              double *jacobian) const = 0;
+
+        /** \brief evaluate() with data of its own (allocates it: for one-off evaluations and tests). */
+        void evaluateOnce(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const
+        {
+            const std::unique_ptr<TermData> data = createData();
+            evaluate(evaluation, *data, values, jacobian);
+        }
 
         /** \brief Whether the block adds curvature to the Hessian of the Lagrangian (curvature()). */
         virtual bool hasCurvature() const { return false; }
@@ -49,9 +63,9 @@ namespace ompl_ip
 
         /** \brief Write \f$ \sum_i \lambda_i C_i \f$ in curvature pattern order, where \f$ C_i \f$ is the block's
             approximation of \f$ \nabla^2 g_i \f$ and \e multipliers are Ipopt's (one per row of this block). Called
-            after evaluate() at the same point. */
-        virtual void curvature(const TrajectoryEvaluation & /*evaluation*/, const double * /*multipliers*/,
-                               double * /*values*/) const
+            after evaluate() at the same point with the same \e data. */
+        virtual void curvature(const TrajectoryEvaluation & /*evaluation*/, TermData & /*data*/,
+                               const double * /*multipliers*/, double * /*values*/) const
         {
         }
 

@@ -1,6 +1,7 @@
 #ifndef OMPL_IP_OPTIMIZATION_COST_TERM_
 #define OMPL_IP_OPTIMIZATION_COST_TERM_
 
+#include "ompl_ip/optimization/TermData.h"
 #include "ompl_ip/optimization/TrajectoryEvaluation.h"
 
 #include <memory>
@@ -15,7 +16,7 @@ namespace ompl_ip
         its Jacobian, and then writes residuals and Jacobian values into preallocated storage, in that order,
         structural zeros included, so that the sparsity pattern never changes. The NLP assembles the gradient
         \f$ w J^T r \f$ and the banded Gauss-Newton Hessian \f$ w J^T J \f$ from these blocks. Terms are
-        immutable once built; they read the shared TrajectoryEvaluation. */
+        immutable once built; they read the shared TrajectoryEvaluation and keep their scratch in their TermData. */
     class CostTerm
     {
     public:
@@ -36,8 +37,20 @@ namespace ompl_ip
             evaluate() writes their values. */
         virtual void pattern(std::vector<int> &rows, std::vector<int> &columns) const = 0;
 
-        /** \brief Write the residuals and, when \e jacobian is not null, the Jacobian values in pattern order. */
-        virtual void evaluate(const TrajectoryEvaluation &evaluation, double *residuals, double *jacobian) const = 0;
+        /** \brief The term's data for one NLP (TermData): its scratch, passed to every evaluate() of that NLP. */
+        virtual std::unique_ptr<TermData> createData() const { return std::make_unique<TermData>(); }
+
+        /** \brief Write the residuals and, when \e jacobian is not null, the Jacobian values in pattern order;
+            \e data is what createData() made. */
+        virtual void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *residuals,
+                              double *jacobian) const = 0;
+
+        /** \brief evaluate() with data of its own (allocates it: for one-off evaluations and tests). */
+        void evaluateOnce(const TrajectoryEvaluation &evaluation, double *residuals, double *jacobian) const
+        {
+            const std::unique_ptr<TermData> data = createData();
+            evaluate(evaluation, *data, residuals, jacobian);
+        }
 
     private:
         /** \brief Name. */

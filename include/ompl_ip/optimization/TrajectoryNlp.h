@@ -122,6 +122,7 @@ namespace ompl_ip
         struct CostBlock
         {
             CostTermPtr term;
+            std::unique_ptr<TermData> data;  //!< the term's data for this NLP
             std::vector<int> rows, columns;
             Eigen::VectorXd residuals;
             std::vector<double> jacobian;
@@ -132,6 +133,7 @@ namespace ompl_ip
         struct ConstraintBlock
         {
             ConstraintTermPtr term;
+            std::unique_ptr<TermData> data;  //!< the term's data for this NLP
             unsigned int firstRow;
             unsigned int firstEntry;
             unsigned int entries;

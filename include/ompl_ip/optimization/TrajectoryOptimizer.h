@@ -63,6 +63,8 @@ namespace ompl_ip
         Multipliers multipliers;       //!< at the final point (empty when Ipopt did not deliver one)
         double barrier{0.0};           //!< Ipopt's barrier parameter mu at the last iteration
         std::string message;           //!< why Ipopt did not start, when it did not (empty otherwise)
+        unsigned int rounds{0};        //!< trust-region rounds of a sequence (TrustRegionSolver; 0 for one solve)
+        bool fellBack{false};          //!< a sequence's result is a kept feasible round end, not its last round's
     };
 
     /** \brief Solves a TrajectoryNlp with Ipopt (interior point, sparse, MUMPS), silently unless asked.

@@ -77,8 +77,8 @@ namespace ompl_ip
         TrustRegionSolver(ScenePtr scene, MotionProblemSettings settings, MotionGoal goal, IpoptOptions options,
                           TrustRegionSettings trustRegion = TrustRegionSettings());
 
-        /** \brief Optimizes \e trajectory (replaced by the result, rebased): the iterations, times and the last
-            round's status.
+        /** \brief Optimizes \e trajectory (replaced by the result, rebased): the report of the sequence (its
+            iterations, times, rounds, the last round's status, and whether a kept round end was returned).
 
             With \e accept: a round is stopped by its iteration budget, so an inner round can end feasible and a
             later one lose that again (a warm round is not a feasible-path method). The feasible round ends are
@@ -91,12 +91,6 @@ namespace ompl_ip
 
         /** \brief How many kept feasible round ends solve() offers to its \e accept at most. */
         static constexpr unsigned int kFallbackChecks = 3;
-
-        /** \brief Whether the result of the last solve() is a kept feasible round end, not the last round's. */
-        bool fellBack() const { return fellBack_; }
-
-        /** \brief Rounds of the last solve(). */
-        unsigned int rounds() const { return rounds_; }
 
     private:
         /** \brief The scene. */
@@ -113,12 +107,6 @@ namespace ompl_ip
 
         /** \brief How the rounds are driven. */
         TrustRegionSettings trustRegion_;
-
-        /** \brief Rounds of the last solve. */
-        mutable unsigned int rounds_{0};
-
-        /** \brief Whether the last solve's result is a kept feasible round end. */
-        mutable bool fellBack_{false};
     };
 }  // namespace ompl_ip
 

@@ -95,17 +95,8 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
         for (std::size_t j = 0; j < M; ++j)
             groups_.back().obstacles.push_back(j);
     }
-    values_.resize(static_cast<Eigen::Index>(pairs));
-    weights_.resize(static_cast<Eigen::Index>(pairs));
-    pairGradients_.resize(pairs);
-    points_.resize(K);
-    gradients_.resize(K);
-    pairQ_.resize(2 * n_, static_cast<Eigen::Index>(pairs));
-    turnPrevious_.resize(n_);
-    turnNext_.resize(n_);
-    block_.resize(2 * n_, 2 * n_);
-    mean_.resize(2 * n_);
-    deviation_.resize(2 * n_);
+    pairs_ = pairs;
+    std::vector<Eigen::Vector3d> points(K);
 
     const auto &keypoints = scene->robot().keypoints();
     for (const Keypoint &keypoint : keypoints)
@@ -116,7 +107,7 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
     {
         if (base < steps_ ? skipped(base + 1) : (skipped(base - steps_) || skipped(base - steps_ + 1)))
             continue;
-        basePoints(evaluation, base);
+        basePoints(evaluation, base, points);
         const unsigned int t = base - steps_ + 1;  // the interval (t - 1, t) of a swept row
         for (std::size_t g = 0; g < groups_.size(); ++g)
         {
@@ -129,7 +120,7 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
                         swept ? SegmentSignedDistance::compute(*sdfs[j], evaluation.keypoint(t - 1, k),
                                                                evaluation.keypoint(t, k))
                                     .value
-                              : sdfs[j]->compute(points_[k]);
+                              : sdfs[j]->compute(points[k]);
                     if (distance - keypoints[k].radius <= reach)
                     {
                         near = true;
@@ -145,24 +136,49 @@ ompl_ip::CollisionConstraint::CollisionConstraint(const ScenePtr &scene, const T
             }
         }
     }
-    if (curvature_ && swept)
-    {
-        cachedPairQ_.resize(2 * n_, static_cast<Eigen::Index>(pairs * rows_.size()));
-        cachedWeights_.resize(static_cast<Eigen::Index>(pairs), static_cast<Eigen::Index>(rows_.size()));
-    }
 }
 
-void ompl_ip::CollisionConstraint::basePoints(const TrajectoryEvaluation &evaluation, unsigned int base) const
+std::unique_ptr<ompl_ip::CollisionConstraint::Data> ompl_ip::CollisionConstraint::makeData(bool cache) const
+{
+    auto data = std::make_unique<Data>();
+    const std::size_t K = scene_->robot().keypointCount();
+    const Eigen::Index pairs = static_cast<Eigen::Index>(pairs_), n = static_cast<Eigen::Index>(n_);
+    data->values.resize(pairs);
+    data->weights.resize(pairs);
+    data->pairGradients.resize(pairs_);
+    data->points.resize(K);
+    data->gradients.resize(K);
+    data->pairQ.resize(2 * n, pairs);
+    data->turnPrevious.resize(n);
+    data->turnNext.resize(n);
+    data->block.resize(2 * n, 2 * n);
+    data->mean.resize(2 * n);
+    data->deviation.resize(2 * n);
+    if (cache)
+    {
+        data->cachedPairQ.resize(2 * n, pairs * static_cast<Eigen::Index>(rows_.size()));
+        data->cachedWeights.resize(pairs, static_cast<Eigen::Index>(rows_.size()));
+    }
+    return data;
+}
+
+std::unique_ptr<ompl_ip::TermData> ompl_ip::CollisionConstraint::createData() const
+{
+    return makeData(curvature_ && sampling_ == CollisionSampling::SWEPT);
+}
+
+void ompl_ip::CollisionConstraint::basePoints(const TrajectoryEvaluation &evaluation, unsigned int base,
+                                              std::vector<Eigen::Vector3d> &points) const
 {
     const unsigned int K = evaluation.keypointCount();
     if (base < steps_)
         for (unsigned int k = 0; k < K; ++k)
-            points_[k] = evaluation.keypoint(base + 1, k);
+            points[k] = evaluation.keypoint(base + 1, k);
     else
     {
         const unsigned int t = base - steps_ + 1;
         for (unsigned int k = 0; k < K; ++k)
-            points_[k] = 0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k));
+            points[k] = 0.5 * (evaluation.keypoint(t - 1, k) + evaluation.keypoint(t, k));
     }
 }
 
@@ -191,7 +207,7 @@ void ompl_ip::CollisionConstraint::curvaturePattern(std::vector<int> &rows, std:
 }
 
 void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row,
-                                                Eigen::MatrixXd &block) const
+                                                Data &data) const
 {
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
@@ -206,7 +222,7 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
 
     // Pair distances and their gradients with respect to the row's variables.
     if (sampling_ == CollisionSampling::SWEPT)
-        sweptPairs(evaluation, row);
+        sweptPairs(evaluation, row, data);
     else
         for (std::size_t a = 0; a < K; ++a)
         {
@@ -218,8 +234,8 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
             {
                 const Eigen::Index p = static_cast<Eigen::Index>(a * M + j);
                 Eigen::Vector3d gradient;
-                values_[p] = sdfs[group[j]]->compute(point, &gradient) - keypoints[k].radius;
-                auto column = pairQ_.col(p).head(width);
+                data.values[p] = sdfs[group[j]]->compute(point, &gradient) - keypoints[k].radius;
+                auto column = data.pairQ.col(p).head(width);
                 if (!midpoint)
                     column = evaluation.keypointJacobian(t, k).transpose() * gradient;
                 else
@@ -231,18 +247,18 @@ void ompl_ip::CollisionConstraint::rowCurvature(const TrajectoryEvaluation &eval
             }
         }
     const Eigen::Index pairs = static_cast<Eigen::Index>(K * M);
-    Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
-    Softmin::compute(values_.head(pairs), temperature_, &w);
-    softminCurvature(pairQ_.topLeftCorner(width, pairs), weights_.head(pairs), width, block);
+    Eigen::Ref<Eigen::VectorXd> w(data.weights.head(pairs));
+    Softmin::compute(data.values.head(pairs), temperature_, &w);
+    softminCurvature(data.pairQ.topLeftCorner(width, pairs), data.weights.head(pairs), width, data);
 }
 
 void ompl_ip::CollisionConstraint::softminCurvature(const Eigen::Ref<const Eigen::MatrixXd> &pairQ,
                                                     const Eigen::Ref<const Eigen::VectorXd> &weights,
-                                                    Eigen::Index width, Eigen::MatrixXd &block) const
+                                                    Eigen::Index width, Data &data) const
 {
-    auto mean = mean_.head(width), deviation = deviation_.head(width);
+    auto mean = data.mean.head(width), deviation = data.deviation.head(width);
     mean.noalias() = pairQ.topRows(width) * weights;
-    auto corner = block.topLeftCorner(width, width);
+    auto corner = data.block.topLeftCorner(width, width);
     corner.setZero();
     for (Eigen::Index p = 0; p < weights.size(); ++p)
         if (weights[p] > 1e-12)
@@ -253,7 +269,8 @@ void ompl_ip::CollisionConstraint::softminCurvature(const Eigen::Ref<const Eigen
     corner *= -temperature_;
 }
 
-Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row) const
+Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row,
+                                                      Data &data) const
 {
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
@@ -261,7 +278,7 @@ Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation
     const std::vector<unsigned int> &members = groups_[rows_[row].group].keypoints;
     const std::size_t K = members.size(), M = group.size();
     const unsigned int t = rows_[row].base - steps_ + 1;  // the interval (t - 1, t)
-    const double turn = squaredTurn(evaluation, t, turnPrevious_, turnNext_);
+    const double turn = squaredTurn(evaluation, t, data.turnPrevious, data.turnNext);
     const Eigen::Index n = static_cast<Eigen::Index>(n_);
     for (std::size_t a = 0; a < K; ++a)
     {
@@ -271,30 +288,30 @@ Eigen::Index ompl_ip::CollisionConstraint::sweptPairs(const TrajectoryEvaluation
             const Eigen::Index p = static_cast<Eigen::Index>(a * M + j);
             const SegmentSignedDistance::Minimum minimum = SegmentSignedDistance::compute(
                 *sdfs[group[j]], evaluation.keypoint(t - 1, k), evaluation.keypoint(t, k));
-            values_[p] = minimum.value - keypoints[k].radius - sagitta_[k] * turn;
+            data.values[p] = minimum.value - keypoints[k].radius - sagitta_[k] * turn;
             // Step t - 1's block first (absent for t = 1: q_0 is fixed), then step t's.
-            auto column = pairQ_.col(p);
+            auto column = data.pairQ.col(p);
             Eigen::Index offset = 0;
             if (t > 1)
             {
                 column.head(n) =
                     (1.0 - minimum.parameter) * evaluation.keypointJacobian(t - 1, k).transpose() * minimum.gradient -
-                    sagitta_[k] * turnPrevious_;
+                    sagitta_[k] * data.turnPrevious;
                 offset = n;
             }
             column.segment(offset, n) =
                 minimum.parameter * evaluation.keypointJacobian(t, k).transpose() * minimum.gradient -
-                sagitta_[k] * turnNext_;
+                sagitta_[k] * data.turnNext;
         }
     }
     return static_cast<Eigen::Index>(K * M);
 }
 
-void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
-                                             double *values) const
+void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluation, TermData &termData,
+                                             const double *multipliers, double *values) const
 {
-    const bool cached =
-        cachedPairQ_.size() > 0 && cachedEvaluation_ == &evaluation && cachedRevision_ == evaluation.revision();
+    Data &data = static_cast<Data &>(termData);
+    const bool cached = data.cached && data.cachedRevision == evaluation.revision();
     std::size_t entry = 0;
     for (unsigned int row = 0; row < rowCount(); ++row)
     {
@@ -302,19 +319,19 @@ void ompl_ip::CollisionConstraint::curvature(const TrajectoryEvaluation &evaluat
         const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
         const double lambda = std::min(multipliers[row], 0.0);
         if (lambda == 0.0)
-            block_.topLeftCorner(width, width).setZero();
+            data.block.topLeftCorner(width, width).setZero();
         else if (cached)
         {
             const Eigen::Index pairs = static_cast<Eigen::Index>(groups_[rows_[row].group].keypoints.size() *
                                                                  groups_[rows_[row].group].obstacles.size());
-            softminCurvature(cachedPairQ_.block(0, row * cachedWeights_.rows(), width, pairs),
-                             cachedWeights_.col(row).head(pairs), width, block_);
+            softminCurvature(data.cachedPairQ.block(0, row * data.cachedWeights.rows(), width, pairs),
+                             data.cachedWeights.col(row).head(pairs), width, data);
         }
         else
-            rowCurvature(evaluation, row, block_);
+            rowCurvature(evaluation, row, data);
         for (Eigen::Index a = 0; a < width; ++a)
             for (Eigen::Index b = 0; b <= a; ++b)
-                values[entry++] = lambda * block_(a, b);
+                values[entry++] = lambda * data.block(a, b);
     }
 }
 
@@ -348,8 +365,10 @@ void ompl_ip::CollisionConstraint::pattern(std::vector<int> &rows, std::vector<i
 }
 
 double ompl_ip::CollisionConstraint::clearance(const std::vector<Eigen::Vector3d> &points,
-                                               std::vector<Eigen::Vector3d> *gradients, std::size_t groupIndex) const
+                                               std::vector<Eigen::Vector3d> *gradients, TermData &termData,
+                                               std::size_t groupIndex) const
 {
+    Data &data = static_cast<Data &>(termData);
     const auto &keypoints = scene_->robot().keypoints();
     const auto &sdfs = scene_->obstacleDistances();
     OMPL_IP_REQUIRE(groupIndex < groups_.size(), "No such obstacle group");
@@ -359,55 +378,57 @@ double ompl_ip::CollisionConstraint::clearance(const std::vector<Eigen::Vector3d
     const Eigen::Index pairs = static_cast<Eigen::Index>(K * M);
     for (std::size_t a = 0; a < K; ++a)
         for (std::size_t j = 0; j < M; ++j)
-            values_[static_cast<Eigen::Index>(a * M + j)] =
-                sdfs[group[j]]->compute(points[members[a]], gradients ? &pairGradients_[a * M + j] : nullptr) -
+            data.values[static_cast<Eigen::Index>(a * M + j)] =
+                sdfs[group[j]]->compute(points[members[a]], gradients ? &data.pairGradients[a * M + j] : nullptr) -
                 keypoints[members[a]].radius;
     if (!gradients)
-        return Softmin::compute(values_.head(pairs), temperature_);
-    Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
-    const double value = Softmin::compute(values_.head(pairs), temperature_, &w);
+        return Softmin::compute(data.values.head(pairs), temperature_);
+    Eigen::Ref<Eigen::VectorXd> w(data.weights.head(pairs));
+    const double value = Softmin::compute(data.values.head(pairs), temperature_, &w);
     for (Eigen::Vector3d &g : *gradients)
         g.setZero();
     for (std::size_t a = 0; a < K; ++a)
         for (std::size_t j = 0; j < M; ++j)
-            (*gradients)[members[a]] += weights_[static_cast<Eigen::Index>(a * M + j)] * pairGradients_[a * M + j];
+            (*gradients)[members[a]] +=
+                data.weights[static_cast<Eigen::Index>(a * M + j)] * data.pairGradients[a * M + j];
     return value;
 }
 
-void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
+void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluation, TermData &termData, double *values,
                                             double *jacobian) const
 {
-    std::vector<Eigen::Vector3d> *gradients = jacobian ? &gradients_ : nullptr;
+    Data &data = static_cast<Data &>(termData);
+    std::vector<Eigen::Vector3d> *gradients = jacobian ? &data.gradients : nullptr;
     std::size_t entry = 0;
     unsigned int current = std::numeric_limits<unsigned int>::max();
     for (std::size_t row = 0; row < rows_.size(); ++row)
     {
         if (sampling_ == CollisionSampling::SWEPT)
         {
-            const Eigen::Index pairs = sweptPairs(evaluation, static_cast<unsigned int>(row));
-            Eigen::Ref<Eigen::VectorXd> w(weights_.head(pairs));
-            values[row] = Softmin::compute(values_.head(pairs), temperature_, jacobian ? &w : nullptr);
+            const Eigen::Index pairs = sweptPairs(evaluation, static_cast<unsigned int>(row), data);
+            Eigen::Ref<Eigen::VectorXd> w(data.weights.head(pairs));
+            values[row] = Softmin::compute(data.values.head(pairs), temperature_, jacobian ? &w : nullptr);
             if (!jacobian)
                 continue;
             const auto [first, last] = rowSteps(static_cast<unsigned int>(row));
             const Eigen::Index width = static_cast<Eigen::Index>((last - first + 1) * n_);
             Eigen::Map<Eigen::VectorXd>(jacobian + entry, width).noalias() =
-                pairQ_.topLeftCorner(width, pairs) * weights_.head(pairs);
+                data.pairQ.topLeftCorner(width, pairs) * data.weights.head(pairs);
             entry += static_cast<std::size_t>(width);
-            if (cachedPairQ_.size() > 0)
+            if (data.cachedPairQ.size() > 0)
             {
-                cachedPairQ_.block(0, static_cast<Eigen::Index>(row) * cachedWeights_.rows(), width, pairs) =
-                    pairQ_.topLeftCorner(width, pairs);
-                cachedWeights_.col(static_cast<Eigen::Index>(row)).head(pairs) = weights_.head(pairs);
+                data.cachedPairQ.block(0, static_cast<Eigen::Index>(row) * data.cachedWeights.rows(), width, pairs) =
+                    data.pairQ.topLeftCorner(width, pairs);
+                data.cachedWeights.col(static_cast<Eigen::Index>(row)).head(pairs) = data.weights.head(pairs);
             }
             continue;
         }
         if (rows_[row].base != current)
         {
             current = rows_[row].base;
-            basePoints(evaluation, current);
+            basePoints(evaluation, current, data.points);
         }
-        values[row] = clearance(points_, gradients, rows_[row].group);
+        values[row] = clearance(data.points, gradients, data, rows_[row].group);
         if (!jacobian)
             continue;
         const auto [first, last] = rowSteps(static_cast<unsigned int>(row));
@@ -417,13 +438,13 @@ void ompl_ip::CollisionConstraint::evaluate(const TrajectoryEvaluation &evaluati
             Eigen::Map<Eigen::RowVectorXd> jacobianRow(jacobian + entry, n_);
             jacobianRow.setZero();
             for (unsigned int k : groups_[rows_[row].group].keypoints)
-                jacobianRow += factor * gradients_[k].transpose() * evaluation.keypointJacobian(s, k);
+                jacobianRow += factor * data.gradients[k].transpose() * evaluation.keypointJacobian(s, k);
             entry += n_;
         }
     }
-    if (jacobian && cachedPairQ_.size() > 0)
+    if (jacobian && data.cachedPairQ.size() > 0)
     {
-        cachedEvaluation_ = &evaluation;
-        cachedRevision_ = evaluation.revision();
+        data.cached = true;
+        data.cachedRevision = evaluation.revision();
     }
 }

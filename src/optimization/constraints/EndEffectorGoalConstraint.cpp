@@ -34,11 +34,11 @@ void ompl_ip::EndEffectorGoalConstraint::pattern(std::vector<int> &rows, std::ve
         }
 }
 
-void ompl_ip::EndEffectorGoalConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
-                                                  double *jacobian) const
+void ompl_ip::EndEffectorGoalConstraint::evaluate(const TrajectoryEvaluation &evaluation, TermData &data,
+                                                  double *values, double *jacobian) const
 {
     Eigen::Matrix3d dcdx;
-    const Eigen::Vector3d c = residual(evaluation.keypoint(steps_, keypoint_), jacobian ? &dcdx : nullptr);
+    const Eigen::Vector3d c = residual(evaluation.keypoint(steps_, keypoint_), data, jacobian ? &dcdx : nullptr);
     const auto &J = evaluation.keypointJacobian(steps_, keypoint_);
     for (unsigned int i = 0; i < dimension_; ++i)
     {

@@ -11,7 +11,8 @@ ompl_ip::GeodesicGoalConstraint::GeodesicGoalConstraint(const TrajectoryEvaluati
     OMPL_IP_REQUIRE(0.0 <= r0 && r0 < r1, "The blend radii need 0 <= r0 < r1");
 }
 
-Eigen::Vector3d ompl_ip::GeodesicGoalConstraint::residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const
+Eigen::Vector3d ompl_ip::GeodesicGoalConstraint::residual(const Eigen::Vector3d &x, TermData & /*data*/,
+                                                          Eigen::Matrix3d *jacobian) const
 {
     const Eigen::Vector3d e = x - field_->goal();
     const double rho = e.norm();

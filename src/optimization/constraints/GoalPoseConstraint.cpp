@@ -42,7 +42,7 @@ void ompl_ip::GoalPoseConstraint::pattern(std::vector<int> &rows, std::vector<in
     }
 }
 
-void ompl_ip::GoalPoseConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
+void ompl_ip::GoalPoseConstraint::evaluate(const TrajectoryEvaluation &evaluation, TermData & /*data*/, double *values,
                                            double *jacobian) const
 {
     Eigen::Map<Eigen::VectorXd>(values, goal_.size()) = evaluation.q(evaluation.steps()).tail(goal_.size()) - goal_;

@@ -8,7 +8,8 @@ ompl_ip::KeypointPositionConstraint::KeypointPositionConstraint(const Trajectory
         target_.z() = 0.0;
 }
 
-Eigen::Vector3d ompl_ip::KeypointPositionConstraint::residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const
+Eigen::Vector3d ompl_ip::KeypointPositionConstraint::residual(const Eigen::Vector3d &x, TermData & /*data*/,
+                                                              Eigen::Matrix3d *jacobian) const
 {
     if (jacobian)
         jacobian->setIdentity();

@@ -207,8 +207,8 @@ Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> ompl_ip::MeshClearanceConstra
     return J;
 }
 
-void ompl_ip::MeshClearanceConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
-                                                double *jacobian) const
+void ompl_ip::MeshClearanceConstraint::evaluate(const TrajectoryEvaluation &evaluation, TermData & /*data*/,
+                                                double *values, double *jacobian) const
 {
     const unsigned int d = evaluation.dimension();
     std::size_t entry = 0;

@@ -7,9 +7,7 @@ ompl_ip::NaturalGoalConstraint::NaturalGoalConstraint(const TrajectoryEvaluation
     : EndEffectorGoalConstraint("natural goal", evaluation, keypoint),
       map_(std::move(map)),
       targetValues_(map_->outputDimension()),
-      targetJacobian_(map_->outputDimension(), 3),
-      values_(map_->outputDimension()),
-      jacobian_(map_->outputDimension(), 3)
+      targetJacobian_(map_->outputDimension(), 3)
 {
     Eigen::Vector3d p = target;
     if (dimension_ == 2)
@@ -18,11 +16,21 @@ ompl_ip::NaturalGoalConstraint::NaturalGoalConstraint(const TrajectoryEvaluation
     map_->compute(p, targetValues_, &J);
 }
 
-Eigen::Vector3d ompl_ip::NaturalGoalConstraint::residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const
+std::unique_ptr<ompl_ip::TermData> ompl_ip::NaturalGoalConstraint::createData() const
 {
-    Eigen::Ref<Eigen::MatrixXd> J(jacobian_);
-    map_->compute(x, values_, jacobian ? &J : nullptr);
+    auto data = std::make_unique<Data>();
+    data->values.resize(map_->outputDimension());
+    data->jacobian.resize(map_->outputDimension(), 3);
+    return data;
+}
+
+Eigen::Vector3d ompl_ip::NaturalGoalConstraint::residual(const Eigen::Vector3d &x, TermData &termData,
+                                                         Eigen::Matrix3d *jacobian) const
+{
+    Data &d = static_cast<Data &>(termData);
+    Eigen::Ref<Eigen::MatrixXd> J(d.jacobian);
+    map_->compute(x, d.values, jacobian ? &J : nullptr);
     if (jacobian)
-        *jacobian = targetJacobian_.transpose() * jacobian_;
-    return targetJacobian_.transpose() * (values_ - targetValues_);
+        *jacobian = targetJacobian_.transpose() * d.jacobian;
+    return targetJacobian_.transpose() * (d.values - targetValues_);
 }

@@ -44,7 +44,7 @@ void ompl_ip::StepBoundConstraint::pattern(std::vector<int> &rows, std::vector<i
         }
 }
 
-void ompl_ip::StepBoundConstraint::evaluate(const TrajectoryEvaluation &evaluation, double *values,
+void ompl_ip::StepBoundConstraint::evaluate(const TrajectoryEvaluation &evaluation, TermData & /*data*/, double *values,
                                             double *jacobian) const
 {
     std::size_t entry = 0;

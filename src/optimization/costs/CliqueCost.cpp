@@ -118,7 +118,8 @@ void ompl_ip::CliqueCost::pattern(std::vector<int> &rows, std::vector<int> &colu
         }
 }
 
-void ompl_ip::CliqueCost::evaluate(const TrajectoryEvaluation &evaluation, double *residuals, double *jacobian) const
+void ompl_ip::CliqueCost::evaluate(const TrajectoryEvaluation &evaluation, TermData & /*data*/, double *residuals,
+                                   double *jacobian) const
 {
     std::size_t entry = 0;
     for (std::size_t c = 0; c < cliques_.size(); ++c)

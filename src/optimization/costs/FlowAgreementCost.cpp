@@ -34,8 +34,8 @@ void ompl_ip::FlowAgreementCost::pattern(std::vector<int> &rows, std::vector<int
                 }
 }
 
-void ompl_ip::FlowAgreementCost::evaluate(const TrajectoryEvaluation &evaluation, double *residuals,
-                                          double *jacobian) const
+void ompl_ip::FlowAgreementCost::evaluate(const TrajectoryEvaluation &evaluation, TermData & /*data*/,
+                                          double *residuals, double *jacobian) const
 {
     const double scale = std::sqrt(static_cast<double>(steps_));
     const unsigned int d = dimension_;

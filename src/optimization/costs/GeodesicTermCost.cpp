@@ -9,10 +9,7 @@ ompl_ip::GeodesicTermCost::GeodesicTermCost(double weight, std::shared_ptr<const
       steps_(evaluation.steps()),
       keypoints_(evaluation.keypointCount()),
       n_(evaluation.configurationSize()),
-      outputs_(map_->outputDimension()),
-      values_(outputs_, (steps_ + 1) * keypoints_),
-      mapJacobian_(outputs_, 3),
-      blocks_(outputs_, (steps_ + 1) * keypoints_ * n_)
+      outputs_(map_->outputDimension())
 {
 }
 
@@ -37,21 +34,31 @@ void ompl_ip::GeodesicTermCost::pattern(std::vector<int> &rows, std::vector<int>
             }
 }
 
-void ompl_ip::GeodesicTermCost::evaluate(const TrajectoryEvaluation &evaluation, double *residuals,
+std::unique_ptr<ompl_ip::TermData> ompl_ip::GeodesicTermCost::createData() const
+{
+    auto data = std::make_unique<Data>();
+    data->values.resize(outputs_, (steps_ + 1) * keypoints_);
+    data->mapJacobian.resize(outputs_, 3);
+    data->blocks.resize(outputs_, (steps_ + 1) * keypoints_ * n_);
+    return data;
+}
+
+void ompl_ip::GeodesicTermCost::evaluate(const TrajectoryEvaluation &evaluation, TermData &termData, double *residuals,
                                          double *jacobian) const
 {
+    Data &d = static_cast<Data &>(termData);
     const double scale = std::sqrt(static_cast<double>(steps_));  // 1 / sqrt(dt)
     // phi_WS and its derivative at every keypoint of every step, once: each serves two residuals.
-    Eigen::Ref<Eigen::MatrixXd> mapJ(mapJacobian_);
+    Eigen::Ref<Eigen::MatrixXd> mapJ(d.mapJacobian);
     for (unsigned int t = 0; t <= steps_; ++t)
         for (unsigned int k = 0; k < keypoints_; ++k)
         {
             const unsigned int column = t * keypoints_ + k;
-            auto value = values_.col(column);
+            auto value = d.values.col(column);
             Eigen::Ref<Eigen::VectorXd> valueRef(value);
             map_->compute(evaluation.keypoint(t, k), valueRef, jacobian && t > 0 ? &mapJ : nullptr);
             if (jacobian && t > 0)
-                blocks_.middleCols(column * n_, n_).noalias() = mapJacobian_ * evaluation.keypointJacobian(t, k);
+                d.blocks.middleCols(column * n_, n_).noalias() = d.mapJacobian * evaluation.keypointJacobian(t, k);
         }
     std::size_t entry = 0;
     for (unsigned int t = 1; t <= steps_; ++t)
@@ -59,7 +66,7 @@ void ompl_ip::GeodesicTermCost::evaluate(const TrajectoryEvaluation &evaluation,
         {
             const unsigned int current = t * keypoints_ + k, previous = (t - 1) * keypoints_ + k;
             Eigen::Map<Eigen::VectorXd>(residuals + ((t - 1) * keypoints_ + k) * outputs_, outputs_) =
-                scale * (values_.col(current) - values_.col(previous));
+                scale * (d.values.col(current) - d.values.col(previous));
             if (!jacobian)
                 continue;
             for (unsigned int o = 0; o < outputs_; ++o)
@@ -68,7 +75,7 @@ void ompl_ip::GeodesicTermCost::evaluate(const TrajectoryEvaluation &evaluation,
                     const double sign = s == t ? scale : -scale;
                     const unsigned int column = (s == t ? current : previous) * n_;
                     for (unsigned int j = 0; j < n_; ++j)
-                        jacobian[entry++] = sign * blocks_(o, column + j);
+                        jacobian[entry++] = sign * d.blocks(o, column + j);
                 }
         }
 }

@@ -84,19 +84,54 @@ namespace ompl_ip
         }
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        std::unique_ptr<TermData> createData() const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
+                      double *jacobian) const override;
         bool hasCurvature() const override { return curvature_; }
         void curvaturePattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void curvature(const TrajectoryEvaluation &evaluation, const double *multipliers,
+        void curvature(const TrajectoryEvaluation &evaluation, TermData &data, const double *multipliers,
                        double *values) const override;
 
         /** \brief The softmin clearance of the keypoints at \e points (one per keypoint) from the obstacles of
             group \e group (all obstacles unless per obstacle), and when \e gradients is not null, d/d point for
-            each keypoint. */
+            each keypoint; \e data is what createData() made. */
         double clearance(const std::vector<Eigen::Vector3d> &points, std::vector<Eigen::Vector3d> *gradients,
-                         std::size_t group = 0) const;
+                         TermData &data, std::size_t group = 0) const;
 
     private:
+        /** \brief The scratch of one NLP, and what curvature() reuses from evaluate() at the same point. */
+        struct Data : TermData
+        {
+            /** \brief Swept rows with curvature: what evaluate() computed for the Jacobian (each row's pair
+                gradients, pairs per row columns apart, and softmin weights), so that curvature() at the same point
+                (Ipopt asks for the Hessian where it last asked for the Jacobian) does not query the distances
+                again. */
+            Eigen::MatrixXd cachedPairQ, cachedWeights;
+
+            /** \brief The revision of the evaluation the cache holds (cached: whether it holds one). */
+            std::uint64_t cachedRevision{0};
+            bool cached{false};
+
+            /** \brief Scratch of softminCurvature(). */
+            Eigen::VectorXd mean, deviation;
+
+            /** \brief Per-pair gradients in configuration space. */
+            Eigen::MatrixXd pairQ;
+
+            /** \brief Swept rows: d phi^2 / d q_{t-1} and d phi^2 / d q_t; one row's curvature block. */
+            Eigen::VectorXd turnPrevious, turnNext;
+            Eigen::MatrixXd block;
+
+            /** \brief Pair values, softmin weights, keypoint points and gradients. */
+            Eigen::VectorXd values, weights;
+            std::vector<Eigen::Vector3d> pairGradients, points, gradients;
+        };
+
+        /** \brief Data with its scratch sized (and, with \e cache, the curvature cache for the rows). */
+        std::unique_ptr<Data> makeData(bool cache) const;
+
+        /** \brief Keypoint-obstacle pairs of the largest group (K M). */
+        std::size_t pairs_{0};
         /** \brief The scene. */
         ScenePtr scene_;
 
@@ -146,47 +181,24 @@ namespace ompl_ip
         /** \brief The rows, by base then group. */
         std::vector<Row> rows_;
 
-        /** \brief The keypoints of row base \e base into points_. */
-        void basePoints(const TrajectoryEvaluation &evaluation, unsigned int base) const;
+        /** \brief The keypoints of row base \e base into \e points. */
+        void basePoints(const TrajectoryEvaluation &evaluation, unsigned int base,
+                        std::vector<Eigen::Vector3d> &points) const;
 
         /** \brief The variable steps a row depends on (first, last; first = last for step rows). */
         std::pair<unsigned int, unsigned int> rowSteps(unsigned int row) const;
 
-        /** \brief The pair values of swept row \e row into values_ and their gradients with respect to the row's
-            variables into the columns of pairQ_ (width as rowSteps()); the number of pairs. */
-        Eigen::Index sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row) const;
+        /** \brief The pair values of swept row \e row into data.values and their gradients with respect to the
+            row's variables into the columns of data.pairQ (width as rowSteps()); the number of pairs. */
+        Eigen::Index sweptPairs(const TrajectoryEvaluation &evaluation, unsigned int row, Data &data) const;
 
-        /** \brief Add the softmin curvature of one row (points at the given steps and factors) into \e block. */
-        void rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row, Eigen::MatrixXd &block) const;
+        /** \brief The softmin curvature of one row (points at the given steps and factors) into data.block. */
+        void rowCurvature(const TrajectoryEvaluation &evaluation, unsigned int row, Data &data) const;
 
         /** \brief The softmin's concave part, -beta sum_p w_p (grad d_p - grad g)(grad d_p - grad g)^T, of pair
-            gradients \e pairQ (columns, \e width rows) and weights \e weights, into the top-left of \e block. */
+            gradients \e pairQ (columns, \e width rows) and weights \e weights, into the top-left of data.block. */
         void softminCurvature(const Eigen::Ref<const Eigen::MatrixXd> &pairQ,
-                              const Eigen::Ref<const Eigen::VectorXd> &weights, Eigen::Index width,
-                              Eigen::MatrixXd &block) const;
-
-        /** \brief Swept rows with curvature: what evaluate() computed for the Jacobian (each row's pair gradients,
-            pairs per row columns apart, and softmin weights), so that curvature() at the same point (Ipopt asks for
-            the Hessian where it last asked for the Jacobian) does not query the distances again. */
-        mutable Eigen::MatrixXd cachedPairQ_, cachedWeights_;
-
-        /** \brief Whose update the cache holds (the evaluation and its revision). */
-        mutable const TrajectoryEvaluation *cachedEvaluation_{nullptr};
-        mutable std::uint64_t cachedRevision_{0};
-
-        /** \brief Scratch of softminCurvature(). */
-        mutable Eigen::VectorXd mean_, deviation_;
-
-        /** \brief Scratch of curvature(): per-pair gradients in configuration space. */
-        mutable Eigen::MatrixXd pairQ_;
-
-        /** \brief Scratch of swept rows: d phi^2 / d q_{t-1} and d phi^2 / d q_t. */
-        mutable Eigen::VectorXd turnPrevious_, turnNext_;
-        mutable Eigen::MatrixXd block_;
-
-        /** \brief Scratch: pair values, softmin weights, keypoint points and gradients. */
-        mutable Eigen::VectorXd values_, weights_;
-        mutable std::vector<Eigen::Vector3d> pairGradients_, points_, gradients_;
+                              const Eigen::Ref<const Eigen::VectorXd> &weights, Eigen::Index width, Data &data) const;
     };
 }  // namespace ompl_ip
 

@@ -17,11 +17,19 @@ namespace ompl_ip
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
+                      double *jacobian) const override;
 
         /** \brief The goal residual at the keypoint's world position \e x (z = 0 in 2D) and, when not null, its
-            derivative with respect to x (3 x 3). */
-        virtual Eigen::Vector3d residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const = 0;
+            derivative with respect to x (3 x 3); \e data is what createData() made. */
+        virtual Eigen::Vector3d residual(const Eigen::Vector3d &x, TermData &data, Eigen::Matrix3d *jacobian) const = 0;
+
+        /** \brief residual() with data of its own (allocates it: for one-off evaluations and tests). */
+        Eigen::Vector3d residualOnce(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const
+        {
+            const std::unique_ptr<TermData> data = createData();
+            return residual(x, *data, jacobian);
+        }
 
     protected:
         /** \brief The keypoint, 2 or 3, n, T. */

@@ -24,7 +24,7 @@ namespace ompl_ip
                                double r0, double r1);
 
         /** \brief c(x) at a world point, with dc/dx (3 x 3) when not null. */
-        Eigen::Vector3d residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const override;
+        Eigen::Vector3d residual(const Eigen::Vector3d &x, TermData &data, Eigen::Matrix3d *jacobian) const override;
 
     private:
         GeodesicFieldPtr field_;

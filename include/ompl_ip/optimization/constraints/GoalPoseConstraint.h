@@ -25,7 +25,8 @@ namespace ompl_ip
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
+                      double *jacobian) const override;
 
     private:
         /** \brief The goal configuration in chart coordinates (omega = 0 in 3D). */

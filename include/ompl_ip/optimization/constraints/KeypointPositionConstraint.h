@@ -14,7 +14,7 @@ namespace ompl_ip
         KeypointPositionConstraint(const TrajectoryEvaluation &evaluation, unsigned int keypoint,
                                    const Eigen::Vector3d &target);
 
-        Eigen::Vector3d residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const override;
+        Eigen::Vector3d residual(const Eigen::Vector3d &x, TermData &data, Eigen::Matrix3d *jacobian) const override;
 
     private:
         /** \brief Where the keypoint must be. */

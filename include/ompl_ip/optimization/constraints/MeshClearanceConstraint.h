@@ -74,7 +74,8 @@ namespace ompl_ip
         }
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
+                      double *jacobian) const override;
 
         /** \brief The robot's pose at step \e t of \e evaluation. */
         static Eigen::Isometry3d pose(const TrajectoryEvaluation &evaluation, unsigned int t);

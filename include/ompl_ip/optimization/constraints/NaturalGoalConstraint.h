@@ -22,14 +22,19 @@ namespace ompl_ip
         NaturalGoalConstraint(const TrajectoryEvaluation &evaluation, std::shared_ptr<const WorkspaceGeometryMap> map,
                               unsigned int keypoint, const Eigen::Vector3d &target);
 
-        Eigen::Vector3d residual(const Eigen::Vector3d &x, Eigen::Matrix3d *jacobian) const override;
+        std::unique_ptr<TermData> createData() const override;
+        Eigen::Vector3d residual(const Eigen::Vector3d &x, TermData &data, Eigen::Matrix3d *jacobian) const override;
 
     private:
         std::shared_ptr<const WorkspaceGeometryMap> map_;
-        Eigen::VectorXd targetValues_;      //!< phi_WS(x*)
-        Eigen::MatrixXd targetJacobian_;    //!< J_phi(x*), (M + d) x 3
-        mutable Eigen::VectorXd values_;    //!< scratch
-        mutable Eigen::MatrixXd jacobian_;  //!< scratch
+        Eigen::VectorXd targetValues_;    //!< phi_WS(x*)
+        Eigen::MatrixXd targetJacobian_;  //!< J_phi(x*), (M + d) x 3
+        /** \brief The scratch of one NLP: phi_WS at the keypoint and its Jacobian. */
+        struct Data : TermData
+        {
+            Eigen::VectorXd values;
+            Eigen::MatrixXd jacobian;
+        };
     };
 }  // namespace ompl_ip
 

@@ -20,7 +20,8 @@ namespace ompl_ip
         unsigned int rowCount() const override;
         void bounds(double *lower, double *upper) const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
+                      double *jacobian) const override;
 
     private:
         /** \brief Bounded coordinates per step. */

@@ -55,7 +55,8 @@ namespace ompl_ip
 
         unsigned int residualCount() const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *residuals, double *jacobian) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *residuals,
+                      double *jacobian) const override;
 
     private:
         /** \brief 2 or 3. */

@@ -21,8 +21,10 @@ namespace ompl_ip
                          const TrajectoryEvaluation &evaluation);
 
         unsigned int residualCount() const override;
+        std::unique_ptr<TermData> createData() const override;
         void pattern(std::vector<int> &rows, std::vector<int> &columns) const override;
-        void evaluate(const TrajectoryEvaluation &evaluation, double *residuals, double *jacobian) const override;
+        void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *residuals,
+                      double *jacobian) const override;
 
     private:
         /** \brief phi_WS. */
@@ -31,10 +33,13 @@ namespace ompl_ip
         /** \brief T, K, n, M + d. */
         unsigned int steps_, keypoints_, n_, outputs_;
 
-        /** \brief Scratch, filled once per evaluation: phi_WS of every keypoint at every step (one column each,
-            step-major), the map's Jacobian at one point, and d phi_WS(x_k(q_t)) / d q_t of every keypoint at every
-            step (an outputs x n block each, side by side). */
-        mutable Eigen::MatrixXd values_, mapJacobian_, blocks_;
+        /** \brief The scratch of one NLP, filled once per evaluation: phi_WS of every keypoint at every step (one
+            column each, step-major), the map's Jacobian at one point, and d phi_WS(x_k(q_t)) / d q_t of every
+            keypoint at every step (an outputs x n block each, side by side). */
+        struct Data : TermData
+        {
+            Eigen::MatrixXd values, mapJacobian, blocks;
+        };
     };
 }  // namespace ompl_ip
 
