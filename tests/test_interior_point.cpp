@@ -315,79 +315,62 @@ TEST(InteriorPoint, TheFieldSetUpIsKeptWhenItsParametersAreSetToTheSameValues)
         ASSERT_TRUE(s.planner->params().setParam(key, value)) << key;
     EXPECT_EQ(s.planner->problemField(), field);
     // Another resolution or inflation makes another field.
-    ASSERT_TRUE(s.planner->params().setParam("heat_inflation", "0.25"));
+    s.planner->setHeatInflation(0.25);
     EXPECT_FALSE(s.planner->problemField());
 }
 
-TEST(InteriorPoint, ThePlaneHasItsOwnDefaults)
+TEST(InteriorPoint, PresetsFollowTheStateSpaceUnlessOneIsNamed)
 {
     // SE(2): the softmin's curvature in the Hessian, a first region half as large again, a shorter first round and
-    // stall window (benchmarks/README.md, issue 12's sixth pass); SE(3) keeps the others. Both stay parameters.
+    // stall window (benchmarks/README.md); SE(3) keeps the others; `paper` is the paper's formulation.
     for (const unsigned int dimension : {2u, 3u})
     {
         SCOPED_TRACE(dimension);
         auto si = createSpaceInformation(emptyScene(dimension));
         auto planner = PlannerRegistry::instance().create(PlannerSpec::parse("InteriorPoint"), si);
+        auto ip = std::dynamic_pointer_cast<InteriorPoint>(planner);
         const bool planar = dimension == 2;
-        EXPECT_EQ(planner->params().getParam("constraint_curvature")->getValue(), planar ? "1" : "0");
-        EXPECT_DOUBLE_EQ(std::stod(planner->params().getParam("trust_region")->getValue()), planar ? 0.3 : 0.2);
-        EXPECT_EQ(planner->params().getParam("cold_round_iterations")->getValue(), planar ? "8" : "10");
-        EXPECT_EQ(planner->params().getParam("stall_iterations")->getValue(), planar ? "3" : "5");
-        ASSERT_TRUE(planner->params().setParam("constraint_curvature", planar ? "0" : "1"));
-        EXPECT_EQ(planner->params().getParam("constraint_curvature")->getValue(), planar ? "0" : "1");
+        EXPECT_EQ(planner->params().getParam("preset")->getValue(), "auto");
+        EXPECT_EQ(ip->getConstraintCurvature(), planar);
+        EXPECT_DOUBLE_EQ(ip->getTrustRegion(), planar ? 0.3 : 0.2);
+        EXPECT_EQ(ip->getColdRoundIterations(), planar ? 8 : 10);
+        EXPECT_EQ(ip->getStallIterations(), planar ? 3 : 5);
+        EXPECT_TRUE(ip->getCollisionPerObstacle());
+        EXPECT_EQ(ip->getCollisionSampling(), "swept");
+        // The other space's preset, by name.
+        ASSERT_TRUE(planner->params().setParam("preset", planar ? "space" : "plane"));
+        EXPECT_EQ(ip->getConstraintCurvature(), !planar);
+        EXPECT_DOUBLE_EQ(ip->getTrustRegion(), planar ? 0.2 : 0.3);
+        EXPECT_EQ(ip->getStallIterations(), planar ? 5 : 3);
+        // The paper's formulation: one row per step and midpoint over every pair, one Ipopt solve.
+        ASSERT_TRUE(planner->params().setParam("preset", "paper"));
+        EXPECT_FALSE(ip->getCollisionPerObstacle());
+        EXPECT_EQ(ip->getCollisionSampling(), "midpoints");
+        EXPECT_DOUBLE_EQ(ip->getTrustRegion(), 0.0);
+        EXPECT_EQ(ip->getConstraintCurvature(), planar) << "the rest follows the state space";
+        // A C++ setting after the preset stays; a preset named again resets it.
+        ip->setTrustRegion(0.5);
+        EXPECT_DOUBLE_EQ(ip->getTrustRegion(), 0.5);
+        ip->setPreset("auto");
+        EXPECT_DOUBLE_EQ(ip->getTrustRegion(), planar ? 0.3 : 0.2);
+        EXPECT_THROW(ip->setPreset("fast"), ompl::Exception);
+        EXPECT_EQ(ip->getPreset(), "auto");
     }
 }
 
-TEST(InteriorPoint, EveryParameterIsSettableByName)
+TEST(InteriorPoint, TheDeclaredParametersAreWhatAUserTunes)
 {
     auto si = createSpaceInformation(emptyScene(2));
     auto planner = PlannerRegistry::instance().create(PlannerSpec::parse("InteriorPoint"), si);
-    const std::map<std::string, std::string> values = {{"time_steps", "30"},
-                                                       {"max_time_steps", "120"},
-                                                       {"acceleration_weight", "2"},
-                                                       {"velocity_weight", "0.5"},
-                                                       {"postural_weight", "0.1"},
-                                                       {"margin", "0.02"},
-                                                       {"softmin_temperature", "500"},
-                                                       {"constraint_curvature", "1"},
-                                                       {"max_step", "0.3"},
-                                                       {"collision_per_obstacle", "1"},
-                                                       {"collision_sampling", "steps"},
-                                                       {"trust_region", "0.2"},
-                                                       {"round_iterations", "15"},
-                                                       {"cold_round_iterations", "40"},
-                                                       {"warm_mu", "1e-6"},
-                                                       {"warm_push", "1e-4"},
-                                                       {"interior_fraction", "0.3"},
-                                                       {"edge_iterations", "3"},
-                                                       {"warm_start", "0"},
-                                                       {"inner_tolerance", "0.05"},
-                                                       {"mu_strategy", "monotone"},
-                                                       {"tolerance", "0.001"},
-                                                       {"max_iterations", "50"},
-                                                       {"stall_iterations", "7"},
-                                                       {"stall_tolerance", "0.002"},
-                                                       {"hessian_mode", "limited_memory"},
-                                                       {"restarts", "3"},
-                                                       {"orientation_search", "0"},
-                                                       {"initial_candidates", "2"},
-                                                       {"route_alternatives", "1"},
-                                                       {"perturbation", "0.2"},
-                                                       {"random_seed", "7"},
-                                                       {"anytime", "1"},
-                                                       {"print_level", "0"},
-                                                       {"attractor", "geodesic"},
-                                                       {"geodesic_weight", "10"},
-                                                       {"flow_weight", "1"},
-                                                       {"initialization", "flow"},
-                                                       {"heat_resolution", "80"},
-                                                       {"heat_inflation", "0.5"},
-                                                       {"collision_model", "mesh"},
-                                                       {"mesh_patches", "4"},
-                                                       {"geometry_length_scale", "0.5"}};
+    const std::map<std::string, std::string> values = {
+        {"preset", "space"},         {"time_steps", "30"},  {"max_time_steps", "120"},  {"margin", "0.02"},
+        {"collision_model", "mesh"}, {"mesh_patches", "4"}, {"initialization", "flow"}, {"heat_resolution", "80"},
+        {"restarts", "3"},           {"random_seed", "7"},  {"anytime", "1"},           {"tolerance", "0.001"},
+        {"max_iterations", "50"},    {"print_level", "0"}};
     std::vector<std::string> declared;
     planner->params().getParamNames(declared);
     EXPECT_EQ(declared.size(), values.size());
+    EXPECT_LE(declared.size(), 15u);
     for (const auto &[key, value] : values)
     {
         ASSERT_TRUE(planner->params().hasParam(key)) << key;
@@ -396,36 +379,29 @@ TEST(InteriorPoint, EveryParameterIsSettableByName)
     auto ip = std::dynamic_pointer_cast<InteriorPoint>(planner);
     EXPECT_EQ(ip->getTimeSteps(), 30u);
     EXPECT_DOUBLE_EQ(ip->getMargin(), 0.02);
-    EXPECT_EQ(ip->getHessianMode(), "limited_memory");
-    EXPECT_EQ(ip->getCollisionSampling(), "steps");
-    EXPECT_EQ(ip->getRoundIterations(), 15);
-    EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
-    EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
-    EXPECT_EQ(ip->getEdgeIterations(), 3);
-    EXPECT_EQ(ip->getColdRoundIterations(), 40);
-    EXPECT_DOUBLE_EQ(ip->getWarmMu(), 1e-6);
-    EXPECT_FALSE(ip->getWarmStart());
-    EXPECT_DOUBLE_EQ(ip->getInnerTolerance(), 0.05);
-    EXPECT_FALSE(ip->getOrientationSearch());
-    EXPECT_EQ(ip->getInitialCandidates(), 2u);
-    EXPECT_EQ(ip->getRouteAlternatives(), 1u);
-    EXPECT_EQ(ip->getStallIterations(), 7);
-    EXPECT_DOUBLE_EQ(ip->getStallTolerance(), 0.002);
+    EXPECT_EQ(ip->getCollisionModel(), "mesh");
+    EXPECT_EQ(ip->getMeshPatches(), 4u);
+    EXPECT_EQ(ip->getHeatResolution(), 80u);
+    EXPECT_EQ(ip->getMaxIterations(), 50u);
+    EXPECT_DOUBLE_EQ(ip->getTrustRegion(), 0.2) << "the space's preset in the plane";
     // Bad values are refused with an error, the old value kept.
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"hessian_mode", "newton"}}), InputError);
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"time_steps", "1"}}), InputError);
     EXPECT_EQ(ip->getTimeSteps(), 30u);
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"interior_fraction", "1.5"}}), InputError);
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"warm_push", "0"}}), InputError);
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"initial_candidates", "0"}}), InputError);
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"stall_iterations", "0"}}), InputError);
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"stall_tolerance", "-1"}}), InputError);
-    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"edge_iterations", "-1"}}), InputError);
-    EXPECT_EQ(ip->getEdgeIterations(), 3);
-    EXPECT_EQ(ip->getInitialCandidates(), 2u);
-    EXPECT_DOUBLE_EQ(ip->getInteriorFraction(), 0.3);
-    EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
+    EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"preset", "fast"}}), InputError);
+    EXPECT_EQ(ip->getPreset(), "space");
     EXPECT_THROW(PlannerRegistry::setParameters(*planner, {{"no_such_knob", "1"}}), InputError);
+    // The settings without a parameter are set in C++, checked the same way.
+    ip->setHessianMode("limited_memory");
+    EXPECT_EQ(ip->getHessianMode(), "limited_memory");
+    ip->setRoundIterations(15);
+    EXPECT_EQ(ip->getRoundIterations(), 15);
+    ip->setWarmPush(1e-4);
+    EXPECT_THROW(ip->setHessianMode("newton"), ompl::Exception);
+    EXPECT_THROW(ip->setInteriorFraction(1.5), ompl::Exception);
+    EXPECT_THROW(ip->setWarmPush(0.0), ompl::Exception);
+    EXPECT_THROW(ip->setInitialCandidates(0), ompl::Exception);
+    EXPECT_THROW(ip->setStallIterations(0), ompl::Exception);
+    EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
 }
 
 TEST(InteriorPoint, ProgressPropertiesAreReadableWhileSolving)

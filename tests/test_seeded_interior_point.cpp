@@ -154,9 +154,8 @@ TEST(SeededInteriorPoint, EveryParameterIsSettableByNameAndUnknownOnesAreRejecte
          std::vector<std::pair<std::string, std::string>>{{"seed_planner", "RRTConnect[range=0.5]"},
                                                           {"anytime", "1"},
                                                           {"time_steps", "40"},
-                                                          {"geodesic_weight", "5"},
-                                                          {"trust_region", "0.1"},
-                                                          {"collision_per_obstacle", "0"},
+                                                          {"margin", "0.02"},
+                                                          {"preset", "paper"},
                                                           {"seed_patience", "2"},
                                                           {"seed_patience_ratio", "0.25"}})
         EXPECT_TRUE(planner.params().setParam(key, value)) << key;
@@ -167,7 +166,8 @@ TEST(SeededInteriorPoint, EveryParameterIsSettableByNameAndUnknownOnesAreRejecte
     EXPECT_THROW(planner.setSeedPatienceRatio(std::numeric_limits<double>::quiet_NaN()), InputError);
     EXPECT_DOUBLE_EQ(planner.getSeedPatienceRatio(), 0.25);
     EXPECT_EQ(planner.refiner().optimizer().getTimeSteps(), 40u);
-    EXPECT_DOUBLE_EQ(planner.refiner().optimizer().getTrustRegion(), 0.1);
+    EXPECT_DOUBLE_EQ(planner.refiner().optimizer().getMargin(), 0.02);
+    EXPECT_DOUBLE_EQ(planner.refiner().optimizer().getTrustRegion(), 0.0) << "the paper's preset";
     EXPECT_FALSE(planner.params().setParam("no_such_parameter", "1"));
     EXPECT_THROW(planner.setSeedPlanner("NoSuchPlanner"), InputError);
     EXPECT_THROW(planner.params().setParam("seed_planner", "NoSuchPlanner"), InputError);

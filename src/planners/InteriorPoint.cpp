@@ -38,81 +38,30 @@ ompl_ip::InteriorPoint::InteriorPoint(const ob::SpaceInformationPtr &si, ScenePt
     // with the structure below the geodesic term no longer helps (it only slows).
     settings_.attractor = Attractor::GEODESIC;
     settings_.geodesicWeight = 0.0;
-    // What makes the SE(3) scenes solvable (benchmarks/README.md): a row per obstacle, so that bodies are held
-    // between opposite walls, and trust-region solves, so that Newton steps stay where the linearized
-    // constraints hold.
-    settings_.collisionPerObstacle = true;
-    // Swept rows: the keypoints' whole motion between steps keeps the margin, so no converged path
-    // passes through a wall thinner than a step (cartesian_maze's baffles), and no solve is repeated with twice
-    // the steps for it.
-    settings_.collisionSampling = CollisionSampling::SWEPT;
-    settings_.trustRadius = 0.2;
-    // In the plane: the softmin's curvature in the Hessian (a 6 x 6 block per swept row, cheap
-    // once the distances of the Jacobian are re-used) keeps a turning body's rows accurate over a larger region,
-    // so the first region can be half as large again and the rounds end sooner: planar_narrow 50 -> 33 iterations,
-    // no long tail, and a rod trap that the larger region alone would lose is kept. In SE(3) the same defaults
-    // send wall_hole_L's rounds wandering (0.7 -> 2.5 s; the curvature alone 7 s): they stay off there.
-    if (si->getStateSpace()->getType() == ob::STATE_SPACE_SE2)
-    {
-        settings_.constraintCurvature = true;
-        settings_.trustRadius = 0.3;
-        trustRegion_.coldRoundIterations = 8;
-        ipopt_.stallIterations = 3;
-    }
+    // The best condition of the ablation study (benchmarks/README.md, Table III): the geodesic attractor, and with
+    // the collision rows of the presets the geodesic term no longer helps (it only slows).
+    settings_.attractor = Attractor::GEODESIC;
+    settings_.geodesicWeight = 0.0;
+    setPreset("auto");
 
+    // What a user tunes; every other setting has a C++ setter and comes from the preset (setPreset()).
     using P = InteriorPoint;
+    declareParam<std::string>("preset", this, &P::setPreset, &P::getPreset, "auto,plane,space,paper");
     declareParam<unsigned int>("time_steps", this, &P::setTimeSteps, &P::getTimeSteps, "4:1:400");
     declareParam<unsigned int>("max_time_steps", this, &P::setMaxTimeSteps, &P::getMaxTimeSteps, "4:1:1000");
-    declareParam<double>("acceleration_weight", this, &P::setAccelerationWeight, &P::getAccelerationWeight,
-                         "0.:1.:100.");
-    declareParam<double>("velocity_weight", this, &P::setVelocityWeight, &P::getVelocityWeight, "0.:1.:100.");
-    declareParam<double>("postural_weight", this, &P::setPosturalWeight, &P::getPosturalWeight, "0.:1.:100.");
     declareParam<double>("margin", this, &P::setMargin, &P::getMargin, "0.:0.005:0.1");
-    declareParam<double>("softmin_temperature", this, &P::setSoftminTemperature, &P::getSoftminTemperature,
-                         "10.:10.:2000.");
-    declareParam<std::string>("collision_sampling", this, &P::setCollisionSampling, &P::getCollisionSampling,
-                              "steps,midpoints,swept");
-    declareParam<bool>("constraint_curvature", this, &P::setConstraintCurvature, &P::getConstraintCurvature, "0,1");
-    declareParam<double>("max_step", this, &P::setMaxStep, &P::getMaxStep, "-1.:0.05:1.");
-    declareParam<bool>("collision_per_obstacle", this, &P::setCollisionPerObstacle, &P::getCollisionPerObstacle, "0,1");
-    declareParam<double>("trust_region", this, &P::setTrustRegion, &P::getTrustRegion, "0.:0.05:1.");
-    declareParam<int>("round_iterations", this, &P::setRoundIterations, &P::getRoundIterations, "1:5:300");
-    declareParam<int>("cold_round_iterations", this, &P::setColdRoundIterations, &P::getColdRoundIterations, "1:5:300");
-    declareParam<double>("warm_mu", this, &P::setWarmMu, &P::getWarmMu, "1e-9:1e-3:1.");
-    declareParam<double>("warm_push", this, &P::setWarmPush, &P::getWarmPush, "1e-9:1e-3:0.5");
-    declareParam<double>("interior_fraction", this, &P::setInteriorFraction, &P::getInteriorFraction, "0.:0.1:1.");
-    declareParam<int>("edge_iterations", this, &P::setEdgeIterations, &P::getEdgeIterations, "0:1:100");
-    declareParam<bool>("warm_start", this, &P::setWarmStart, &P::getWarmStart, "0,1");
-    declareParam<double>("inner_tolerance", this, &P::setInnerTolerance, &P::getInnerTolerance, "1e-8:1e-3:1.");
-    declareParam<std::string>("mu_strategy", this, &P::setMuStrategy, &P::getMuStrategy, "adaptive,monotone");
-    declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
-    declareParam<int>("stall_iterations", this, &P::setStallIterations, &P::getStallIterations, "1:1:100");
-    declareParam<double>("stall_tolerance", this, &P::setStallTolerance, &P::getStallTolerance, "0.:1e-3:0.1");
-    declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
-    declareParam<std::string>("hessian_mode", this, &P::setHessianMode, &P::getHessianMode,
-                              "gauss_newton,limited_memory");
-    declareParam<unsigned int>("restarts", this, &P::setRestarts, &P::getRestarts, "0:1:10000");
-    declareParam<bool>("orientation_search", this, &P::setOrientationSearch, &P::getOrientationSearch, "0,1");
-    declareParam<unsigned int>("initial_candidates", this, &P::setInitialCandidates, &P::getInitialCandidates,
-                               "1:1:16");
-    declareParam<unsigned int>("route_alternatives", this, &P::setRouteAlternatives, &P::getRouteAlternatives,
-                               "0:1:16");
-    declareParam<double>("perturbation", this, &P::setPerturbation, &P::getPerturbation, "0.:0.05:1.");
-    declareParam<unsigned long>("random_seed", this, &P::setRandomSeed, &P::getRandomSeed, "0:1:1000000");
-    declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
-    declareParam<int>("print_level", this, &P::setPrintLevel, &P::getPrintLevel, "0:1:12");
-    declareParam<std::string>("attractor", this, &P::setAttractor, &P::getAttractor, "euclidean,natural,geodesic");
-    declareParam<double>("geodesic_weight", this, &P::setGeodesicWeight, &P::getGeodesicWeight, "0.:10.:100.");
-    declareParam<double>("flow_weight", this, &P::setFlowWeight, &P::getFlowWeight, "0.:1.:100.");
-    declareParam<std::string>("initialization", this, &P::setInitialization, &P::getInitialization,
-                              "straight,stationary,flow");
-    declareParam<unsigned int>("heat_resolution", this, &P::setHeatResolution, &P::getHeatResolution, "0:10:200");
-    declareParam<double>("heat_inflation", this, &P::setHeatInflation, &P::getHeatInflation, "0.:0.1:1.");
     declareParam<std::string>("collision_model", this, &P::setCollisionModel, &P::getCollisionModel,
                               "auto,spheres,mesh");
     declareParam<unsigned int>("mesh_patches", this, &P::setMeshPatches, &P::getMeshPatches, "1:1:64");
-    declareParam<double>("geometry_length_scale", this, &P::setGeometryLengthScale, &P::getGeometryLengthScale,
-                         "0.05:0.05:5.");
+    declareParam<std::string>("initialization", this, &P::setInitialization, &P::getInitialization,
+                              "straight,stationary,flow");
+    declareParam<unsigned int>("heat_resolution", this, &P::setHeatResolution, &P::getHeatResolution, "0:10:200");
+    declareParam<unsigned int>("restarts", this, &P::setRestarts, &P::getRestarts, "0:1:10000");
+    declareParam<unsigned long>("random_seed", this, &P::setRandomSeed, &P::getRandomSeed, "0:1:1000000");
+    declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
+    declareParam<double>("tolerance", this, &P::setTolerance, &P::getTolerance, "1e-8:1e-5:1e-2");
+    declareParam<unsigned int>("max_iterations", this, &P::setMaxIterations, &P::getMaxIterations, "1:10:3000");
+    declareParam<int>("print_level", this, &P::setPrintLevel, &P::getPrintLevel, "0:1:12");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("rounds INTEGER", [this] { return std::to_string(rounds_.load()); });

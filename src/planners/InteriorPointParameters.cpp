@@ -226,3 +226,31 @@ void ompl_ip::InteriorPoint::setMeshPatches(unsigned int patches)
     meshPatches_ = patches;
     meshClearance_.reset();
 }
+
+void ompl_ip::InteriorPoint::setPreset(const std::string &preset)
+{
+    OMPL_IP_REQUIRE(preset == "auto" || preset == "plane" || preset == "space" || preset == "paper",
+                    "preset is auto, plane, space or paper, not '" + preset + "'");
+    preset_ = preset;
+    const bool plane =
+        preset == "plane" || (preset != "space" && si_->getStateSpace()->getType() == ompl::base::STATE_SPACE_SE2);
+    // A row per obstacle holds bodies between opposite walls; trust-region rounds keep Newton steps where the
+    // linearized constraints hold; swept rows keep the margin over the keypoints' whole motion between steps, so
+    // no converged path passes through a wall thinner than a step and no solve is repeated with twice the steps.
+    settings_.collisionPerObstacle = true;
+    settings_.collisionSampling = CollisionSampling::SWEPT;
+    // In the plane the softmin's curvature in the Hessian keeps a turning body's rows accurate over a larger
+    // region, so the first region is half as large again and the rounds end sooner; in SE(3) the same settings
+    // send wall_hole_L's rounds wandering, so they stay off there.
+    settings_.constraintCurvature = plane;
+    settings_.trustRadius = plane ? 0.3 : 0.2;
+    trustRegion_.coldRoundIterations = plane ? 8 : TrustRegionSettings().coldRoundIterations;
+    ipopt_.stallIterations = plane ? 3 : IpoptOptions().stallIterations;
+    if (preset == "paper")
+    {
+        // The paper's formulation: one softmin row per step and midpoint over every pair, one Ipopt solve.
+        settings_.collisionPerObstacle = false;
+        settings_.collisionSampling = CollisionSampling::MIDPOINTS;
+        settings_.trustRadius = 0.0;
+    }
+}

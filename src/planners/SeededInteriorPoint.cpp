@@ -83,16 +83,13 @@ void ompl_ip::SeededInteriorPoint::prepareDirect()
 {
     if (!direct_)
         direct_ = std::make_shared<InteriorPoint>(si_, scene_);
-    // The refinement's parameters (the user's knobs), but InteriorPoint's own attractor and restarts: the direct
-    // solve has no path to follow.
+    // The refinement's parameters (the user's knobs), but InteriorPoint's own restarts: the direct solve has no
+    // path to follow, and restarts are how it looks for one.
     std::map<std::string, std::string> values;
     refiner_->optimizer().params().getParams(values);
     const InteriorPoint defaults(si_, scene_);
     for (const auto &[key, value] : values)
-        if (key == "attractor" || key == "restarts")
-            direct_->params().setParam(key, defaults.params().getParam(key)->getValue());
-        else
-            direct_->params().setParam(key, value);
+        direct_->params().setParam(key, key == "restarts" ? defaults.params().getParam(key)->getValue() : value);
     direct_->setName(getName() + " (direct)");
     directProblem_ = pdef_->clone();
     directProblem_->clearSolutionPaths();

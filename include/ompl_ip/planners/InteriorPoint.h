@@ -118,6 +118,17 @@ namespace ompl_ip
         void setPosturalWeight(double w);
         /** \brief Weight of the joint postural term. */
         double getPosturalWeight() const { return settings_.posturalWeight; }
+        /** \brief The settings the user does not tune, as a group (the planner parameter `preset`): `plane`
+            (SE(2): swept rows per obstacle with the softmin's curvature, trust region 0.3, cold rounds of 8
+            iterations, stall window 3), `space` (SE(3): the same without the curvature, trust region 0.2, cold rounds
+            of 10, stall window 5), `paper` (the paper's formulation on top of the state space's: one row per step
+            and midpoint over every pair, no trust region), or `auto` (the default: `plane` for an SE(2) space,
+            `space` otherwise). It resets the settings it names (collision rows, curvature, trust region, cold rounds,
+            stall window), so set it before changing any of them in C++. Throws
+            ompl::Exception for another name. */
+        void setPreset(const std::string &preset);
+        /** \brief The preset last applied. */
+        const std::string &getPreset() const { return preset_; }
         /** \brief Clearance every step and midpoint keeps (>= 0), in robot sizes (lengthUnit()). */
         void setMargin(double margin);
         /** \brief Clearance every step and midpoint keeps. */
@@ -477,6 +488,7 @@ namespace ompl_ip
             STATIONARY,
             FLOW
         } initialization_{Initialization::FLOW};
+        std::string preset_{"auto"};
         double heatInflation_{0.5};
         unsigned int heatResolution_{0};
 
