@@ -85,7 +85,7 @@ def pyplot():
 
 
 def colour(name):
-    # Ours in red, also in a variant such as InteriorPoint[trust_region=0].
+    # Ours in red, also in a variant such as InteriorPoint[preset=paper].
     return "#c0392b" if name.split("[")[0] in OURS else "#2c7fb8"
 
 

@@ -16,7 +16,7 @@ start=$(date +%s)
 bench() {
     local name=$1
     "$build/bin/ompl_ip" benchmark "$here/problems/meshes/$name.cfg" --seed 1 --runs "$runs" --time "$limit" \
-        --planners "RRTConnect,InteriorPoint,InteriorPoint[trust_region=0],SeededInteriorPoint" --motion-checking "$checking" \
+        --planners "RRTConnect,InteriorPoint,InteriorPoint[preset=paper],SeededInteriorPoint" --motion-checking "$checking" \
         --log "$out/$name.log" 2>/dev/null || echo "$name exited with $?" >&2
 }
 (bench wall_hole_L; bench maze_planar) &
