@@ -128,7 +128,7 @@ namespace ompl_ip
             ompl::Exception for another name. */
         void setPreset(const std::string &preset);
         /** \brief The preset last applied. */
-        const std::string &getPreset() const { return preset_; }
+        std::string getPreset() const { return preset_; }
         /** \brief Clearance every step and midpoint keeps (>= 0), in robot sizes (lengthUnit()). */
         void setMargin(double margin);
         /** \brief Clearance every step and midpoint keeps. */
