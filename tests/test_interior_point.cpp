@@ -23,6 +23,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 using namespace ompl_ip;
@@ -333,7 +334,7 @@ TEST(InteriorPoint, PresetsFollowTheStateSpaceUnlessOneIsNamed)
         EXPECT_EQ(planner->params().getParam("preset")->getValue(), "auto");
         EXPECT_EQ(ip->getConstraintCurvature(), planar);
         EXPECT_DOUBLE_EQ(ip->getTrustRegion(), planar ? 0.3 : 0.2);
-        EXPECT_EQ(ip->getColdRoundIterations(), planar ? 8 : 10);
+        EXPECT_EQ(ip->getTrustRegionSettings().coldRoundIterations, planar ? 8 : 10);
         EXPECT_EQ(ip->getStallIterations(), planar ? 3 : 5);
         EXPECT_TRUE(ip->getCollisionPerObstacle());
         EXPECT_EQ(ip->getCollisionSampling(), "swept");
@@ -393,15 +394,26 @@ TEST(InteriorPoint, TheDeclaredParametersAreWhatAUserTunes)
     // The settings without a parameter are set in C++, checked the same way.
     ip->setHessianMode("limited_memory");
     EXPECT_EQ(ip->getHessianMode(), "limited_memory");
-    ip->setRoundIterations(15);
-    EXPECT_EQ(ip->getRoundIterations(), 15);
-    ip->setWarmPush(1e-4);
+    TrustRegionSettings rounds = ip->getTrustRegionSettings();
+    rounds.roundIterations = 15;
+    rounds.warmPush = 1e-4;
+    ip->setTrustRegionSettings(rounds);
+    EXPECT_EQ(ip->getTrustRegionSettings().roundIterations, 15);
     EXPECT_THROW(ip->setHessianMode("newton"), ompl::Exception);
-    EXPECT_THROW(ip->setInteriorFraction(1.5), ompl::Exception);
-    EXPECT_THROW(ip->setWarmPush(0.0), ompl::Exception);
+    for (const auto &change :
+         std::vector<std::function<void(TrustRegionSettings &)>>{
+             [](TrustRegionSettings &t) { t.interiorFraction = 1.5; }, [](TrustRegionSettings &t) { t.warmPush = 0.0; },
+             [](TrustRegionSettings &t) { t.roundIterations = 0; },
+             [](TrustRegionSettings &t) { t.edgeIterations = -1; },
+             [](TrustRegionSettings &t) { t.innerTolerance = 0.0; }})
+    {
+        TrustRegionSettings bad = rounds;
+        change(bad);
+        EXPECT_THROW(ip->setTrustRegionSettings(bad), ompl::Exception);
+    }
+    EXPECT_DOUBLE_EQ(ip->getTrustRegionSettings().warmPush, 1e-4) << "refused settings change nothing";
     EXPECT_THROW(ip->setInitialCandidates(0), ompl::Exception);
     EXPECT_THROW(ip->setStallIterations(0), ompl::Exception);
-    EXPECT_DOUBLE_EQ(ip->getWarmPush(), 1e-4);
 }
 
 TEST(InteriorPoint, ProgressPropertiesAreReadableWhileSolving)

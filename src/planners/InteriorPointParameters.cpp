@@ -65,41 +65,18 @@ void ompl_ip::InteriorPoint::setStallTolerance(double tolerance)
     ipopt_.stallTolerance = nonNegative("stall_tolerance", tolerance);
 }
 
-void ompl_ip::InteriorPoint::setRoundIterations(int iterations)
+void ompl_ip::InteriorPoint::setTrustRegionSettings(const TrustRegionSettings &settings)
 {
-    trustRegion_.roundIterations = atLeastOne("round_iterations", iterations);
-}
-
-void ompl_ip::InteriorPoint::setColdRoundIterations(int iterations)
-{
-    trustRegion_.coldRoundIterations = atLeastOne("cold_round_iterations", iterations);
-}
-
-void ompl_ip::InteriorPoint::setWarmMu(double mu)
-{
-    trustRegion_.warmMuInit = positive("warm_mu", mu);
-}
-
-void ompl_ip::InteriorPoint::setWarmPush(double push)
-{
-    trustRegion_.warmPush = ompl_ip::parameter_value::inRange("warm_push", positive("warm_push", push), 0.0, 0.5, true);
-}
-
-void ompl_ip::InteriorPoint::setInteriorFraction(double fraction)
-{
-    trustRegion_.interiorFraction = ompl_ip::parameter_value::inRange("interior_fraction", fraction, 0.0, 1.0);
-}
-
-void ompl_ip::InteriorPoint::setEdgeIterations(int iterations)
-{
-    if (iterations < 0)
-        throw InputError("InteriorPoint: edge_iterations must be at least 0, not " + std::to_string(iterations));
-    trustRegion_.edgeIterations = iterations;
-}
-
-void ompl_ip::InteriorPoint::setInnerTolerance(double tolerance)
-{
-    trustRegion_.innerTolerance = positive("inner_tolerance", tolerance);
+    atLeastOne("round_iterations", settings.roundIterations);
+    atLeastOne("cold_round_iterations", settings.coldRoundIterations);
+    positive("warm_mu", settings.warmMuInit);
+    ompl_ip::parameter_value::inRange("warm_push", positive("warm_push", settings.warmPush), 0.0, 0.5, true);
+    ompl_ip::parameter_value::inRange("interior_fraction", settings.interiorFraction, 0.0, 1.0);
+    if (settings.edgeIterations < 0)
+        throw InputError("InteriorPoint: edge_iterations must be at least 0, not " +
+                         std::to_string(settings.edgeIterations));
+    positive("inner_tolerance", settings.innerTolerance);
+    trustRegion_ = settings;
 }
 
 void ompl_ip::InteriorPoint::setMuStrategy(const std::string &strategy)

@@ -323,48 +323,13 @@ namespace ompl_ip
         /** \brief Trust-region rounds (Ipopt solves) run by the last solve() call, over all its solves. */
         unsigned int roundCount() const { return rounds_; }
 
-        /** \brief Whether each trust-region round starts from the last one's multipliers with a small barrier
-            parameter (TrustRegionSettings::warmStart); true by default. */
-        void setWarmStart(bool warm) { trustRegion_.warmStart = warm; }
-        /** \brief Whether rounds are warm-started. */
-        bool getWarmStart() const { return trustRegion_.warmStart; }
-
-        /** \brief Ipopt's tolerance in trust-region rounds before the last (the tolerance parameter in the last). */
-        void setInnerTolerance(double tolerance);
-        /** \brief The inner rounds' tolerance. */
-        double getInnerTolerance() const { return trustRegion_.innerTolerance; }
-
-        /** \brief Ipopt iterations of one trust-region round. */
-        void setRoundIterations(int iterations);
-        /** \brief Ipopt iterations of one trust-region round. */
-        int getRoundIterations() const { return trustRegion_.roundIterations; }
-
-        /** \brief Ipopt iterations of a cold trust-region round (the first, and one after an infeasible round). */
-        void setColdRoundIterations(int iterations);
-        /** \brief Ipopt iterations of a cold trust-region round. */
-        int getColdRoundIterations() const { return trustRegion_.coldRoundIterations; }
-
-        /** \brief The smallest mu_init of a warm-started round (TrustRegionSettings::warmMuInit). */
-        void setWarmMu(double mu);
-        /** \brief The smallest mu_init of a warm-started round. */
-        double getWarmMu() const { return trustRegion_.warmMuInit; }
-
-        /** \brief How far a warm round's iterate is pushed off its bounds (TrustRegionSettings::warmPush). */
-        void setWarmPush(double push);
-        /** \brief How far a warm round's iterate is pushed off its bounds. */
-        double getWarmPush() const { return trustRegion_.warmPush; }
-
-        /** \brief A round past its iterations goes on while it stays within this fraction of its radius
-            (TrustRegionSettings::interiorFraction; 0: rounds stop at their budget, with inner_tolerance). */
-        void setInteriorFraction(double fraction);
-        /** \brief The fraction of its radius within which a round goes on past its iterations. */
-        double getInteriorFraction() const { return trustRegion_.interiorFraction; }
-
-        /** \brief A round ends once its iterate has been feasible at its region's edge for this many iterations in a
-            row (TrustRegionSettings::edgeIterations; 0: rounds use their whole budget). */
-        void setEdgeIterations(int iterations);
-        /** \brief The iterations at its region's edge that end a round (0: none do). */
-        int getEdgeIterations() const { return trustRegion_.edgeIterations; }
+        /** \brief How the trust-region rounds are driven (TrustRegionSettings: warm starts, their smallest mu_init and
+            push off the bounds, the inner rounds' tolerance, the iterations of a round and of a cold round, the
+            interior fraction, the iterations at a region's edge that end a round). Throws ompl::Exception naming the
+            first field out of range, the settings unchanged. The preset sets the cold round's iterations. */
+        void setTrustRegionSettings(const TrustRegionSettings &settings);
+        /** \brief How the trust-region rounds are driven. */
+        const TrustRegionSettings &getTrustRegionSettings() const { return trustRegion_; }
 
         /** \brief The scene planned in. */
         const ScenePtr &scene() const { return scene_; }
