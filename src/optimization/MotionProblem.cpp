@@ -15,6 +15,88 @@
 #include <cmath>
 #include <limits>
 
+namespace
+{
+    /** The collision rows of \e settings (the sphere cover's, or the mesh's where settings.meshClearance is set),
+        those of the obstacles within reach of the trust region. */
+    void addCollisionRows(ompl_ip::TrajectoryNlp &nlp, const ompl_ip::ScenePtr &scene,
+                          const ompl_ip::MotionProblemSettings &settings,
+                          const ompl_ip::TrajectoryEvaluation &evaluation)
+    {
+        using namespace ompl_ip;
+        if (!scene->hasObstacles())
+            return;
+        // Within a trust region no keypoint moves farther than sqrt(3) r by translation plus sqrt(3) r by rotation
+        // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
+        const double margin = settings.stepMargins.empty()
+                                  ? settings.margin
+                                  : *std::max_element(settings.stepMargins.begin(), settings.stepMargins.end());
+        const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + margin
+                                                        : std::numeric_limits<double>::infinity();
+        if (settings.meshClearance)
+        {
+            // The robot's real geometry, at the steps and halfway between them (MeshClearanceConstraint).
+            const bool halfway = settings.collisionSampling != CollisionSampling::STEPS;
+            auto rows = std::make_shared<MeshClearanceConstraint>(
+                settings.meshClearance, evaluation,
+                settings.meshWitnesses
+                    ? *settings.meshWitnesses
+                    : MeshClearanceConstraint::witnesses(*settings.meshClearance, evaluation, halfway),
+                settings.margin, reach, halfway, settings.stepMargins);
+            if (rows->rowCount() > 0)
+                nlp.addConstraint(rows);
+        }
+        else
+        {
+            auto collision = std::make_shared<CollisionConstraint>(
+                scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
+                settings.constraintCurvature, settings.collisionPerObstacle, reach, std::vector<bool>{},
+                settings.stepMargins);
+            if (collision->rowCount() > 0)
+                nlp.addConstraint(collision);
+        }
+    }
+
+    /** The goal: the full pose (Euclidean), or the attractor on the end effector plus the goal orientation.
+        \e geometry: the workspace geometry map (the natural attractor's). */
+    void addGoal(ompl_ip::TrajectoryNlp &nlp, const ompl_ip::ScenePtr &scene,
+                 const ompl_ip::MotionProblemSettings &settings, const ompl_ip::MotionGoal &goal,
+                 const ompl_ip::TrajectoryEvaluation &evaluation,
+                 const std::shared_ptr<const ompl_ip::WorkspaceGeometryMap> &geometry)
+    {
+        using namespace ompl_ip;
+        const unsigned int endEffector = scene->robot().endEffector();
+        const Eigen::Vector3d target =
+            goal.type == MotionGoal::Type::POSE
+                ? Eigen::Vector3d(goal.pose * scene->robot().keypoints()[endEffector].position)
+                : goal.point;
+        if (goal.type == MotionGoal::Type::POSE)
+            nlp.addConstraint(std::make_shared<GoalPoseConstraint>(evaluation, goal.pose, goal.angle,
+                                                                   settings.attractor != Attractor::EUCLIDEAN));
+        switch (settings.attractor)
+        {
+            case Attractor::EUCLIDEAN:
+                if (goal.type == MotionGoal::Type::KEYPOINT)
+                    nlp.addConstraint(std::make_shared<KeypointPositionConstraint>(evaluation, endEffector, target));
+                break;
+            case Attractor::NATURAL:
+                nlp.addConstraint(std::make_shared<NaturalGoalConstraint>(evaluation, geometry, endEffector, target));
+                break;
+            case Attractor::GEODESIC:
+            {
+                OMPL_IP_REQUIRE(settings.field != nullptr, "The geodesic attractor needs a geodesic field");
+                OMPL_IP_REQUIRE((settings.field->goal() - target).norm() < 1e-9,
+                                "The geodesic field must be computed for the end effector's goal");
+                const double h = settings.field->spacing();
+                nlp.addConstraint(std::make_shared<GeodesicGoalConstraint>(evaluation, settings.field, endEffector,
+                                                                           GeodesicField::kStreamlineFinish * h,
+                                                                           2.0 * GeodesicField::kStreamlineFinish * h));
+                break;
+            }
+        }
+    }
+}  // namespace
+
 std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const ScenePtr &scene, const Trajectory &initial,
                                                                     const MotionProblemSettings &settings,
                                                                     const MotionGoal &goal)
@@ -47,38 +129,7 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
     if (settings.posturalWeight > 0.0)
         nlp->addCost(CliqueCost::postural(settings.posturalWeight, evaluation, scale, settings.posturalPose));
 
-    if (!!scene->hasObstacles())
-    {
-        // Within a trust region no keypoint moves farther than sqrt(3) r by translation plus sqrt(3) r by rotation
-        // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
-        const double margin = settings.stepMargins.empty()
-                                  ? settings.margin
-                                  : *std::max_element(settings.stepMargins.begin(), settings.stepMargins.end());
-        const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + margin
-                                                        : std::numeric_limits<double>::infinity();
-        if (settings.meshClearance)
-        {
-            // The robot's real geometry, at the steps and halfway between them (MeshClearanceConstraint).
-            const bool halfway = settings.collisionSampling != CollisionSampling::STEPS;
-            auto rows = std::make_shared<MeshClearanceConstraint>(
-                settings.meshClearance, evaluation,
-                settings.meshWitnesses
-                    ? *settings.meshWitnesses
-                    : MeshClearanceConstraint::witnesses(*settings.meshClearance, evaluation, halfway),
-                settings.margin, reach, halfway, settings.stepMargins);
-            if (rows->rowCount() > 0)
-                nlp->addConstraint(rows);
-        }
-        else
-        {
-            auto collision = std::make_shared<CollisionConstraint>(
-                scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
-                settings.constraintCurvature, settings.collisionPerObstacle, reach, std::vector<bool>{},
-                settings.stepMargins);
-            if (collision->rowCount() > 0)
-                nlp->addConstraint(collision);
-        }
-    }
+    addCollisionRows(*nlp, scene, settings, evaluation);
     if (settings.maxStep >= 0.0 && !!scene->hasObstacles())
     {
         const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();
@@ -96,34 +147,7 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
         nlp->addCost(std::make_shared<FlowAgreementCost>(settings.flowWeight, settings.field, evaluation, endEffector));
     }
 
-    // The goal: the full pose (Euclidean), or the attractor on the end effector plus the goal orientation.
-    const Eigen::Vector3d target = goal.type == MotionGoal::Type::POSE
-                                       ? Eigen::Vector3d(goal.pose * scene->robot().keypoints()[endEffector].position)
-                                       : goal.point;
-    if (goal.type == MotionGoal::Type::POSE)
-        nlp->addConstraint(std::make_shared<GoalPoseConstraint>(evaluation, goal.pose, goal.angle,
-                                                                settings.attractor != Attractor::EUCLIDEAN));
-    switch (settings.attractor)
-    {
-        case Attractor::EUCLIDEAN:
-            if (goal.type == MotionGoal::Type::KEYPOINT)
-                nlp->addConstraint(std::make_shared<KeypointPositionConstraint>(evaluation, endEffector, target));
-            break;
-        case Attractor::NATURAL:
-            nlp->addConstraint(std::make_shared<NaturalGoalConstraint>(evaluation, geometry, endEffector, target));
-            break;
-        case Attractor::GEODESIC:
-        {
-            OMPL_IP_REQUIRE(settings.field != nullptr, "The geodesic attractor needs a geodesic field");
-            OMPL_IP_REQUIRE((settings.field->goal() - target).norm() < 1e-9,
-                            "The geodesic field must be computed for the end effector's goal");
-            const double h = settings.field->spacing();
-            nlp->addConstraint(std::make_shared<GeodesicGoalConstraint>(evaluation, settings.field, endEffector,
-                                                                        GeodesicField::kStreamlineFinish * h,
-                                                                        2.0 * GeodesicField::kStreamlineFinish * h));
-            break;
-        }
-    }
+    addGoal(*nlp, scene, settings, goal, evaluation, geometry);
     nlp->setup();
     return nlp;
 }
