@@ -69,6 +69,8 @@ TEST(InteriorPointSimplifier, RefinesAnRrtConnectPathKeepingItsEnds)
         EXPECT_TRUE(after.valid) << after.reason;
         EXPECT_LT(after.length, before.length);
         EXPECT_LT(after.accelerationCost, before.accelerationCost);
+        // It started from the path: no geodesic field was computed for it.
+        EXPECT_FALSE(refiner.optimizer().problemField()) << file;
     }
 }
 
@@ -170,6 +172,13 @@ TEST(SeededInteriorPoint, EveryParameterIsSettableByNameAndUnknownOnesAreRejecte
     EXPECT_DOUBLE_EQ(planner.refiner().optimizer().getTrustRegion(), 0.0) << "the paper's preset";
     EXPECT_FALSE(planner.params().setParam("no_such_parameter", "1"));
     EXPECT_THROW(planner.setSeedPlanner("NoSuchPlanner"), InputError);
+    // `initialization` is the direct solve's: the refinement starts from the seed's path, without a geodesic field.
+    EXPECT_EQ(planner.getInitialization(), "flow");
+    EXPECT_TRUE(planner.params().setParam("initialization", "straight"));
+    EXPECT_EQ(planner.getInitialization(), "straight");
+    EXPECT_EQ(planner.refiner().optimizer().getInitialization(), "straight");
+    EXPECT_THROW(planner.setInitialization("random"), InputError);
+    EXPECT_EQ(planner.getInitialization(), "straight");
     EXPECT_THROW(planner.params().setParam("seed_planner", "NoSuchPlanner"), InputError);
     // Through the registry, as the command line and the benchmark make it.
     EXPECT_THROW(PlannerRegistry::instance().create(PlannerSpec::parse("SeededInteriorPoint[bogus=1]"), si),

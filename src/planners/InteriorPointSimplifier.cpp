@@ -33,6 +33,9 @@ ompl_ip::InteriorPointSimplifier::InteriorPointSimplifier(const ob::SpaceInforma
     optimizer_->setName("InteriorPointSimplifier");
     optimizer_->setAttractor("euclidean");
     optimizer_->setRestarts(0);
+    // It always starts from the path it is given: no flow route, so no geodesic field (the Euclidean attractor and
+    // no flow term need none either), and setup() builds no heat method.
+    optimizer_->setInitialization("straight");
     repair_ = std::make_unique<PathRepair>(si_, scene_);
 }
 

@@ -47,6 +47,8 @@ ompl_ip::SeededInteriorPoint::SeededInteriorPoint(const ob::SpaceInformationPtr 
     declareParam<std::string>("seed_planner", this, &P::setSeedPlanner, &P::getSeedPlanner);
     declareParam<bool>("anytime", this, &P::setAnytime, &P::getAnytime, "0,1");
     declareParam<bool>("portfolio", this, &P::setPortfolio, &P::getPortfolio, "0,1");
+    declareParam<std::string>("initialization", this, &P::setInitialization, &P::getInitialization,
+                              "straight,stationary,flow");
     declareParam<double>("seed_patience", this, &P::setSeedPatience, &P::getSeedPatience, "0.:0.5:60.");
     declareParam<double>("seed_patience_ratio", this, &P::setSeedPatienceRatio, &P::getSeedPatienceRatio,
                          "0.:0.25:100.");
@@ -68,6 +70,14 @@ void ompl_ip::SeededInteriorPoint::setSeedPlanner(const std::string &spec)
     seedPlanner_ = spec;
 }
 
+void ompl_ip::SeededInteriorPoint::setInitialization(const std::string &initialization)
+{
+    if (initialization != "straight" && initialization != "stationary" && initialization != "flow")
+        throw InputError("SeededInteriorPoint: initialization is straight, stationary or flow, not '" + initialization +
+                         "'");
+    directInitialization_ = initialization;
+}
+
 void ompl_ip::SeededInteriorPoint::setup()
 {
     ob::Planner::setup();
@@ -83,13 +93,15 @@ void ompl_ip::SeededInteriorPoint::prepareDirect()
 {
     if (!direct_)
         direct_ = std::make_shared<InteriorPoint>(si_, scene_);
-    // The refinement's parameters (the user's knobs), but InteriorPoint's own restarts: the direct solve has no
-    // path to follow, and restarts are how it looks for one.
+    // The refinement's parameters (the user's knobs), but InteriorPoint's own restarts and our initialization:
+    // the direct solve has no path to follow, and restarts and its first trajectory are how it looks for one.
     std::map<std::string, std::string> values;
     refiner_->optimizer().params().getParams(values);
     const InteriorPoint defaults(si_, scene_);
     for (const auto &[key, value] : values)
-        direct_->params().setParam(key, key == "restarts" ? defaults.params().getParam(key)->getValue() : value);
+        if (key != "initialization")
+            direct_->params().setParam(key, key == "restarts" ? defaults.params().getParam(key)->getValue() : value);
+    direct_->setInitialization(directInitialization_);
     direct_->setName(getName() + " (direct)");
     directProblem_ = pdef_->clone();
     directProblem_->clearSolutionPaths();

@@ -78,6 +78,11 @@ namespace ompl_ip
 
         /** \brief Run InteriorPoint alone beside the seed and refinement (see the class description). */
         void setPortfolio(bool portfolio) { portfolio_ = portfolio; }
+        /** \brief The first trajectory of the direct solve (`initialization`: InteriorPoint's values, `flow` by
+            default; the refinement always starts from the seed's path). Throws ompl::Exception for another value. */
+        void setInitialization(const std::string &initialization);
+        /** \brief The direct solve's first trajectory. */
+        std::string getInitialization() const { return directInitialization_; }
         /** \brief Whether InteriorPoint alone runs beside the seed and refinement. */
         bool getPortfolio() const { return portfolio_; }
 
@@ -119,6 +124,7 @@ namespace ompl_ip
 
         /** \brief Whether InteriorPoint alone runs beside the seed. */
         bool portfolio_{true};
+        std::string directInitialization_{"flow"};
 
         /** \brief Seconds the seed side goes on after a direct path. */
         double seedPatience_{1.0};
