@@ -16,6 +16,47 @@ namespace
     {
         return fixed(value, decimals);
     }
+
+    /** The heat after each of \e options' times (with its peak, the count of nodes where it is not finite added to
+        \e notFinite) and the panels: one row per slice, one column per time, labelled with the time and the
+        normalisation. */
+    std::vector<std::vector<std::pair<Slice, std::string>>> diffusionPanels(
+        const ompl_ip::GeodesicField &field, const ompl_ip::DiffusionPictureOptions &options,
+        const std::vector<std::pair<Slice, std::string>> &slices, std::vector<Eigen::VectorXd> &heats,
+        std::vector<double> &peaks, std::size_t &notFinite)
+    {
+        const double h = slices.front().first.grid->spacing;
+        std::vector<std::vector<std::pair<Slice, std::string>>> rows(slices.size());
+        for (double factor : options.timeFactors)
+        {
+            heats.push_back(field.heatMethod().heat(field.goal(), factor * h * h));
+            double peak = 0.0;
+            std::size_t bad = 0;
+            for (Eigen::Index i = 0; i < heats.back().size(); ++i)
+            {
+                const double value = heats.back()[i];
+                if (std::isfinite(value))
+                    peak = std::max(peak, value);
+                else
+                    ++bad;
+            }
+            peaks.push_back(peak);
+            notFinite += bad;
+            std::ostringstream text;
+            text.imbue(std::locale::classic());
+            text << "t = " << factor << " h\xC2\xB2, ";
+            if (bad > 0)
+                text << "not finite at " << bad << " nodes";
+            else
+                text << "max u " << sci(peak);
+            for (std::size_t r = 0; r < slices.size(); ++r)
+            {
+                const std::string where = slices.size() > 1 ? (r == 0 ? "top, " : "side, ") : "";
+                rows[r].push_back({slices[r].first, where + text.str()});
+            }
+        }
+        return rows;
+    }
 }  // namespace
 
 std::string ompl_ip::renderDiffusionSvg(const Scene &scene, const GeodesicField &field,
@@ -28,43 +69,12 @@ std::string ompl_ip::renderDiffusionSvg(const Scene &scene, const GeodesicField 
     OMPL_IP_REQUIRE(options.plotSize >= 50.0 && std::isfinite(options.plotSize),
                     "renderDiffusionSvg: the plot size must be at least 50 pixels");
     const std::vector<std::pair<Slice, std::string>> slices = pictureSlices(field);
-    const RegularGrid &grid = *slices.front().first.grid;
-    const double h = grid.spacing;
     const std::vector<std::uint8_t> &free = field.heatMethod().freeNodes();
 
-    // One row per slice, one column per time; the labels carry the time and the normalisation.
     std::vector<Eigen::VectorXd> heats;
     std::vector<double> peaks;
     std::size_t notFinite = 0;
-    std::vector<std::vector<std::pair<Slice, std::string>>> rows(slices.size());
-    for (double factor : options.timeFactors)
-    {
-        heats.push_back(field.heatMethod().heat(field.goal(), factor * h * h));
-        double peak = 0.0;
-        std::size_t bad = 0;
-        for (Eigen::Index i = 0; i < heats.back().size(); ++i)
-        {
-            const double value = heats.back()[i];
-            if (std::isfinite(value))
-                peak = std::max(peak, value);
-            else
-                ++bad;
-        }
-        peaks.push_back(peak);
-        notFinite += bad;
-        std::ostringstream text;
-        text.imbue(std::locale::classic());
-        text << "t = " << factor << " h\xC2\xB2, ";
-        if (bad > 0)
-            text << "not finite at " << bad << " nodes";
-        else
-            text << "max u " << sci(peak);
-        for (std::size_t r = 0; r < slices.size(); ++r)
-        {
-            const std::string where = slices.size() > 1 ? (r == 0 ? "top, " : "side, ") : "";
-            rows[r].push_back({slices[r].first, where + text.str()});
-        }
-    }
+    const auto rows = diffusionPanels(field, options, slices, heats, peaks, notFinite);
     const double longest = longestWindow(slices);
     const double top = (options.title.empty() ? 0.0 : TITLE_HEIGHT) + MARGIN_TOP_LABEL;
     double right = 0.0, bottom = 0.0;
