@@ -34,6 +34,26 @@ namespace
             std::snprintf(text, sizeof(text), "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
         return text;
     }
+
+    /** The heat method's settings from \e vm (--resolution, --time-factor; --inflation, a fraction of the robot's
+        smallest keypoint radius, in \e inflation); throws InputError naming the option at fault. */
+    ompl_ip::HeatMethodSettings heatSettings(const po::variables_map &vm, double &inflation)
+    {
+        using ompl_ip::InputError;
+        ompl_ip::HeatMethodSettings settings;
+        settings.resolution = vm["resolution"].as<int>();
+        if (settings.resolution < 2 && settings.resolution != 0)
+            throw InputError("--resolution " + std::to_string(settings.resolution) +
+                             ": must be 0 (automatic) or an integer >= 2 (grid nodes along the longest side)");
+        settings.timeFactor = vm["time-factor"].as<double>();
+        if (!std::isfinite(settings.timeFactor) || settings.timeFactor <= 0.0)
+            throw InputError("--time-factor " + std::to_string(settings.timeFactor) + ": must be a positive number");
+
+        inflation = vm["inflation"].as<double>();
+        if (!std::isfinite(inflation) || inflation < 0.0)
+            throw InputError("--inflation " + std::to_string(inflation) + ": must be a number >= 0");
+        return settings;
+    }
 }  // namespace
 
 int ompl_ip::cli::field(const std::vector<std::string> &arguments)
@@ -66,18 +86,8 @@ int ompl_ip::cli::field(const std::vector<std::string> &arguments)
     const std::string svgFile = vm["svg"].as<std::string>();
     if (svgFile.empty())
         throw InputError("--svg: the file name is empty");
-    HeatMethodSettings settings;
-    settings.resolution = vm["resolution"].as<int>();
-    if (settings.resolution < 2 && settings.resolution != 0)
-        throw InputError("--resolution " + std::to_string(settings.resolution) +
-                         ": must be 0 (automatic) or an integer >= 2 (grid nodes along the longest side)");
-    settings.timeFactor = vm["time-factor"].as<double>();
-    if (!std::isfinite(settings.timeFactor) || settings.timeFactor <= 0.0)
-        throw InputError("--time-factor " + std::to_string(settings.timeFactor) + ": must be a positive number");
-
-    const double inflation = vm["inflation"].as<double>();
-    if (!std::isfinite(inflation) || inflation < 0.0)
-        throw InputError("--inflation " + std::to_string(inflation) + ": must be a number >= 0");
+    double inflation = 0.0;
+    HeatMethodSettings settings = heatSettings(vm, inflation);
 
     const Problem problem = loadProblem(vm["problem"].as<std::string>());
     validateProblem(problem);
