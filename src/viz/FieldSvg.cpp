@@ -41,6 +41,115 @@ std::string ompl_ip::fieldCellsSvg(const GeodesicField &field, const FieldView &
     return out.str();
 }
 
+namespace
+{
+    using namespace ompl_ip;
+    using namespace ompl_ip::svg;
+
+    /** The flow's arrows over \e plot, about \e arrowsPerSide along its longer side, at reached nodes farther than a
+        spacing from the goal. */
+    void writeFlowArrows(std::ostringstream &out, const Plot &plot, const ompl_ip::GeodesicField &field,
+                         const FieldColouring &colouring, int arrowsPerSide)
+    {
+        const FieldView &view = plot.view;
+        const Slice &slice = plot.slice;
+        const Eigen::VectorXd &distances = field.nodeDistances();
+        const double h = field.spacing();
+        const int stride =
+            std::max(1, static_cast<int>(std::lround(std::max(slice.nu(), slice.nv()) / double(arrowsPerSide))));
+        out << "<g class=\"flow\" stroke=\"" << ARROW_COLOUR << "\" stroke-width=\"1.2\" stroke-linecap=\"round\">\n";
+        for (int b = stride / 2; b < slice.nv(); b += stride)
+            for (int a = stride / 2; a < slice.nu(); a += stride)
+            {
+                const std::size_t node = slice.index(a, b);
+                if (!colouring.reached(node) || distances[node] < h)
+                    continue;
+                const Eigen::Vector3d p = slice.position(a, b);
+                const Eigen::Vector3d flow = field.flow(p);
+                const Eigen::Vector2d planar(flow[slice.u], flow[slice.v]);
+                const double norm = planar.norm();
+                if (norm < 0.2)
+                    continue;
+                // Pixel direction: v is up, rows go down.
+                const Eigen::Vector2d direction(planar.x() / norm, -planar.y() / norm);
+                const double length = 0.8 * stride * h * view.scale * std::min(norm, 1.0);
+                const Eigen::Vector2d centre = project(view, p);
+                const Eigen::Vector2d tail = centre - 0.5 * length * direction,
+                                      head = centre + 0.5 * length * direction;
+                out << "<line class=\"arrow\" x1=\"" << num(tail.x()) << "\" y1=\"" << num(tail.y()) << "\" x2=\""
+                    << num(head.x()) << "\" y2=\"" << num(head.y()) << "\" marker-end=\"url(#ompl_ip-arrow-head)\"/>\n";
+            }
+        out << "</g>\n";
+    }
+
+    /** \e streamline projected into \e view, as a white line on a dark one. */
+    void writeStreamline(std::ostringstream &out, const FieldView &view, const std::vector<Eigen::Vector3d> &streamline)
+    {
+        std::vector<Eigen::Vector2d> points{project(view, streamline.front())};
+        for (std::size_t i = 1; i < streamline.size(); ++i)
+        {
+            const Eigen::Vector2d q = project(view, streamline[i]);
+            if ((q - points.back()).norm() >= 1.5 || i + 1 == streamline.size())
+                points.push_back(q);
+        }
+        const std::string list = pointList(points);
+        out << "<g class=\"streamline\" fill=\"none\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n"
+            << "<polyline points=\"" << list << "\" stroke=\"#141414\" stroke-width=\"3.6\"/>\n"
+            << "<polyline points=\"" << list << "\" stroke=\"white\" stroke-width=\"1.8\"/>\n</g>\n";
+    }
+
+    /** The legend of a field picture: what it draws. */
+    std::vector<LegendEntry> fieldLegend(const ompl_ip::Scene &scene, const ompl_ip::FieldPictureOptions &options,
+                                         unsigned int dimension, bool streamline, bool anyUnreached, bool allFinite)
+    {
+        std::vector<LegendEntry> legend;
+        legend.push_back({12.0, dotKey(FIELD_GOAL_FILL), "goal"});
+        if (options.start)
+            legend.push_back({12.0, dotKey(START_FILL), "start"});
+        if (streamline)
+        {
+            legend.push_back({24.0,
+                              [](double x, double y)
+                              {
+                                  return "<path d=\"M" + num(x) + ',' + num(y) +
+                                         "h24\" stroke=\"#141414\" stroke-width=\"3.6\"/>\n<path d=\"M" + num(x) + ',' +
+                                         num(y) + "h24\" stroke=\"white\" stroke-width=\"1.8\"/>\n";
+                              },
+                              dimension == 3 ? "streamline of the flow (projected)" : "streamline of the flow"});
+        }
+        if (options.arrowsPerSide > 0)
+            legend.push_back(
+                {24.0,
+                 [](double x, double y)
+                 {
+                     return "<line x1=\"" + num(x + 2.0) + "\" y1=\"" + num(y) + "\" x2=\"" + num(x + 22.0) +
+                            "\" y2=\"" + num(y) + "\" stroke=\"" + ARROW_COLOUR +
+                            "\" stroke-width=\"1.2\" marker-end=\"url(#ompl_ip-arrow-head)\"/>\n";
+                 },
+                 dimension == 3 ? "flow -grad(phi)/|grad(phi)| (projected)" : "flow -grad(phi)/|grad(phi)|"});
+        if (options.contourCount > 0)
+            legend.push_back({24.0,
+                              [](double x, double y)
+                              {
+                                  return "<rect x=\"" + num(x) + "\" y=\"" + num(y - 6.0) +
+                                         "\" width=\"24\" height=\"12\" fill=\"" + fieldColour(0.2) +
+                                         "\"/>\n<path d=\"M" + num(x) + ',' + num(y) +
+                                         "h24\" stroke=\"white\" stroke-opacity=\"0.7\"/>\n";
+                              },
+                              "iso-distance line"});
+        if (!scene.obstacles().empty())
+            legend.push_back({12.0, swatchKey(OBSTACLE_FILL, OBSTACLE_STROKE), "obstacle"});
+        legend.push_back({12.0, swatchKey(FIELD_BLOCKED_COLOUR, "none"), "blocked grid node (inflated obstacle)"});
+        if (anyUnreached)
+            legend.push_back({12.0, swatchKey(FIELD_UNREACHABLE_COLOUR, "#a0a0a0"), "not reached from the goal"});
+        if (!allFinite)
+            legend.push_back(
+                {12.0, swatchKey(FIELD_NOT_FINITE_COLOUR, "none"), "distance not finite (the solve failed)"});
+
+        return legend;
+    }
+}  // namespace
+
 std::string ompl_ip::renderFieldSvg(const Scene &scene, const GeodesicField &field, const FieldPictureOptions &options)
 {
     requireMatching(scene, field);
@@ -77,48 +186,8 @@ std::string ompl_ip::renderFieldSvg(const Scene &scene, const GeodesicField &fie
     }
 
     // The legend goes below the plots; its height is known once its lines are placed.
-    std::vector<LegendEntry> legend;
-    legend.push_back({12.0, dotKey(FIELD_GOAL_FILL), "goal"});
-    if (options.start)
-        legend.push_back({12.0, dotKey(START_FILL), "start"});
-    if (streamline.size() >= 2)
-    {
-        legend.push_back({24.0,
-                          [](double x, double y)
-                          {
-                              return "<path d=\"M" + num(x) + ',' + num(y) +
-                                     "h24\" stroke=\"#141414\" stroke-width=\"3.6\"/>\n<path d=\"M" + num(x) + ',' +
-                                     num(y) + "h24\" stroke=\"white\" stroke-width=\"1.8\"/>\n";
-                          },
-                          grid.dimension == 3 ? "streamline of the flow (projected)" : "streamline of the flow"});
-    }
-    if (options.arrowsPerSide > 0)
-        legend.push_back(
-            {24.0,
-             [](double x, double y)
-             {
-                 return "<line x1=\"" + num(x + 2.0) + "\" y1=\"" + num(y) + "\" x2=\"" + num(x + 22.0) + "\" y2=\"" +
-                        num(y) + "\" stroke=\"" + ARROW_COLOUR +
-                        "\" stroke-width=\"1.2\" marker-end=\"url(#ompl_ip-arrow-head)\"/>\n";
-             },
-             grid.dimension == 3 ? "flow -grad(phi)/|grad(phi)| (projected)" : "flow -grad(phi)/|grad(phi)|"});
-    if (options.contourCount > 0)
-        legend.push_back({24.0,
-                          [](double x, double y)
-                          {
-                              return "<rect x=\"" + num(x) + "\" y=\"" + num(y - 6.0) +
-                                     "\" width=\"24\" height=\"12\" fill=\"" + fieldColour(0.2) + "\"/>\n<path d=\"M" +
-                                     num(x) + ',' + num(y) + "h24\" stroke=\"white\" stroke-opacity=\"0.7\"/>\n";
-                          },
-                          "iso-distance line"});
-    if (!scene.obstacles().empty())
-        legend.push_back({12.0, swatchKey(OBSTACLE_FILL, OBSTACLE_STROKE), "obstacle"});
-    legend.push_back({12.0, swatchKey(FIELD_BLOCKED_COLOUR, "none"), "blocked grid node (inflated obstacle)"});
-    if (anyUnreached)
-        legend.push_back({12.0, swatchKey(FIELD_UNREACHABLE_COLOUR, "#a0a0a0"), "not reached from the goal"});
-    if (!distances.allFinite())
-        legend.push_back({12.0, swatchKey(FIELD_NOT_FINITE_COLOUR, "none"), "distance not finite (the solve failed)"});
-
+    std::vector<LegendEntry> legend =
+        fieldLegend(scene, options, grid.dimension, streamline.size() >= 2, anyUnreached, distances.allFinite());
     const double height = std::ceil(placeLegend(legend, bottom, width));
 
     std::ostringstream out;
@@ -142,49 +211,9 @@ std::string ompl_ip::renderFieldSvg(const Scene &scene, const GeodesicField &fie
                 << "\" fill=\"none\" stroke=\"white\" stroke-opacity=\"0.7\" stroke-width=\"0.9\"/>\n";
         writeObstacles(out, scene, plot);
         if (options.arrowsPerSide > 0)
-        {
-            const int stride = std::max(
-                1, static_cast<int>(std::lround(std::max(slice.nu(), slice.nv()) / double(options.arrowsPerSide))));
-            out << "<g class=\"flow\" stroke=\"" << ARROW_COLOUR
-                << "\" stroke-width=\"1.2\" stroke-linecap=\"round\">\n";
-            for (int b = stride / 2; b < slice.nv(); b += stride)
-                for (int a = stride / 2; a < slice.nu(); a += stride)
-                {
-                    const std::size_t node = slice.index(a, b);
-                    if (!colouring.reached(node) || distances[node] < h)
-                        continue;
-                    const Eigen::Vector3d p = slice.position(a, b);
-                    const Eigen::Vector3d flow = field.flow(p);
-                    const Eigen::Vector2d planar(flow[slice.u], flow[slice.v]);
-                    const double norm = planar.norm();
-                    if (norm < 0.2)
-                        continue;
-                    // Pixel direction: v is up, rows go down.
-                    const Eigen::Vector2d direction(planar.x() / norm, -planar.y() / norm);
-                    const double length = 0.8 * stride * h * view.scale * std::min(norm, 1.0);
-                    const Eigen::Vector2d centre = project(view, p);
-                    const Eigen::Vector2d tail = centre - 0.5 * length * direction,
-                                          head = centre + 0.5 * length * direction;
-                    out << "<line class=\"arrow\" x1=\"" << num(tail.x()) << "\" y1=\"" << num(tail.y()) << "\" x2=\""
-                        << num(head.x()) << "\" y2=\"" << num(head.y())
-                        << "\" marker-end=\"url(#ompl_ip-arrow-head)\"/>\n";
-                }
-            out << "</g>\n";
-        }
+            writeFlowArrows(out, plot, field, colouring, options.arrowsPerSide);
         if (streamline.size() >= 2)
-        {
-            std::vector<Eigen::Vector2d> points{project(view, streamline.front())};
-            for (std::size_t i = 1; i < streamline.size(); ++i)
-            {
-                const Eigen::Vector2d q = project(view, streamline[i]);
-                if ((q - points.back()).norm() >= 1.5 || i + 1 == streamline.size())
-                    points.push_back(q);
-            }
-            const std::string list = pointList(points);
-            out << "<g class=\"streamline\" fill=\"none\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n"
-                << "<polyline points=\"" << list << "\" stroke=\"#141414\" stroke-width=\"3.6\"/>\n"
-                << "<polyline points=\"" << list << "\" stroke=\"white\" stroke-width=\"1.8\"/>\n</g>\n";
-        }
+            writeStreamline(out, view, streamline);
         if (options.start)
             writeDot(out, view, *options.start, "start", START_FILL);
         writeDot(out, view, field.goal(), "goal", FIELD_GOAL_FILL);
