@@ -67,6 +67,85 @@ namespace
         return std::dynamic_pointer_cast<ompl_ip::InteriorPoint>(planner) ||
                std::dynamic_pointer_cast<ompl_ip::SeededInteriorPoint>(planner);
     }
+
+    /** The planners to run: --planners, else the cfg's [planner] section (an entry no planner of ours or OMPL's
+        makes is skipped with a warning, as OMPL.app's benchmark skips it); each named by its full specification so
+        that the log tells configurations apart. */
+    std::vector<ompl_ip::PlannerSpec> benchmarkPlanners(const ompl_ip::Problem &problem, const po::variables_map &vm)
+    {
+        using namespace ompl_ip;
+        std::vector<PlannerSpec> specs;
+        if (vm.count("planners"))
+        {
+            for (const std::string &s : splitSpecs(vm["planners"].as<std::string>()))
+                specs.push_back(PlannerSpec::parse(s));
+        }
+        else
+            for (const PlannerConfiguration &configuration : problem.planners)
+            {
+                // As OMPL.app's benchmark, a [planner] entry it cannot make is skipped (with a warning here).
+                if (!PlannerRegistry::instance().has(configuration.planner))
+                {
+                    OMPL_WARN("%s:%d: [planner] %s: not a geometric planner ompl_ip knows, skipped",
+                              problem.file.c_str(), configuration.line, configuration.planner.c_str());
+                    continue;
+                }
+                PlannerSpec spec;
+                spec.name = PlannerRegistry::instance().canonicalName(configuration.planner);
+                spec.parameters = configuration.parameters;
+                spec.label = configuration.label;
+                specs.push_back(spec);
+            }
+        return specs;
+    }
+
+    /** Our properties of one run: the optimizer's iterations and phases; for an exact solution, OMPL's simplifier
+        on OMPL's planners' paths (\e simplify), the repair of what discrete checking let clip a corner, and every
+        metric of the final path. */
+    void recordRun(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run,
+                   const ompl::base::SpaceInformationPtr &si, const ompl_ip::Problem &problem,
+                   const ompl_ip::PathRepair &repairer, bool simplify, double timeLimit)
+    {
+        using namespace ompl_ip;
+        const ompl::base::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
+        const bool exact = pdef->hasExactSolution();
+        run["independently valid BOOLEAN"] = "0";
+        if (auto ip = std::dynamic_pointer_cast<InteriorPoint>(planner))
+            run["ipopt iterations INTEGER"] = ip->getPlannerProgressProperties().at("iterations INTEGER")();
+        if (auto seeded = std::dynamic_pointer_cast<SeededInteriorPoint>(planner))
+        {
+            run["ipopt iterations INTEGER"] = seeded->getPlannerProgressProperties().at("iterations INTEGER")();
+            run["seed time REAL"] = text(seeded->phaseTimes().first);
+            run["refine time REAL"] = text(seeded->phaseTimes().second);
+        }
+        if (!exact || !pdef->getSolutionPath())
+            return;
+        ompl::geometric::PathGeometric path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        ompl::geometric::PathGeometric unsimplified(si);  // empty unless simplified
+        double simplifyTime = 0.0;
+        if (simplify && !ours(planner))
+        {
+            unsimplified = path;
+            const ompl::time::point begin = ompl::time::now();
+            ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, timeLimit);
+            simplifyTime = ompl::time::seconds(ompl::time::now() - begin);
+        }
+        // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: such
+        // stretches get exactly checked detours (as `ompl_ip plan` does), then every metric is measured.
+        const RepairResult repair = repairer.repairSimplified(
+            path, unsimplified,
+            [&] { return ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)); });
+        const PathMetrics metrics = measurePath(si, problem.scene, path);
+        run["repair time REAL"] = text(repair.time);
+        run["repaired segments INTEGER"] = std::to_string(repair.repairedSegments);
+        run["unsimplified BOOLEAN"] = repair.reverted ? "1" : "0";
+        run["postprocessing time REAL"] = text(simplifyTime);
+        run["final length REAL"] = text(metrics.length);
+        run["final smoothness REAL"] = text(metrics.smoothness);
+        run["minimum clearance REAL"] = text(metrics.minClearance);
+        run["acceleration cost REAL"] = text(metrics.accelerationCost);
+        run["independently valid BOOLEAN"] = metrics.valid ? "1" : "0";
+    }
 }  // namespace
 
 int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
@@ -114,29 +193,7 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
     else if (settings.output)
         log = (std::filesystem::path(problem.file).parent_path() / *settings.output).string();
 
-    // The planners, each named by its full specification so that the log tells configurations apart.
-    std::vector<PlannerSpec> specs;
-    if (vm.count("planners"))
-    {
-        for (const std::string &s : splitSpecs(vm["planners"].as<std::string>()))
-            specs.push_back(PlannerSpec::parse(s));
-    }
-    else
-        for (const PlannerConfiguration &configuration : problem.planners)
-        {
-            // As OMPL.app's benchmark, a [planner] entry it cannot make is skipped (with a warning here).
-            if (!PlannerRegistry::instance().has(configuration.planner))
-            {
-                OMPL_WARN("%s:%d: [planner] %s: not a geometric planner ompl_ip knows, skipped", problem.file.c_str(),
-                          configuration.line, configuration.planner.c_str());
-                continue;
-            }
-            PlannerSpec spec;
-            spec.name = PlannerRegistry::instance().canonicalName(configuration.planner);
-            spec.parameters = configuration.parameters;
-            spec.label = configuration.label;
-            specs.push_back(spec);
-        }
+    const std::vector<PlannerSpec> specs = benchmarkPlanners(problem, vm);
     if (specs.empty())
         throw InputError(problem.file + ": no planners (give --planners or a [planner] section)");
 
@@ -170,48 +227,8 @@ int ompl_ip::cli::benchmark(const std::vector<std::string> &arguments)
                          planner->getName().c_str());
             std::fflush(stderr);
         });
-    benchmark.setPostRunEvent(
-        [&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
-        {
-            const ompl::base::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
-            const bool exact = pdef->hasExactSolution();
-            run["independently valid BOOLEAN"] = "0";
-            if (auto ip = std::dynamic_pointer_cast<InteriorPoint>(planner))
-                run["ipopt iterations INTEGER"] = ip->getPlannerProgressProperties().at("iterations INTEGER")();
-            if (auto seeded = std::dynamic_pointer_cast<SeededInteriorPoint>(planner))
-            {
-                run["ipopt iterations INTEGER"] = seeded->getPlannerProgressProperties().at("iterations INTEGER")();
-                run["seed time REAL"] = text(seeded->phaseTimes().first);
-                run["refine time REAL"] = text(seeded->phaseTimes().second);
-            }
-            if (!exact || !pdef->getSolutionPath())
-                return;
-            ompl::geometric::PathGeometric path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-            ompl::geometric::PathGeometric unsimplified(si);  // empty unless simplified
-            double simplifyTime = 0.0;
-            if (simplify && !ours(planner))
-            {
-                unsimplified = path;
-                const ompl::time::point begin = ompl::time::now();
-                ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, timeLimit);
-                simplifyTime = ompl::time::seconds(ompl::time::now() - begin);
-            }
-            // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: such
-            // stretches get exactly checked detours (as `ompl_ip plan` does), then every metric is measured.
-            const RepairResult repair = repairer.repairSimplified(
-                path, unsimplified,
-                [&] { return ompl::base::timedPlannerTerminationCondition(std::max(1.0, 0.1 * timeLimit)); });
-            const PathMetrics metrics = measurePath(si, problem.scene, path);
-            run["repair time REAL"] = text(repair.time);
-            run["repaired segments INTEGER"] = std::to_string(repair.repairedSegments);
-            run["unsimplified BOOLEAN"] = repair.reverted ? "1" : "0";
-            run["postprocessing time REAL"] = text(simplifyTime);
-            run["final length REAL"] = text(metrics.length);
-            run["final smoothness REAL"] = text(metrics.smoothness);
-            run["minimum clearance REAL"] = text(metrics.minClearance);
-            run["acceleration cost REAL"] = text(metrics.accelerationCost);
-            run["independently valid BOOLEAN"] = metrics.valid ? "1" : "0";
-        });
+    benchmark.setPostRunEvent([&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run)
+                              { recordRun(planner, run, si, problem, repairer, simplify, timeLimit); });
 
     ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, runs, 0.05, false, false, false);
     benchmark.benchmark(request);
