@@ -80,6 +80,132 @@ namespace
             return std::nullopt;
         }
     }
+
+    /** What one plan call found, for its outputs. */
+    struct PlanReport
+    {
+        const ompl_ip::Problem &problem;
+        const ompl::base::PlannerPtr &planner;
+        const ompl_ip::PlannerSpec &spec;
+        const ompl::base::ProblemDefinitionPtr &pdef;
+        ompl::base::PlannerStatus status;
+        bool exact, valid;
+        double loadTime, setupTime, solveTime, simplifyDuration;
+        const ompl::geometric::PathGeometric &path;
+        const ompl_ip::RepairResult &repair;
+    };
+
+    /** The picture of --svg: the scene, the goal (set), the path, and with --svg-field the planner's field. */
+    void drawPlan(const PlanReport &r, const po::variables_map &vm, const Eigen::Isometry3d &goalPose)
+    {
+        using namespace ompl_ip;
+        SvgDrawing drawing;
+        if (vm.count("svg-field"))
+            drawing.field = pictureField(r.planner, r.problem.scene);
+        drawing.scene = r.problem.scene;
+        drawing.start = r.problem.start;
+        drawing.goal = goalPose;
+        drawing.goalSet = r.problem.goalSet;
+        for (std::size_t i = 0; i < r.path.getStateCount(); ++i)
+            drawing.path.push_back(rigid_body::stateToPose(r.path.getState(i), r.problem.scene->dimension()));
+        char title[256];
+        std::snprintf(title, sizeof(title), "%s: %s, %s, %.3f s, length %.3f", r.problem.name.c_str(),
+                      r.planner->getName().c_str(), r.valid ? "exact, valid" : r.status.asString().c_str(), r.solveTime,
+                      r.path.getStateCount() ? r.path.length() : 0.0);
+        drawing.title = title;
+        writeSvg(vm["svg"].as<std::string>(), drawing);
+    }
+
+    /** One line of text, or with --json one JSON object, on standard output. */
+    void printPlan(const PlanReport &r, const po::variables_map &vm)
+    {
+        using namespace ompl_ip;
+        if (!vm.count("json"))
+            std::printf(
+                "%s: %s, %s; load %.3f s, setup %.3f s (before the limit), solve %.3f s, simplify %.3f s, repair "
+                "%.3f s; length %.4g, minimum clearance %.4g, %zu states\n",
+                r.problem.name.c_str(), r.planner->getName().c_str(),
+                r.valid   ? "exact, independently valid"
+                : r.exact ? ("exact but INVALID: " + r.repair.reason).c_str()
+                          : r.status.asString().c_str(),
+                r.loadTime, r.setupTime, r.solveTime, r.simplifyDuration, r.repair.time,
+                r.path.getStateCount() ? r.path.length() : NAN, r.repair.verification.minClearance,
+                r.path.getStateCount());
+        else
+        {
+            JsonObject json;
+            json.add("problem", r.problem.name)
+                .add("planner", r.planner->getName())
+                .add("planner_spec", r.spec.str())
+                .add("status", r.status.asString())
+                .add("solved", static_cast<bool>(r.status))
+                .add("exact", r.exact)
+                .add("valid", r.valid)
+                .add("time", r.solveTime)
+                .add("load_time", r.loadTime)
+                .add("setup_time", r.setupTime)
+                .add("simplify_time", r.simplifyDuration)
+                .add("repair_time", r.repair.time)
+                .add("repaired_segments", static_cast<long long>(r.repair.repairedSegments))
+                .add("unsimplified", r.repair.reverted)
+                .add("length", r.path.getStateCount() ? r.path.length() : NAN)
+                .add("smoothness",
+                     r.path.getStateCount() > 2 ? r.path.smoothness() : (r.path.getStateCount() ? 0.0 : NAN))
+                .add("clearance_min", r.repair.verification.minClearance)
+                .add("states", static_cast<long long>(r.path.getStateCount()))
+                .add("iterations", integerProperty(*r.planner, "iterations INTEGER"))
+                .add("rounds", integerProperty(*r.planner, "rounds INTEGER"))
+                .add("goal_distance", r.pdef->hasSolution() ? r.pdef->getSolutionDifference() : NAN)
+                .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
+            // Which part gave the path: SeededInteriorPoint's "seed", "refinement", "direct" or "direct, shortcut";
+            // InteriorPoint's is "direct"; another planner's its own name.
+            if (auto seeded = std::dynamic_pointer_cast<SeededInteriorPoint>(r.planner))
+                json.add("source", seeded->lastSource());
+            else if (std::dynamic_pointer_cast<InteriorPoint>(r.planner))
+                json.add("source", r.exact ? "direct" : "");
+            else
+                json.add("source", r.planner->getName());
+            if (!r.repair.reason.empty())
+                json.add("invalid_reason", r.repair.reason);
+            std::cout << json.str() << std::endl;
+        }
+    }
+
+    /** The problem definition of \e problem in \e si, to \e goalPose, with the cfg's objective. */
+    ompl::base::ProblemDefinitionPtr problemDefinition(const ompl_ip::Problem &problem,
+                                                       const ompl::base::SpaceInformationPtr &si,
+                                                       const Eigen::Isometry3d &goalPose)
+    {
+        const unsigned int dim = problem.scene->dimension();
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        ompl::base::ScopedState<> start(si), goal(si);
+        ompl_ip::rigid_body::poseToState(problem.start, start.get(), dim);
+        ompl_ip::rigid_body::poseToState(goalPose, goal.get(), dim);
+        pdef->setStartAndGoalStates(start, goal, problem.threshold.value_or(std::numeric_limits<double>::epsilon()));
+        if (const ompl::base::OptimizationObjectivePtr objective = ompl_ip::problemObjective(problem, si))
+            pdef->setOptimizationObjective(objective);
+        return pdef;
+    }
+
+    /** The solution of \e pdef into \e path, simplified by OMPL's simplifier for \e simplifyTime when it is exact
+        and the planner is OMPL's, or ours and \e asked (our optimizer's paths are smooth already: OMPL's
+        shortcutting would make them polylines again); the path before it in \e unsimplified. The seconds it
+        took. */
+    double solutionPath(const ompl::base::PlannerPtr &planner, const ompl::base::ProblemDefinitionPtr &pdef, bool exact,
+                        double simplifyTime, bool asked, ompl::geometric::PathGeometric &path,
+                        ompl::geometric::PathGeometric &unsimplified)
+    {
+        path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        const bool ours = std::dynamic_pointer_cast<ompl_ip::InteriorPoint>(planner) != nullptr ||
+                          std::dynamic_pointer_cast<ompl_ip::SeededInteriorPoint>(planner) != nullptr;
+        if (!exact || !(simplifyTime > 0.0) || (ours && !asked))
+            return 0.0;
+        unsimplified = path;
+        const ompl::time::point begin = ompl::time::now();
+        ompl::geometric::PathSimplifier(planner->getSpaceInformation(), pdef->getGoal()).simplify(path, simplifyTime);
+        return ompl::time::seconds(ompl::time::now() - begin);
+    }
+
 }  // namespace
 
 int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
@@ -130,13 +256,7 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     auto si = spaceInformation(problem, vm);
     ompl::base::PlannerPtr planner = PlannerRegistry::instance().create(spec, si);
 
-    auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-    ompl::base::ScopedState<> start(si), goal(si);
-    rigid_body::poseToState(problem.start, start.get(), dim);
-    rigid_body::poseToState(goalPose, goal.get(), dim);
-    pdef->setStartAndGoalStates(start, goal, problem.threshold.value_or(std::numeric_limits<double>::epsilon()));
-    if (const ompl::base::OptimizationObjectivePtr objective = problemObjective(problem, si))
-        pdef->setOptimizationObjective(objective);
+    const ompl::base::ProblemDefinitionPtr pdef = problemDefinition(problem, si, goalPose);
     planner->setProblemDefinition(pdef);
     const double loadTime = ompl::time::seconds(ompl::time::now() - loadBegin);
     // What the planner builds per problem (heat method, distance grid) is built here, before the time limit.
@@ -156,20 +276,8 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
     double simplifyDuration = 0.0;
     const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
     if (pdef->hasSolution())
-    {
-        path = *pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-        // Our optimizer's paths are smooth already: OMPL's shortcutting would make them polylines again, so they
-        // are simplified only when asked explicitly.
-        const bool ours = std::dynamic_pointer_cast<InteriorPoint>(planner) != nullptr ||
-                          std::dynamic_pointer_cast<SeededInteriorPoint>(planner) != nullptr;
-        if (exact && simplifyTime > 0.0 && (!ours || !vm["simplify-time"].defaulted()))
-        {
-            unsimplified = path;
-            const ompl::time::point simplifyBegin = ompl::time::now();
-            ompl::geometric::PathSimplifier(si, pdef->getGoal()).simplify(path, simplifyTime);
-            simplifyDuration = ompl::time::seconds(ompl::time::now() - simplifyBegin);
-        }
-    }
+        simplifyDuration =
+            solutionPath(planner, pdef, exact, simplifyTime, !vm["simplify-time"].defaulted(), path, unsimplified);
     // A path OMPL's discrete motion checking accepted may clip a corner between its checked states: the
     // independent check finds it, and the repair replaces such segments by exactly checked detours (or, where the
     // simplifier's shortcuts cannot be repaired, keeps the planner's own path if that passes).
@@ -180,7 +288,6 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
                   path, unsimplified,
                   [&] { return ompl::base::timedPlannerTerminationCondition(exact ? repairTime : 0.0); })
             : RepairResult{};
-    const PathVerification &verification = repair.verification;
     const bool valid = exact && repair.valid;
     if (exact && !repair.valid)
         OMPL_WARN("%s reported an exact solution that is not accepted: %s", planner->getName().c_str(),
@@ -188,71 +295,10 @@ int ompl_ip::cli::plan(const std::vector<std::string> &arguments)
 
     if (vm.count("path-out") && path.getStateCount() > 0)
         path_file::write(vm["path-out"].as<std::string>(), path, dim);
+    const PlanReport report{problem,   planner,          spec, pdef,  status, exact, valid, loadTime, setupTime,
+                            solveTime, simplifyDuration, path, repair};
     if (vm.count("svg"))
-    {
-        SvgDrawing drawing;
-        if (vm.count("svg-field"))
-            drawing.field = pictureField(planner, problem.scene);
-        drawing.scene = problem.scene;
-        drawing.start = problem.start;
-        drawing.goal = goalPose;
-        drawing.goalSet = problem.goalSet;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            drawing.path.push_back(rigid_body::stateToPose(path.getState(i), dim));
-        char title[256];
-        std::snprintf(title, sizeof(title), "%s: %s, %s, %.3f s, length %.3f", problem.name.c_str(),
-                      planner->getName().c_str(), valid ? "exact, valid" : status.asString().c_str(), solveTime,
-                      path.getStateCount() ? path.length() : 0.0);
-        drawing.title = title;
-        writeSvg(vm["svg"].as<std::string>(), drawing);
-    }
-
-    if (!vm.count("json"))
-        std::printf(
-            "%s: %s, %s; load %.3f s, setup %.3f s (before the limit), solve %.3f s, simplify %.3f s, repair "
-            "%.3f s; length %.4g, minimum clearance %.4g, %zu states\n",
-            problem.name.c_str(), planner->getName().c_str(),
-            valid   ? "exact, independently valid"
-            : exact ? ("exact but INVALID: " + repair.reason).c_str()
-                    : status.asString().c_str(),
-            loadTime, setupTime, solveTime, simplifyDuration, repair.time, path.getStateCount() ? path.length() : NAN,
-            verification.minClearance, path.getStateCount());
-    else
-    {
-        JsonObject json;
-        json.add("problem", problem.name)
-            .add("planner", planner->getName())
-            .add("planner_spec", spec.str())
-            .add("status", status.asString())
-            .add("solved", static_cast<bool>(status))
-            .add("exact", exact)
-            .add("valid", valid)
-            .add("time", solveTime)
-            .add("load_time", loadTime)
-            .add("setup_time", setupTime)
-            .add("simplify_time", simplifyDuration)
-            .add("repair_time", repair.time)
-            .add("repaired_segments", static_cast<long long>(repair.repairedSegments))
-            .add("unsimplified", repair.reverted)
-            .add("length", path.getStateCount() ? path.length() : NAN)
-            .add("smoothness", path.getStateCount() > 2 ? path.smoothness() : (path.getStateCount() ? 0.0 : NAN))
-            .add("clearance_min", verification.minClearance)
-            .add("states", static_cast<long long>(path.getStateCount()))
-            .add("iterations", integerProperty(*planner, "iterations INTEGER"))
-            .add("rounds", integerProperty(*planner, "rounds INTEGER"))
-            .add("goal_distance", pdef->hasSolution() ? pdef->getSolutionDifference() : NAN)
-            .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
-        // Which part gave the path: SeededInteriorPoint's "seed", "refinement", "direct" or "direct, shortcut";
-        // InteriorPoint's is "direct"; another planner's its own name.
-        if (auto seeded = std::dynamic_pointer_cast<SeededInteriorPoint>(planner))
-            json.add("source", seeded->lastSource());
-        else if (std::dynamic_pointer_cast<InteriorPoint>(planner))
-            json.add("source", exact ? "direct" : "");
-        else
-            json.add("source", planner->getName());
-        if (!repair.reason.empty())
-            json.add("invalid_reason", repair.reason);
-        std::cout << json.str() << std::endl;
-    }
+        drawPlan(report, vm, goalPose);
+    printPlan(report, vm);
     return valid ? SUCCESS : NO_SOLUTION;
 }
