@@ -10,7 +10,7 @@
 #include "ompl_ip/geodesic/GridShortestPaths.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/io/ProblemFile.h"
-#include "ompl_ip/util/AllocatorSettings.h"
+#include "common/GoogleBenchmarkMain.h"
 
 #include <ompl/util/Console.h>
 
@@ -131,13 +131,10 @@ BENCHMARK_CAPTURE(freeCube, distance_only_64, false)->Unit(benchmark::kMilliseco
 
 int main(int argc, char **argv)
 {
-    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    printAccuracy("planar_narrow");
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return benchmark_common::runGoogleBenchmarks(argc, argv,
+                                                 []
+                                                 {
+                                                     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+                                                     printAccuracy("planar_narrow");
+                                                 });
 }

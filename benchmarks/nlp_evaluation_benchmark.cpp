@@ -6,7 +6,7 @@
 
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/MotionProblem.h"
-#include "ompl_ip/util/AllocatorSettings.h"
+#include "common/GoogleBenchmarkMain.h"
 
 #include <benchmark/benchmark.h>
 
@@ -91,11 +91,5 @@ BENCHMARK(CartesianMazeSE3)
 
 int main(int argc, char **argv)
 {
-    ompl_ip::keepAllocatorWorkspace();  // opt-in, before any factorization (ompl_ip/util/AllocatorSettings.h)
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return benchmark_common::runGoogleBenchmarks(argc, argv, [] {});
 }

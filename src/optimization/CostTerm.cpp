@@ -3,7 +3,8 @@
 
 #include <cmath>
 
-ompl_ip::CostTerm::CostTerm(std::string name, double weight) : name_(std::move(name)), weight_(weight)
+ompl_ip::CostTerm::CostTerm(std::string name, double weight) : TrajectoryTerm(std::move(name)), weight_(weight)
 {
-    OMPL_IP_REQUIRE(weight >= 0.0 && std::isfinite(weight), "The weight of cost term " + name_ + " must be >= 0");
+    OMPL_IP_REQUIRE(weight >= 0.0 && std::isfinite(weight),
+                    "The weight of cost term " + TrajectoryTerm::name() + " must be >= 0");
 }

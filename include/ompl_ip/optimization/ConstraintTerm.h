@@ -1,8 +1,7 @@
 #ifndef OMPL_IP_OPTIMIZATION_CONSTRAINT_TERM_
 #define OMPL_IP_OPTIMIZATION_CONSTRAINT_TERM_
 
-#include "ompl_ip/optimization/TermData.h"
-#include "ompl_ip/optimization/TrajectoryEvaluation.h"
+#include "ompl_ip/optimization/TrajectoryTerm.h"
 
 #include <cstdint>
 #include <memory>
@@ -15,15 +14,11 @@ namespace ompl_ip
 
         Like CostTerm, a constraint declares its Jacobian entries once and writes values in that order, so the
         NLP's sparsity pattern is fixed (the active keypoint or obstacle may change; the pattern does not). */
-    class ConstraintTerm
+    class ConstraintTerm : public TrajectoryTerm
     {
     public:
         /** \brief A constraint block called \e name. */
-        explicit ConstraintTerm(std::string name) : name_(std::move(name)) {}
-        virtual ~ConstraintTerm() = default;
-
-        /** \brief The block's name (for messages and tests). */
-        const std::string &name() const { return name_; }
+        explicit ConstraintTerm(std::string name) : TrajectoryTerm(std::move(name)) {}
 
         /** \brief The number of rows. */
         virtual unsigned int rowCount() const = 0;
@@ -35,25 +30,6 @@ namespace ompl_ip
 
         /** \brief Lower and upper bounds of every row (+-infinity allowed). */
         virtual void bounds(double *lower, double *upper) const = 0;
-
-        /** \brief Append the Jacobian's entries as (row, variable column) pairs, in evaluation order. */
-        virtual void pattern(std::vector<int> &rows, std::vector<int> &columns) const = 0;
-
-        /** \brief The term's data for one NLP (TermData): its scratch and caches, passed to every evaluate() and
-            curvature() of that NLP. */
-        virtual std::unique_ptr<TermData> createData() const { return std::make_unique<TermData>(); }
-
-        /** \brief Write the values and, when \e jacobian is not null, the Jacobian values in pattern order;
-            \e data is what createData() made. */
-        virtual void evaluate(const TrajectoryEvaluation &evaluation, TermData &data, double *values,
-                              double *jacobian) const = 0;
-
-        /** \brief evaluate() with data of its own (allocates it: for one-off evaluations and tests). */
-        void evaluateOnce(const TrajectoryEvaluation &evaluation, double *values, double *jacobian) const
-        {
-            const std::unique_ptr<TermData> data = createData();
-            evaluate(evaluation, *data, values, jacobian);
-        }
 
         /** \brief Whether the block adds curvature to the Hessian of the Lagrangian (curvature()). */
         virtual bool hasCurvature() const { return false; }
@@ -68,10 +44,6 @@ namespace ompl_ip
                                const double * /*multipliers*/, double * /*values*/) const
         {
         }
-
-    private:
-        /** \brief Name. */
-        std::string name_;
     };
 
     /** \brief Shared pointer to a constraint term. */
