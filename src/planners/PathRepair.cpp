@@ -121,28 +121,16 @@ namespace
         std::size_t segment;
         double fraction;
     };
-}  // namespace
 
-ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc,
-                                                  double segmentTime) const
-{
-    const ompl::time::point begin = ompl::time::now();
-    RepairResult result;
-    // Each detour removes one clipped stretch; the cap only guards against a checker disagreement.
-    const std::size_t maxRepairs = 4 * path.getStateCount() + 16;
-    const double fine = acceptance_.verifier().keypointStep();
-    const og::PathGeometric given = path;  // what is left when the path cannot be made acceptable
-    ob::ScopedState<> before(si_), after(si_);
-    auto stateAt = [&](const Position &p, ob::State *out)
-    { si_->getStateSpace()->interpolate(path.getState(p.segment), path.getState(p.segment + 1), p.fraction, out); };
-    // Moves \e p along the path by \e distance of robot displacement (negative: backwards), across vertices; false at
-    // either end of the path.
-    auto move = [&](Position &p, double distance)
+    /** Moves \e p along \e path by \e distance of robot displacement (\e verifier's; negative: backwards), across
+        vertices; false at either end of the path. */
+    bool movePosition(const ompl_ip::PathVerifier &verifier, const og::PathGeometric &path, Position &p,
+                      double distance)
     {
         while (distance != 0.0)
         {
-            const double length = std::max(
-                acceptance_.verifier().displacement(path.getState(p.segment), path.getState(p.segment + 1)), 1e-12);
+            const double length =
+                std::max(verifier.displacement(path.getState(p.segment), path.getState(p.segment + 1)), 1e-12);
             const double target = p.fraction + distance / length;
             if (target >= 0.0 && target <= 1.0)
             {
@@ -173,7 +161,44 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
             }
         }
         return true;
-    };
+    }
+
+    /** \e path with the stretch from \e from to \e to replaced by \e before, the inner states of \e detour, and
+        \e after, without the duplicates an end at a vertex leaves. */
+    og::PathGeometric splice(const ompl::base::SpaceInformationPtr &si, const og::PathGeometric &path,
+                             const Position &from, const Position &to, const ompl::base::State *before,
+                             const ompl::base::State *after, const og::PathGeometric &detour)
+    {
+        og::PathGeometric repaired(si);
+        for (std::size_t i = 0; i <= from.segment; ++i)
+            repaired.append(path.getState(i));
+        repaired.append(before);
+        for (std::size_t i = 1; i + 1 < detour.getStateCount(); ++i)
+            repaired.append(detour.getState(i));
+        repaired.append(after);
+        for (std::size_t i = to.segment + 1; i < path.getStateCount(); ++i)
+            repaired.append(path.getState(i));
+        og::PathGeometric cleaned(si);
+        for (std::size_t i = 0; i < repaired.getStateCount(); ++i)
+            if (i == 0 || si->distance(repaired.getState(i), cleaned.getState(cleaned.getStateCount() - 1)) > 0.0)
+                cleaned.append(repaired.getState(i));
+        return cleaned;
+    }
+}  // namespace
+
+ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc,
+                                                  double segmentTime) const
+{
+    const ompl::time::point begin = ompl::time::now();
+    RepairResult result;
+    // Each detour removes one clipped stretch; the cap only guards against a checker disagreement.
+    const std::size_t maxRepairs = 4 * path.getStateCount() + 16;
+    const double fine = acceptance_.verifier().keypointStep();
+    const og::PathGeometric given = path;  // what is left when the path cannot be made acceptable
+    ob::ScopedState<> before(si_), after(si_);
+    auto stateAt = [&](const Position &p, ob::State *out)
+    { si_->getStateSpace()->interpolate(path.getState(p.segment), path.getState(p.segment + 1), p.fraction, out); };
+    auto move = [&](Position &p, double distance) { return movePosition(acceptance_.verifier(), path, p, distance); };
     // A state to detour from or to: valid and, for room to move, at least a fine step clear of every obstacle of
     // the scene.
     auto roomy = [&](const ob::State *s) { return validEverywhere(s) && acceptance_.modelClearance(s) >= fine; };
@@ -224,21 +249,7 @@ ompl_ip::RepairResult ompl_ip::PathRepair::repair(og::PathGeometric &path, const
         }
         if (!local)
             break;
-        og::PathGeometric repaired(si_);
-        for (std::size_t i = 0; i <= from.segment; ++i)
-            repaired.append(path.getState(i));
-        repaired.append(before.get());
-        for (std::size_t i = 1; i + 1 < local->getStateCount(); ++i)
-            repaired.append(local->getState(i));
-        repaired.append(after.get());
-        for (std::size_t i = to.segment + 1; i < path.getStateCount(); ++i)
-            repaired.append(path.getState(i));
-        // Drop the duplicates an end at a vertex leaves.
-        og::PathGeometric cleaned(si_);
-        for (std::size_t i = 0; i < repaired.getStateCount(); ++i)
-            if (i == 0 || si_->distance(repaired.getState(i), cleaned.getState(cleaned.getStateCount() - 1)) > 0.0)
-                cleaned.append(repaired.getState(i));
-        path = cleaned;
+        path = splice(si_, path, from, to, before.get(), after.get(), *local);
         checkedUpTo = from.segment;
         ++result.repairedSegments;
     }
