@@ -1,4 +1,5 @@
 #include "ompl_ip/geodesic/GridRasterization.h"
+#include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/geodesic/MeshDistanceGrid.h"
 #include "ompl_ip/geometry/Scene.h"
 #include "ompl_ip/util/Exception.h"
@@ -70,22 +71,17 @@ ompl_ip::GridOccupancy ompl_ip::rasterizeScene(const Scene &scene, const Regular
                                                int resolution, double inflation, GridRasterization rasterization)
 {
     GridOccupancy occupancy;
-    occupancy.free.assign(grid.size(), 0);
     if (rasterization == GridRasterization::NODE_MARGIN)
     {
         double errorBound = 0.0;
         for (const SignedDistanceFieldPtr &field : scene.obstacleDistances())
             errorBound = std::max(errorBound, field->errorBound());
-        const double threshold = inflation + 0.5 * grid.spacing + errorBound;
-        for (std::size_t v = 0; v < grid.size(); ++v)
-        {
-            const std::array<int, 3> n = grid.node(v);
-            occupancy.free[v] = scene.signedDistance(grid.position(n[0], n[1], n[2])) > threshold ? 1 : 0;
-        }
+        occupancy.free = HeatMethodDistance::freeMask(grid, scene, inflation + 0.5 * grid.spacing + errorBound);
         return occupancy;
     }
 
     const std::vector<double> distance = exactNodeDistances(scene, grid, lower, upper, resolution);
+    occupancy.free.resize(grid.size());
     for (std::size_t v = 0; v < grid.size(); ++v)
         occupancy.free[v] = distance[v] > inflation ? 1 : 0;
     const unsigned int dim = grid.dimension;

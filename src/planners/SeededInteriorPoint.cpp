@@ -93,14 +93,14 @@ void ompl_ip::SeededInteriorPoint::prepareDirect()
 {
     if (!direct_)
         direct_ = std::make_shared<InteriorPoint>(si_, scene_);
-    // The refinement's parameters (the user's knobs), but InteriorPoint's own restarts and our initialization:
-    // the direct solve has no path to follow, and restarts and its first trajectory are how it looks for one.
+    // The refinement's parameters (the user's knobs), but the direct solve keeps its own restarts (InteriorPoint's
+    // default: nothing else sets them) and takes our initialization: it has no path to follow, and restarts and its
+    // first trajectory are how it looks for one.
     std::map<std::string, std::string> values;
     refiner_->optimizer().params().getParams(values);
-    const InteriorPoint defaults(si_, scene_);
     for (const auto &[key, value] : values)
-        if (key != "initialization")
-            direct_->params().setParam(key, key == "restarts" ? defaults.params().getParam(key)->getValue() : value);
+        if (key != "restarts" && key != "initialization")
+            direct_->params().setParam(key, value);
     direct_->setInitialization(directInitialization_);
     direct_->setName(getName() + " (direct)");
     directProblem_ = pdef_->clone();
