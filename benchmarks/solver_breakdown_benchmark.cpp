@@ -151,8 +151,9 @@ int main(int argc, char **argv)
     std::printf("Planner: %s; medians over the goal set and the cfg goal (times in ms)\n\n", spec.c_str());
     std::printf(
         "| scene | goals | success | iterations | rounds | solve | Ipopt (MUMPS) | Ipopt (rest) | callbacks | "
-        "NLP builds | planner rest | setup | floor | floor iterations | solve / floor |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "NLPs built (median, most) | NLP build and regions | planner rest | setup | floor | floor iterations | "
+        "solve / floor |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &scene : scenes)
     {
         const ompl_ip::Problem problem =
@@ -160,8 +161,8 @@ int main(int argc, char **argv)
         const unsigned int d = problem.scene->dimension();
         std::vector<Eigen::Isometry3d> goals = problem.goalSet;
         goals.push_back(problem.goal);
-        std::vector<double> iterations, rounds, solve, mumps, ipoptRest, callbacks, builds, rest, setup, floorTime,
-            floorIterations, ratio;
+        std::vector<double> iterations, rounds, solve, mumps, ipoptRest, callbacks, nlps, builds, rest, setup,
+            floorTime, floorIterations, ratio;
         unsigned int successes = 0;
         for (const Eigen::Isometry3d &goalPose : goals)
         {
@@ -196,6 +197,7 @@ int main(int argc, char **argv)
             mumps.push_back(1e3 * b.linearSolver);
             ipoptRest.push_back(1e3 * (b.optimization - b.linearSolver - b.evaluation));
             callbacks.push_back(1e3 * b.evaluation);
+            nlps.push_back(b.nlpBuilds);
             builds.push_back(1e3 * b.build);
             rest.push_back(elapsed - 1e3 * (b.optimization + b.build));
 
@@ -212,11 +214,12 @@ int main(int argc, char **argv)
                              planner->roundCount(), elapsed, 1e3 * seconds, count);
         }
         std::printf(
-            "| %s | %zu | %.2f | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f | "
-            "%.1f |\n",
+            "| %s | %zu | %.2f | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f, %.0f | %.1f | %.1f | %.1f | %.1f | "
+            "%.0f | %.1f |\n",
             scene.c_str(), goals.size(), static_cast<double>(successes) / goals.size(), median(iterations),
-            median(rounds), median(solve), median(mumps), median(ipoptRest), median(callbacks), median(builds),
-            median(rest), median(setup), median(floorTime), median(floorIterations), median(ratio));
+            median(rounds), median(solve), median(mumps), median(ipoptRest), median(callbacks), median(nlps),
+            *std::max_element(nlps.begin(), nlps.end()), median(builds), median(rest), median(setup), median(floorTime),
+            median(floorIterations), median(ratio));
         std::fflush(stdout);
     }
     return 0;

@@ -1,4 +1,5 @@
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
+#include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
 #include "ompl_ip/util/Exception.h"
 
@@ -83,4 +84,44 @@ TEST(PlannerRegistry, RejectsUnknownPlannersAndParametersClearly)
     }
     EXPECT_THROW(registry.create(PlannerSpec::parse("RRT[nope=1]"), si), InputError);
     EXPECT_THROW(registry.create(PlannerSpec::parse("RRT[range=abc]"), si), InputError);
+}
+
+TEST(PlannerRegistry, RetiredInteriorPointParametersNameTheNewWay)
+{
+    auto scene = std::make_shared<Scene>(2, Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1),
+                                         std::vector<OrientedBox>{}, KeypointRobot::bar(2, 0.5, 0.1, 3));
+    auto si = createSpaceInformation(scene);
+    const PlannerRegistry &registry = PlannerRegistry::instance();
+    for (const char *name : {"InteriorPoint", "SeededInteriorPoint"})
+    {
+        const ompl::base::PlannerPtr planner = registry.create(PlannerSpec::parse(name), si);
+        const bool direct = std::string(name) == "InteriorPoint";
+        for (const auto &[key, way] : InteriorPoint::retiredParameters())
+        {
+            SCOPED_TRACE(key);
+            EXPECT_FALSE(planner->params().hasParam(key)) << "a retired parameter is still declared";
+            if (!direct)
+                continue;
+            try
+            {
+                registry.create(PlannerSpec::parse(std::string(name) + "[" + key + "=1]"), si);
+                ADD_FAILURE() << "accepted";
+            }
+            catch (const InputError &e)
+            {
+                EXPECT_NE(std::string(e.what()).find("no longer"), std::string::npos) << e.what();
+                EXPECT_NE(std::string(e.what()).find(way), std::string::npos) << e.what();
+            }
+        }
+    }
+    // A name that never was a parameter is still unknown.
+    try
+    {
+        registry.create(PlannerSpec::parse("InteriorPoint[nope=1]"), si);
+        ADD_FAILURE();
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("has no parameter"), std::string::npos) << e.what();
+    }
 }

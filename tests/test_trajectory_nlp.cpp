@@ -357,33 +357,65 @@ TEST(CollisionConstraint, PerObstacleRowsHoldABodyBetweenOppositeWalls)
         }
 }
 
-TEST(MotionProblem, TrustRegionBoundsEveryVariableAroundTheInitialTrajectory)
+TEST(TrajectoryNlp, RecentredItIsTheProblemBuiltAtTheNewCentreInItsRegion)
 {
     const Problem problem = loadProblem(problems + "cartesian_narrow.cfg");
     const Trajectory initial = Trajectory::straightLine(problem.start, problem.goal, 3, 6);
     MotionProblemSettings settings;
-    settings.trustRadius = 0.1;
     settings.rotationScale = 0.5;
     MotionGoal goal;
     goal.type = MotionGoal::Type::POSE;
     goal.pose = problem.goal;
     const auto nlp = buildMotionProblem(problem.scene, initial, settings, goal);
     const unsigned int n = initial.configurationSize(), N = nlp->variableCount();
+    // A new centre: the steps moved and turned, then re-based (new chart centres), the goal's chart kept.
+    Trajectory centre = initial;
+    for (unsigned int t = 1; t < centre.steps(); ++t)
+        centre.configurations().col(t) += (Eigen::VectorXd(6) << 0.05, -0.03, 0.02, 0.1, -0.2, 0.05).finished();
+    centre.rebase();
+    Eigen::VectorXd radius(n);
+    radius << 0.1, 0.1, 0.1, 0.2, 0.2, 0.2;
+    const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(centre.configurations().data() + n, N);
+    const Eigen::VectorXd r = radius.replicate(centre.steps(), 1);
+    nlp->recentre(centre, x0 - r, x0 + r);
+
     Eigen::VectorXd lower(N), upper(N), x(N);
     nlp->variableBounds(lower.data(), upper.data());
     nlp->initialPoint(x.data());
     for (unsigned int i = 0; i < N; ++i)
     {
-        const double radius = i % n < 3 ? 0.1 : 0.1 / 0.5;
-        const double centre = initial.configurations()(i % n, 1 + i / n);
-        const double boundLow =
-            i % n < 3 ? std::max(centre - radius, problem.scene->lowerBound()[i % n]) : centre - radius;
-        const double boundHigh =
-            i % n < 3 ? std::min(centre + radius, problem.scene->upperBound()[i % n]) : centre + radius;
-        EXPECT_NEAR(lower[i], boundLow, 1e-12) << i;
-        EXPECT_NEAR(upper[i], boundHigh, 1e-12) << i;
-        EXPECT_NEAR(x[i], centre, 1e-12) << i;
+        const bool position = i % n < 3;
+        const double low = position ? std::max(x0[i] - r[i], problem.scene->lowerBound()[i % n]) : x0[i] - r[i];
+        const double high = position ? std::min(x0[i] + r[i], problem.scene->upperBound()[i % n]) : x0[i] + r[i];
+        EXPECT_NEAR(lower[i], low, 1e-12) << i;
+        EXPECT_NEAR(upper[i], high, 1e-12) << i;
+        EXPECT_NEAR(x[i], std::min(std::max(x0[i], low), high), 1e-12) << i;
     }
+    // Its rows and objective are those of the problem built at the new centre, here and at a point nearby.
+    const auto built = buildMotionProblem(problem.scene, centre, settings, goal);
+    ASSERT_EQ(built->constraintCount(), nlp->constraintCount());
+    ASSERT_EQ(built->jacobianNonzeroCount(), nlp->jacobianNonzeroCount());
+    Eigen::VectorXd point = x;
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        nlp->setVariables(point.data());
+        built->setVariables(point.data());
+        Eigen::VectorXd g(nlp->constraintCount()), h(nlp->constraintCount());
+        nlp->constraints(g.data());
+        built->constraints(h.data());
+        EXPECT_LT((g - h).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_NEAR(nlp->objective(), built->objective(), 1e-12 * std::max(1.0, std::abs(built->objective())));
+        std::vector<double> a(nlp->jacobianNonzeroCount()), b(a.size());
+        nlp->jacobianValues(a.data());
+        built->jacobianValues(b.data());
+        for (std::size_t e = 0; e < a.size(); ++e)
+            EXPECT_NEAR(a[e], b[e], 1e-12) << e;
+        point += Eigen::VectorXd::Constant(N, 0.01);
+    }
+    // A centre of another shape, or a region with lower above upper, is refused.
+    EXPECT_THROW(nlp->recentre(Trajectory::straightLine(problem.start, problem.goal, 3, 7), x0 - r, x0 + r),
+                 ompl::Exception);
+    EXPECT_THROW(nlp->recentre(centre, x0 + r, x0 - r), ompl::Exception);
     // Narrowing to an empty box is refused.
     TrajectoryNlp bare(problem.scene->robot(), initial, Eigen::VectorXd::Constant(n, -1.0),
                        Eigen::VectorXd::Constant(n, 1.0));

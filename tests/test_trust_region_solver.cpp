@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -60,8 +61,17 @@ namespace
     {
         Problem problem;
         MotionProblemSettings settings;
+        double radius{0.0};  //!< the planner's first region, in the scene's units
         Trajectory initial{2, 1};
         MotionGoal goal;
+
+        /** The default rounds in the planner's first region. */
+        TrustRegionSettings rounds() const
+        {
+            TrustRegionSettings trustRegion;
+            trustRegion.radius = radius;
+            return trustRegion;
+        }
 
         /** \e configure changes the planner's parameters before its settings are taken. */
         explicit NarrowProblem(const std::string &file = "planar_narrow.cfg",
@@ -73,6 +83,7 @@ namespace
                 configure(*planner);
             initial = planner->firstTrajectory();
             settings = planner->scaledSettings();
+            radius = planner->scaledTrustRegion().radius;
             settings.field = planner->problemField();
             goal = poseGoal(problem, initial);
         }
@@ -84,7 +95,6 @@ TEST(TrajectoryOptimizer, WarmStartResumesAConvergedSolveInAFewIterations)
     const NarrowProblem narrow;
     const Problem &problem = narrow.problem;
     MotionProblemSettings settings = narrow.settings;
-    settings.trustRadius = 0.0;  // one problem, whose optimum the second solve starts from
     const MotionGoal &goal = narrow.goal;
     auto first = buildMotionProblem(problem.scene, narrow.initial, settings, goal);
     IpoptOptions options;
@@ -144,7 +154,7 @@ TEST(TrajectoryNlp, RowKeysAreUniqueAndFollowTheirRowsAcrossRowSets)
     settings.collisionPerObstacle = true;
     const MotionGoal goal = poseGoal(problem, initial);
     auto all = buildMotionProblem(problem.scene, initial, settings, goal);
-    settings.trustRadius = 0.05;  // leaves out the rows of the steps far from the wall
+    settings.collisionReach = 2.0 * std::sqrt(3.0) * 0.05;  // leaves out the rows of the steps far from the wall
     auto near = buildMotionProblem(problem.scene, initial, settings, goal);
     ASSERT_LT(near->constraintCount(), all->constraintCount());
 
@@ -177,7 +187,7 @@ TEST(TrustRegionSolver, WarmAndColdSequencesBothEndAtAValidPathThroughTheSlot)
     auto si = createSpaceInformation(narrow.problem.scene);
     for (const bool warm : {true, false})
     {
-        TrustRegionSettings trustRegion;
+        TrustRegionSettings trustRegion = narrow.rounds();
         trustRegion.warmStart = warm;
         if (!warm)
             trustRegion.coldRoundIterations = 50;  // every round a whole homotopy: the sequence before warm starts
@@ -238,7 +248,7 @@ TEST(TrustRegionSolver, ARoundConvergingInsideItsRegionGoesOnAndIsTheLast)
     for (const double fraction : {0.0, 0.5})
     {
         SCOPED_TRACE(fraction);
-        TrustRegionSettings trustRegion;
+        TrustRegionSettings trustRegion = narrow.rounds();
         trustRegion.interiorFraction = fraction;
         ends[fraction] = solvedSequence(narrow, trustRegion);
     }
@@ -257,7 +267,7 @@ TEST(TrustRegionSolver, ARoundFeasibleAtItsRegionsEdgeEndsThere)
     for (const int edge : {0, 2})
     {
         SCOPED_TRACE(edge);
-        TrustRegionSettings trustRegion;
+        TrustRegionSettings trustRegion = narrow.rounds();
         trustRegion.edgeIterations = edge;
         ends[edge] = solvedSequence(narrow, trustRegion);
     }
@@ -281,7 +291,7 @@ TEST(TrustRegionSolver, StoppedAfterAFeasibleRoundEndReturnsThatRoundEnd)
                                    planner.setTrustRegion(0.2);
                                });
     const IpoptOptions options;
-    TrustRegionSettings rounds;
+    TrustRegionSettings rounds = narrow.rounds();
     rounds.interiorFraction = 0.0;
     for (const bool accepting : {true, false})
     {
@@ -384,4 +394,21 @@ TEST(InteriorPoint, FlowInitializationRanksTheBarsEndsAndStartsFromTheShorterTur
     auto path = planner->getProblemDefinition()->getSolutionPath();
     ASSERT_TRUE(path);
     EXPECT_LT(path->length(), 5.5);  // through 0: 6.9
+}
+
+TEST(TrustRegionSolver, OneProblemServesTheWholeSequence)
+{
+    // The sphere model: every round after the first re-solves the first round's NLP, moved to its region.
+    for (const char *file : {"planar_narrow.cfg", "cartesian_narrow.cfg"})
+    {
+        SCOPED_TRACE(file);
+        const NarrowProblem narrow(file);
+        const TrustRegionSolver solver(narrow.problem.scene, narrow.settings, narrow.goal, IpoptOptions(),
+                                       narrow.rounds());
+        Trajectory trajectory = narrow.initial;
+        const OptimizationResult result = solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition());
+        EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
+        ASSERT_GT(result.rounds, 1u);
+        EXPECT_EQ(result.nlpBuilds, 1u);
+    }
 }

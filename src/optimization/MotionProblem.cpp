@@ -18,43 +18,37 @@
 namespace
 {
     /** The collision rows of \e settings (the sphere cover's, or the mesh's where settings.meshClearance is set),
-        those of the obstacles within reach of the trust region. */
-    void addCollisionRows(ompl_ip::TrajectoryNlp &nlp, const ompl_ip::ScenePtr &scene,
-                          const ompl_ip::MotionProblemSettings &settings,
-                          const ompl_ip::TrajectoryEvaluation &evaluation)
+        those of the obstacles within settings.collisionReach; null when there are none. */
+    ompl_ip::ConstraintTermPtr collisionRows(const ompl_ip::ScenePtr &scene,
+                                             const ompl_ip::MotionProblemSettings &settings,
+                                             const ompl_ip::TrajectoryEvaluation &evaluation)
     {
         using namespace ompl_ip;
         if (!scene->hasObstacles())
-            return;
-        // Within a trust region no keypoint moves farther than sqrt(3) r by translation plus sqrt(3) r by rotation
-        // (r / L per rotation coordinate): obstacles beyond that, plus the margin, cannot become active.
+            return nullptr;
+        // Obstacles farther from every keypoint than its reach plus the margin cannot become active.
         const double margin = settings.stepMargins.empty()
                                   ? settings.margin
                                   : *std::max_element(settings.stepMargins.begin(), settings.stepMargins.end());
-        const double reach = settings.trustRadius > 0.0 ? 2.0 * std::sqrt(3.0) * settings.trustRadius + margin
-                                                        : std::numeric_limits<double>::infinity();
+        const double reach = settings.collisionReach + margin;
+        ConstraintTermPtr rows;
         if (settings.meshClearance)
         {
             // The robot's real geometry, at the steps and halfway between them (MeshClearanceConstraint).
             const bool halfway = settings.collisionSampling != CollisionSampling::STEPS;
-            auto rows = std::make_shared<MeshClearanceConstraint>(
+            rows = std::make_shared<MeshClearanceConstraint>(
                 settings.meshClearance, evaluation,
                 settings.meshWitnesses
                     ? *settings.meshWitnesses
                     : MeshClearanceConstraint::witnesses(*settings.meshClearance, evaluation, halfway),
                 settings.margin, reach, halfway, settings.stepMargins);
-            if (rows->rowCount() > 0)
-                nlp.addConstraint(rows);
         }
         else
-        {
-            auto collision = std::make_shared<CollisionConstraint>(
-                scene, evaluation, settings.margin, settings.softminTemperature, settings.collisionSampling,
-                settings.constraintCurvature, settings.collisionPerObstacle, reach, std::vector<bool>{},
-                settings.stepMargins);
-            if (collision->rowCount() > 0)
-                nlp.addConstraint(collision);
-        }
+            rows = std::make_shared<CollisionConstraint>(scene, evaluation, settings.margin,
+                                                         settings.softminTemperature, settings.collisionSampling,
+                                                         settings.constraintCurvature, settings.collisionPerObstacle,
+                                                         reach, std::vector<bool>{}, settings.stepMargins);
+        return rows->rowCount() > 0 ? rows : nullptr;
     }
 
     /** The goal: the full pose (Euclidean), or the attractor on the end effector plus the goal orientation.
@@ -111,17 +105,6 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
 
     const double scale =
         settings.rotationScale > 0.0 ? settings.rotationScale : std::max(scene->robot().leverArm(), 1e-3);
-    if (settings.trustRadius > 0.0)
-    {
-        // A trust region around the initial trajectory: positions within r, rotations within r / L.
-        const unsigned int T = initial.steps();
-        Eigen::VectorXd radius(n);
-        radius.head(d).setConstant(settings.trustRadius);
-        radius.tail(n - d).setConstant(settings.trustRadius / scale);
-        const Eigen::VectorXd centre = Eigen::Map<const Eigen::VectorXd>(initial.configurations().data() + n, T * n);
-        const Eigen::VectorXd r = radius.replicate(T, 1);
-        nlp->limitVariables(centre - r, centre + r);
-    }
     if (settings.accelerationWeight > 0.0)
         nlp->addCost(CliqueCost::acceleration(settings.accelerationWeight, evaluation, scale));
     if (settings.velocityWeight > 0.0)
@@ -129,7 +112,8 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
     if (settings.posturalWeight > 0.0)
         nlp->addCost(CliqueCost::postural(settings.posturalWeight, evaluation, scale, settings.posturalPose));
 
-    addCollisionRows(*nlp, scene, settings, evaluation);
+    if (ConstraintTermPtr rows = collisionRows(scene, settings, evaluation))
+        nlp->addConstraint(std::move(rows));
     if (settings.maxStep >= 0.0 && !!scene->hasObstacles())
     {
         const double step = settings.maxStep > 0.0 ? settings.maxStep : 4.0 * scene->robot().minRadius();
@@ -150,6 +134,17 @@ std::unique_ptr<ompl_ip::TrajectoryNlp> ompl_ip::buildMotionProblem(const SceneP
     addGoal(*nlp, scene, settings, goal, evaluation, geometry);
     nlp->setup();
     return nlp;
+}
+
+std::vector<std::uint64_t> ompl_ip::collisionRowKeys(const ScenePtr &scene, const Trajectory &initial,
+                                                     const MotionProblemSettings &settings)
+{
+    std::vector<std::uint64_t> keys;
+    const TrajectoryEvaluation evaluation(scene->robot(), initial);
+    if (const ConstraintTermPtr rows = collisionRows(scene, settings, evaluation))
+        for (unsigned int row = 0; row < rows->rowCount(); ++row)
+            keys.push_back(rows->rowKey(row));
+    return keys;
 }
 
 ompl_ip::Attractor ompl_ip::attractorFromString(const std::string &name)

@@ -1,4 +1,5 @@
 #include "ompl_ip/optimization/TrajectoryEvaluation.h"
+#include "ompl_ip/util/Exception.h"
 
 #include <cmath>
 
@@ -24,6 +25,16 @@ void ompl_ip::TrajectoryEvaluation::update(const double *x)
     Eigen::MatrixXd &q = trajectory_.configurations();
     q.rightCols(steps_) = Eigen::Map<const Eigen::MatrixXd>(x, n_, steps_);
     for (unsigned int t = 1; t <= steps_; ++t)
+        updateStep(t);
+    ++revision_;
+}
+
+void ompl_ip::TrajectoryEvaluation::reset(const Trajectory &trajectory)
+{
+    OMPL_IP_REQUIRE(trajectory.steps() == steps_ && trajectory.dimension() == dimension_,
+                    "An evaluation is reset to a trajectory of its own shape");
+    trajectory_ = trajectory;
+    for (unsigned int t = 0; t <= steps_; ++t)
         updateStep(t);
     ++revision_;
 }

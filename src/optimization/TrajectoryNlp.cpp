@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -15,19 +16,38 @@ ompl_ip::TrajectoryNlp::TrajectoryNlp(const KeypointRobot &robot, const Trajecto
     OMPL_IP_REQUIRE(lower.size() == n && upper.size() == n, "Variable bounds have one value per coordinate");
     OMPL_IP_REQUIRE(robot.dimension() == initial.dimension(), "The robot and the trajectory differ in dimension");
     initial_ = Eigen::Map<const Eigen::VectorXd>(initial.configurations().data() + n, T * n);
-    lower_ = lower.replicate(T, 1);
-    upper_ = upper.replicate(T, 1);
+    coordinateLower_ = lower.replicate(T, 1);
+    coordinateUpper_ = upper.replicate(T, 1);
+    lower_ = coordinateLower_;
+    upper_ = coordinateUpper_;
     evaluation_.update(initial_.data());
 }
 
 void ompl_ip::TrajectoryNlp::limitVariables(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper)
 {
     OMPL_IP_REQUIRE(!setup_, "Variable bounds are narrowed before setup()");
+    applyRegion(lower_.cwiseMax(lower), upper_.cwiseMin(upper));
+}
+
+void ompl_ip::TrajectoryNlp::recentre(const Trajectory &centre, const Eigen::VectorXd &lower,
+                                      const Eigen::VectorXd &upper)
+{
+    OMPL_IP_REQUIRE(centre.steps() == evaluation_.steps() && centre.dimension() == evaluation_.dimension(),
+                    "A problem is recentred on a trajectory of its own shape");
+    evaluation_.reset(centre);
+    const Eigen::Index n = evaluation_.configurationSize();
+    initial_ = Eigen::Map<const Eigen::VectorXd>(centre.configurations().data() + n, initial_.size());
+    applyRegion(lower, upper);
+    costsCurrent_ = constraintsCurrent_ = false;
+}
+
+void ompl_ip::TrajectoryNlp::applyRegion(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper)
+{
     OMPL_IP_REQUIRE(lower.size() == initial_.size() && upper.size() == initial_.size(),
                     "Narrowed bounds have one value per variable");
     OMPL_IP_REQUIRE((lower.array() <= upper.array()).all(), "Narrowed bounds need lower <= upper");
-    lower_ = lower_.cwiseMax(lower);
-    upper_ = upper_.cwiseMin(upper);
+    lower_ = coordinateLower_.cwiseMax(lower);
+    upper_ = coordinateUpper_.cwiseMin(upper);
     OMPL_IP_REQUIRE((lower_.array() <= upper_.array()).all(), "The narrowed bounds leave no room");
     initial_ = initial_.cwiseMax(lower_).cwiseMin(upper_);
     evaluation_.update(initial_.data());
@@ -143,8 +163,32 @@ void ompl_ip::TrajectoryNlp::setup()
         hessianRows_[index] = key.first;
         hessianColumns_[index] = key.second;
     }
+    frozenValues_.setZero(constraintRows_);
+    activeMultipliers_.assign(constraintRows_, 0.0);
     setup_ = true;
     costsCurrent_ = constraintsCurrent_ = false;
+}
+
+void ompl_ip::TrajectoryNlp::setActiveRows(const std::vector<bool> &active)
+{
+    OMPL_IP_REQUIRE(setup_, "Rows are left out after setup()");
+    OMPL_IP_REQUIRE(active.empty() || active.size() == constraintRows_, "Active rows have one entry per row");
+    inactiveRows_.clear();
+    inactiveEntries_.clear();
+    constraintsCurrent_ = false;
+    evaluateConstraints();  // the values at the current point, all rows taking part
+    for (unsigned int row = 0; row < active.size(); ++row)
+        if (!active[row])
+        {
+            inactiveRows_.push_back(row);
+            frozenValues_[row] = constraintValues_[row];
+        }
+    if (inactiveRows_.empty())
+        return;
+    for (std::size_t e = 0; e < jacobianRows_.size(); ++e)
+        if (!active[static_cast<std::size_t>(jacobianRows_[e])])
+            inactiveEntries_.push_back(static_cast<unsigned int>(e));
+    constraintsCurrent_ = false;
 }
 
 void ompl_ip::TrajectoryNlp::variableBounds(double *lower, double *upper) const
@@ -157,6 +201,12 @@ void ompl_ip::TrajectoryNlp::constraintBounds(double *lower, double *upper) cons
 {
     Eigen::Map<Eigen::VectorXd>(lower, constraintLower_.size()) = constraintLower_;
     Eigen::Map<Eigen::VectorXd>(upper, constraintUpper_.size()) = constraintUpper_;
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const unsigned int row : inactiveRows_)
+    {
+        lower[row] = -inf;
+        upper[row] = inf;
+    }
 }
 
 void ompl_ip::TrajectoryNlp::initialPoint(double *x) const
@@ -188,6 +238,10 @@ void ompl_ip::TrajectoryNlp::evaluateConstraints()
     for (ConstraintBlock &block : constraintBlocks_)
         block.term->evaluate(evaluation_, *block.data, constraintValues_.data() + block.firstRow,
                              jacobianValues_.data() + block.firstEntry);
+    for (const unsigned int row : inactiveRows_)
+        constraintValues_[row] = frozenValues_[row];
+    for (const unsigned int e : inactiveEntries_)
+        jacobianValues_[e] = 0.0;
     constraintsCurrent_ = true;
 }
 
@@ -249,6 +303,13 @@ void ompl_ip::TrajectoryNlp::hessianValues(double objectiveFactor, const double 
     if (!multipliers)
         return;
     evaluateConstraints();
+    if (!inactiveRows_.empty())
+    {
+        std::copy(multipliers, multipliers + constraintRows_, activeMultipliers_.begin());
+        for (const unsigned int row : inactiveRows_)
+            activeMultipliers_[row] = 0.0;
+        multipliers = activeMultipliers_.data();
+    }
     for (const ConstraintBlock &block : constraintBlocks_)
     {
         if (block.curvatureIndex.empty())

@@ -25,9 +25,12 @@ namespace
         byKey.reserve(previousKeys.size());
         for (std::size_t i = 0; i < previousKeys.size() && i < previous.constraints.size(); ++i)
             byKey.emplace(previousKeys[i], previous.constraints[i]);
+        std::vector<double> rowLower(keys.size()), rowUpper(keys.size());
+        nlp.constraintBounds(rowLower.data(), rowUpper.data());
         for (std::size_t i = 0; i < keys.size(); ++i)
-            if (auto it = byKey.find(keys[i]); it != byKey.end())
-                warm.constraints[i] = it->second;
+            if (auto it = byKey.find(keys[i]);
+                it != byKey.end() && (std::isfinite(rowLower[i]) || std::isfinite(rowUpper[i])))
+                warm.constraints[i] = it->second;  // a free row (left out of the round) has none
         std::vector<double> x(nlp.variableCount()), lower(x.size()), upper(x.size());
         nlp.initialPoint(x.data());
         nlp.variableBounds(lower.data(), upper.data());
@@ -62,274 +65,434 @@ ompl_ip::TrustRegionSolver::TrustRegionSolver(ScenePtr scene, MotionProblemSetti
 {
 }
 
-ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajectory,
-                                                              const ompl::base::PlannerTerminationCondition &ptc,
-                                                              const TrajectoryOptimizer::Progress &progress,
-                                                              const Anchor &anchor, const Accept &accept) const
+/** The state of one solve() between its rounds, and the steps of a round. */
+class ompl_ip::TrustRegionSolver::Sequence
 {
-    unsigned int rounds = 0;
-    // The feasible round ends so far, for when the sequence ends worse than one of them.
+public:
+    Sequence(const TrustRegionSolver &solver, Trajectory &trajectory,
+             const ompl::base::PlannerTerminationCondition &ptc, const TrajectoryOptimizer::Progress &progress,
+             const Anchor &anchor, const Accept &accept)
+        : solver_(solver),
+          trustRegion_(solver.trustRegion_),
+          trajectory_(trajectory),
+          ptc_(ptc),
+          progress_(progress),
+          anchor_(anchor),
+          accept_(accept),
+          d_(solver.scene_->dimension()),
+          scale_(solver.settings_.rotationScale > 0.0 ? solver.settings_.rotationScale
+                                                      : std::max(solver.scene_->robot().leverArm(), 1e-3))
+    {
+        // The trust region protects the linearized collision constraints; without obstacles there are none.
+        radius_ = solver.scene_->hasObstacles() ? trustRegion_.radius : 0.0;
+        sequence_ = radius_ > 0.0;
+        // A region smaller than the spacing of the steps would let a round move each step by less than its own
+        // length: on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely
+        // change shape.
+        if (sequence_)
+        {
+            double travel = 0.0;
+            for (unsigned int t = 1; t <= trajectory.steps(); ++t)
+                travel += (trajectory.configurations().col(t) - trajectory.configurations().col(t - 1)).head(d_).norm();
+            radius_ = std::max(radius_, 1.25 * travel / trajectory.steps());
+        }
+        largestRadius_ = trustRegion_.growthLimit * radius_;
+        smallestRadius_ = radius_ / 64.0;
+        // Rows linearized at FCL's witnesses (MeshClearanceConstraint) are a model only near their centre: a round's
+        // end is accepted when FCL's own distances keep half the margin there (or, from an infeasible centre, when
+        // they fall short by less than before), and otherwise the round is undone and the region halved, as
+        // TrajOpt's trust region shrinks after a step its model mispredicted.
+        linearized_ = sequence_ && solver.settings_.meshClearance != nullptr;
+        meshTolerance_ = 0.5 * solver.settings_.margin;
+    }
+
+    OptimizationResult run();
+
+private:
+    using Witnesses = std::vector<ClearanceWitness>;
+
+    /** The largest margin of any step. */
+    double largestMargin() const
+    {
+        const auto &margins = solver_.settings_.stepMargins;
+        return margins.empty() ? solver_.settings_.margin : *std::max_element(margins.begin(), margins.end());
+    }
+
+    /** How far a keypoint can move inside the region: sqrt(3) r by translation plus sqrt(3) r by rotation. */
+    double reach() const { return 2.0 * std::sqrt(3.0) * radius_; }
+
+    /** FCL's witnesses at \e at; asked only where a patch can have come within the next round's reach since
+        \e known was asked at \e centre (the lower bound of the rest is their distance). */
+    std::shared_ptr<const Witnesses> witnessesAt(const Trajectory &at, const Trajectory *centre,
+                                                 const Witnesses *known) const
+    {
+        const MeshClearance &clearance = *solver_.settings_.meshClearance;
+        const bool halfway = solver_.settings_.collisionSampling != CollisionSampling::STEPS;
+        const TrajectoryEvaluation evaluation(solver_.scene_->robot(), at);
+        if (!centre || !known || centre->steps() != at.steps())
+            return std::make_shared<const Witnesses>(
+                MeshClearanceConstraint::witnesses(clearance, evaluation, halfway));
+        const double grownReach = trustRegion_.growth * reach() + largestMargin();
+        return std::make_shared<const Witnesses>(
+            MeshClearanceConstraint::witnesses(clearance, evaluation, halfway, *known,
+                                               TrajectoryEvaluation(solver_.scene_->robot(), *centre), grownReach));
+    }
+
+    /** How far FCL's distances at \e witnesses fall short of the margins. */
+    double meshViolation(const Witnesses &witnesses, const Trajectory &at) const
+    {
+        return MeshClearanceConstraint::meshViolation(witnesses, at.steps(),
+                                                      solver_.settings_.meshClearance->patchCount(),
+                                                      solver_.settings_.margin, solver_.settings_.stepMargins);
+    }
+
+    /** The NLP of this round, from the (anchored) centre: the one of the sequence moved to the round's region, or
+        for the mesh model a new one on the centre's witnesses. */
+    void prepareProblem();
+
+    /** The iteration budget and Ipopt's options of this round (warm or cold), and its warm start. */
+    TrajectoryOptimizer::Budget prepareRound(IpoptOptions &options, Multipliers &warm, bool &warmStart);
+
+    /** Adds \e round to the sequence's totals. */
+    void accumulate(OptimizationResult &&round, bool warmStart, double build);
+
+    /** The mesh model's check of a round's end by FCL: false when the round is undone (the region halved). */
+    bool meshRoundAccepted(const Trajectory &result, double moved);
+
+    /** After the last round: a kept feasible round end when the sequence ended worse. */
+    void fallBack();
+
+    const TrustRegionSolver &solver_;
+    const TrustRegionSettings &trustRegion_;
+    Trajectory &trajectory_;
+    const ompl::base::PlannerTerminationCondition &ptc_;
+    const TrajectoryOptimizer::Progress &progress_;
+    const Anchor &anchor_;
+    const Accept &accept_;
+    const unsigned int d_;
+    const double scale_;
+    double radius_{0.0}, largestRadius_{0.0}, smallestRadius_{0.0}, meshTolerance_{0.0};
+    bool sequence_{false}, linearized_{false};
+
+    std::unique_ptr<TrajectoryNlp> nlp_;
+    OptimizationResult total_;
+    unsigned int rounds_{0};
+
+    /** A feasible round end, for when the sequence ends worse than one of them. */
     struct FeasibleEnd
     {
         double objective, violation;
         Trajectory trajectory;
     };
-    std::vector<FeasibleEnd> feasibleEnds;
-    OptimizationResult total;
-    const unsigned int d = scene_->dimension();
-    // The trust region protects the linearized collision constraints; without obstacles there are none.
-    MotionProblemSettings roundSettings = settings_;
-    if (!scene_->hasObstacles())
-        roundSettings.trustRadius = 0.0;
-    const bool sequence = roundSettings.trustRadius > 0.0;
-    const double scale =
-        settings_.rotationScale > 0.0 ? settings_.rotationScale : std::max(scene_->robot().leverArm(), 1e-3);
-    // A region smaller than the spacing of the steps would let a round move each step by less than its own length:
-    // on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely change shape.
-    if (sequence)
+    std::vector<FeasibleEnd> feasibleEnds_;
+
+    std::shared_ptr<const Witnesses> centreWitnesses_;  //!< FCL's witnesses at the centre: the next round's rows
+    double centreViolation_{0.0}, centreObjective_{0.0};
+    bool rebuild_{true};                        //!< the mesh model's witnesses changed: its rows must be built again
+    std::vector<std::uint64_t> collisionKeys_;  //!< the sphere model's collision rows in nlp_ (every step's)
+    std::size_t collisionFirstRow_{0};          //!< the first of them in nlp_
+
+    Multipliers previous_;
+    std::vector<std::uint64_t> previousKeys_;
+    double barrier_{0.0}, previousViolation_{0.0};
+    double violationBefore_{std::numeric_limits<double>::infinity()};  //!< the round before the last one's
+    int coldRounds_{0};                                                //!< cold rounds so far
+    bool polish_{false};  //!< the last round: converged loosely inside its region, now to the full tolerance
+};
+
+void ompl_ip::TrustRegionSolver::Sequence::prepareProblem()
+{
+    const unsigned int n = trajectory_.configurationSize(), T = trajectory_.steps();
+    const double inf = std::numeric_limits<double>::infinity();
+    // The region: positions within r, rotations within r / L, around the centre.
+    Eigen::VectorXd radius(n);
+    radius.head(d_).setConstant(sequence_ ? radius_ : inf);
+    radius.tail(n - d_).setConstant(sequence_ ? radius_ / scale_ : inf);
+    const Eigen::VectorXd centre = Eigen::Map<const Eigen::VectorXd>(trajectory_.configurations().data() + n, T * n);
+    const Eigen::VectorXd r = radius.replicate(T, 1);
+    MotionProblemSettings settings = solver_.settings_;
+    settings.meshWitnesses = centreWitnesses_;
+    if (linearized_)
     {
-        double travel = 0.0;
-        for (unsigned int t = 1; t <= trajectory.steps(); ++t)
-            travel += (trajectory.configurations().col(t) - trajectory.configurations().col(t - 1)).head(d).norm();
-        roundSettings.trustRadius = std::max(roundSettings.trustRadius, 1.25 * travel / trajectory.steps());
+        // The mesh model's rows are FCL's witnesses at the centre, linearized there: a new NLP when they change.
+        settings.collisionReach = reach();
+        if (rebuild_ || !nlp_)
+        {
+            nlp_ = buildMotionProblem(solver_.scene_, trajectory_, settings, solver_.goal_);
+            ++total_.nlpBuilds;
+            rebuild_ = false;
+        }
+        nlp_->recentre(trajectory_, centre - r, centre + r);
+        return;
     }
-    const double largestRadius = trustRegion_.growthLimit * roundSettings.trustRadius;
-    // Rows linearized at FCL's witnesses (MeshClearanceConstraint) are a model only near their centre: a round's
-    // end is accepted when FCL's own distances keep half the margin there (or, from an infeasible centre, when they
-    // fall short by less than before), and otherwise the round is undone and the region halved, as TrajOpt's
-    // trust region shrinks after a step its model mispredicted.
-    const bool linearized = sequence && settings_.meshClearance != nullptr;
-    const bool halfway = settings_.collisionSampling != CollisionSampling::STEPS;
-    using Witnesses = std::vector<ClearanceWitness>;
-    // FCL is asked only where a patch can have come within the next round's reach since it was last asked (the
-    // lower bound of the rest is their distance).
-    auto witnessesAt = [&](const Trajectory &at, const Trajectory *centre, const Witnesses *known)
+    if (!nlp_)
     {
-        const TrajectoryEvaluation evaluation(scene_->robot(), at);
-        if (!centre || !known || centre->steps() != at.steps())
-            return std::make_shared<const Witnesses>(
-                MeshClearanceConstraint::witnesses(*settings_.meshClearance, evaluation, halfway));
-        const double reach = 2.0 * std::sqrt(3.0) * trustRegion_.growth * roundSettings.trustRadius +
-                             (roundSettings.stepMargins.empty() ? roundSettings.margin
-                                                                : *std::max_element(roundSettings.stepMargins.begin(),
-                                                                                    roundSettings.stepMargins.end()));
-        return std::make_shared<const Witnesses>(
-            MeshClearanceConstraint::witnesses(*settings_.meshClearance, evaluation, halfway, *known,
-                                               TrajectoryEvaluation(scene_->robot(), *centre), reach));
-    };
-    auto meshViolation = [&](const Witnesses &witnesses, const Trajectory &at)
+        // The sphere model: one NLP with the rows of every step and obstacle, whatever the region.
+        nlp_ = buildMotionProblem(solver_.scene_, trajectory_, settings, solver_.goal_);
+        ++total_.nlpBuilds;
+        collisionKeys_ = collisionRowKeys(solver_.scene_, trajectory_, settings);
+        for (const auto &[name, first, count] : nlp_->constraintBlocks())
+            if (name == "collision")
+                collisionFirstRow_ = first;
+    }
+    nlp_->recentre(trajectory_, centre - r, centre + r);
+    if (!sequence_ || collisionKeys_.empty())
+        return;
+    // A round's rows are those of the obstacles within its reach: rows beyond it, inactive as they are, still
+    // change Ipopt's path when they take part (Twistycool: 375 iterations with every row, 76 without them), so
+    // they are left out, frozen at their value. The rows within reach are a subsequence of all the rows.
+    settings.collisionReach = reach();
+    const std::vector<std::uint64_t> near = collisionRowKeys(solver_.scene_, trajectory_, settings);
+    std::vector<bool> active(nlp_->constraintCount(), true);
+    std::size_t next = 0;
+    for (std::size_t row = 0; row < collisionKeys_.size(); ++row)
     {
-        return MeshClearanceConstraint::meshViolation(witnesses, at.steps(), settings_.meshClearance->patchCount(),
-                                                      roundSettings.margin, roundSettings.stepMargins);
+        const bool within = next < near.size() && near[next] == collisionKeys_[row];
+        next += within ? 1 : 0;
+        active[collisionFirstRow_ + row] = within;
+    }
+    nlp_->setActiveRows(active);
+}
+
+ompl_ip::TrajectoryOptimizer::Budget ompl_ip::TrustRegionSolver::Sequence::prepareRound(IpoptOptions &options,
+                                                                                        Multipliers &warm,
+                                                                                        bool &warmStart)
+{
+    options = solver_.options_;
+    // A round continues the last one unless the rounds have stopped restoring feasibility (infeasible, and the
+    // violation not halved by the last round): the small barrier then cannot get out, so the round starts the
+    // homotopy again (cold, with the cold round budget).
+    const bool restoring =
+        previousViolation_ <= trustRegion_.warmViolation || previousViolation_ <= 0.5 * violationBefore_;
+    warmStart = trustRegion_.warmStart && previous_.lower.size() == nlp_->variableCount() && restoring;
+    if (warmStart)
+    {
+        // The barrier continues where the last round left it: its homotopy is what keeps the iterates off the
+        // walls' bad local minima, so a warm round neither restarts it nor skips it.
+        const double mu = std::max(barrier_, trustRegion_.warmMuInit);
+        warm = warmMultipliers(*nlp_, nlp_->rowKeys(), previous_, previousKeys_, mu);
+        options.numericOptions.emplace("mu_init", mu);
+        // How far the warm iterate is pushed off its bounds and the multipliers off zero (warmPush): near enough
+        // to keep the last round's point. Larger pushes shorten the first Newton steps' cut by the
+        // fraction-to-the-boundary rule on some scenes and lose others (benchmarks/README.md).
+        const double push = trustRegion_.warmPush;
+        for (const char *key : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                                "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+            options.numericOptions.emplace(key, push);
+    }
+    if (!sequence_ || polish_)
+        return TrajectoryOptimizer::Budget();
+    // A round only has to get across its region: a few iterations, then re-centre. A cold round (the first, or a
+    // restart out of rounds that stopped restoring feasibility) runs a barrier homotopy, and every cold round gets
+    // twice the budget of the one before, so that a trap the barrier needs long to leave is left.
+    const int cold = trustRegion_.coldRoundIterations << (trustRegion_.warmStart ? std::min(coldRounds_, 4) : 0);
+    const int roundBudget = warmStart ? trustRegion_.roundIterations : cold;
+    if (!warmStart)
+        ++coldRounds_;
+    if (!trustRegion_.warmStart || trustRegion_.interiorFraction <= 0.0)
+    {
+        options.maxIterations = std::min(options.maxIterations, roundBudget);
+        if (trustRegion_.warmStart)  // loose inside the sequence, as a polish ends it
+            options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
+        return TrajectoryOptimizer::Budget();
+    }
+    // The round's budget ends it only while it travels (or is infeasible); converging inside its region, it goes
+    // on to the full tolerance and is the last round. Ipopt's own primal infeasibility counts the slacks' gap too;
+    // the NLP's is the rows' violation.
+    const double inside = trustRegion_.interiorFraction * radius_, edge = 0.95 * radius_;
+    const double violationLimit = trustRegion_.warmViolation;
+    const int edgeLimit = trustRegion_.edgeIterations;
+    TrajectoryNlp &nlp = *nlp_;
+    const Trajectory &centre = trajectory_;
+    // atEdge: iterations in a row the round's iterate has been feasible at its region's edge.
+    return [&nlp, &centre, atEdge = 0, roundBudget, inside, edge, edgeLimit, violationLimit, scale = scale_, d = d_](
+               unsigned int iteration, double /*violation*/) mutable
+    {
+        if (iteration < static_cast<unsigned int>(roundBudget))
+        {
+            // At the region's edge and feasible for edgeLimit iterations in a row: the region has been crossed;
+            // re-centring goes on faster than iterating against the box.
+            if (edgeLimit <= 0 || iteration == 0)
+                return true;
+            const bool crossed = nlp.constraintViolation() <= violationLimit &&
+                                 distanceMoved(centre, nlp.trajectory(), d, scale) >= edge;
+            atEdge = crossed ? atEdge + 1 : 0;
+            return atEdge < edgeLimit;
+        }
+        if (nlp.constraintViolation() > violationLimit)
+            return false;
+        return distanceMoved(centre, nlp.trajectory(), d, scale) < inside;
     };
-    const double meshTolerance = 0.5 * roundSettings.margin;
-    const double smallestRadius = roundSettings.trustRadius / 64.0;
+}
+
+void ompl_ip::TrustRegionSolver::Sequence::accumulate(OptimizationResult &&round, bool warmStart, double build)
+{
+    ++rounds_;
+    const unsigned int iterations = total_.iterations + round.iterations;
+    const double time = total_.time + round.time, evaluation = total_.evaluationTime + round.evaluationTime,
+                 linear = total_.linearSolverTime + round.linearSolverTime, built = total_.buildTime + build;
+    const unsigned int builds = total_.nlpBuilds;
+    previous_ = std::move(round.multipliers);
+    barrier_ = round.barrier;
+    violationBefore_ = warmStart ? previousViolation_ : std::numeric_limits<double>::infinity();
+    previousViolation_ = round.constraintViolation;
+    previousKeys_ = nlp_->rowKeys();
+    total_ = std::move(round);
+    total_.iterations = iterations;
+    total_.time = time;
+    total_.evaluationTime = evaluation;
+    total_.linearSolverTime = linear;
+    total_.buildTime = built;
+    total_.nlpBuilds = builds;
+}
+
+bool ompl_ip::TrustRegionSolver::Sequence::meshRoundAccepted(const Trajectory &result, double moved)
+{
+    auto witnesses = witnessesAt(result, &trajectory_, centreWitnesses_.get());
+    const double violation = meshViolation(*witnesses, result);
+    const bool accepted =
+        violation <= meshTolerance_ || (centreViolation_ > meshTolerance_ && violation < 0.9 * centreViolation_);
+    OMPL_DEBUG("TrustRegionSolver: round %u (radius %g) moved %g; FCL's distances fall short by %g (%s)", rounds_,
+               radius_, moved, violation, accepted ? "accepted" : "undone");
+    if (!accepted)
+    {
+        // The centre stays; the next round starts cold in half the region.
+        total_.objective = centreObjective_;
+        total_.constraintViolation = centreViolation_ <= meshTolerance_ ? 0.0 : centreViolation_;
+        previous_ = Multipliers();
+        radius_ *= 0.5;
+        rebuild_ = true;  // the rows within the smaller reach
+        return false;
+    }
+    centreWitnesses_ = std::move(witnesses);
+    centreViolation_ = violation;
+    centreObjective_ = total_.objective;
+    total_.constraintViolation = violation <= meshTolerance_ ? 0.0 : violation;
+    rebuild_ = true;  // linearized at the new centre
+    return true;
+}
+
+ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::Sequence::run()
+{
     // FCL's witnesses at the centre, the rows of the next round.
-    if (linearized && ptc())
+    if (linearized_ && ptc_())
     {
-        total.status = OptimizationStatus::STOPPED;  // FCL's witnesses are not interruptible: none past the limit
-        total.rounds = rounds;
-        return total;
+        total_.status = OptimizationStatus::STOPPED;  // FCL's witnesses are not interruptible: none past the limit
+        return total_;
     }
-    std::shared_ptr<const Witnesses> centreWitnesses = linearized ? witnessesAt(trajectory, nullptr, nullptr) : nullptr;
-    double centreViolation = linearized ? meshViolation(*centreWitnesses, trajectory) : 0.0, centreObjective = 0.0;
-    Multipliers previous;
-    double barrier = 0.0, previousViolation = 0.0;
-    double violationBefore = std::numeric_limits<double>::infinity();  // the round before the last one's
-    std::vector<std::uint64_t> previousKeys;
-    int coldRounds = 0;   // cold rounds so far
-    bool polish = false;  // the last round: converged loosely inside its region, now to the full tolerance
-    while (!ptc())
+    if (linearized_)
     {
-        if (anchor)
-            anchor(trajectory);
+        centreWitnesses_ = witnessesAt(trajectory_, nullptr, nullptr);
+        centreViolation_ = meshViolation(*centreWitnesses_, trajectory_);
+    }
+    const double tolerance = solver_.options_.tolerance, constraintTolerance = solver_.options_.constraintTolerance;
+    while (!ptc_())
+    {
+        if (anchor_)
+            anchor_(trajectory_);
         const auto buildBegin = std::chrono::steady_clock::now();
-        roundSettings.meshWitnesses = centreWitnesses;
-        auto nlp = buildMotionProblem(scene_, trajectory, roundSettings, goal_);
+        prepareProblem();
         const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildBegin).count();
-        IpoptOptions options = options_;
-        const std::vector<std::uint64_t> keys = nlp->rowKeys();
-        // A round continues the last one unless the rounds have stopped restoring feasibility (infeasible, and the
-        // violation not halved by the last round): the small barrier then cannot get out, so the round starts the
-        // homotopy again (cold, with the cold round budget).
-        const bool restoring =
-            previousViolation <= trustRegion_.warmViolation || previousViolation <= 0.5 * violationBefore;
-        const bool warmStart = trustRegion_.warmStart && previous.lower.size() == nlp->variableCount() && restoring;
-        TrajectoryOptimizer::Budget budget;
-        const bool goOnInside = trustRegion_.warmStart && trustRegion_.interiorFraction > 0.0;
-        if (sequence && !polish)
-        {
-            // A round only has to get across its region: a few iterations, then re-centre. A cold round (the first,
-            // or a restart out of rounds that stopped restoring feasibility) runs a barrier homotopy, and every cold
-            // round gets twice the budget of the one before, so that a trap the barrier needs long to leave is left.
-            const int cold = trustRegion_.coldRoundIterations << (trustRegion_.warmStart ? std::min(coldRounds, 4) : 0);
-            const int roundBudget = warmStart ? trustRegion_.roundIterations : cold;
-            if (!warmStart)
-                ++coldRounds;
-            if (goOnInside)
-            {
-                // The round's budget ends it only while it travels (or is infeasible); converging inside its region,
-                // it goes on to the full tolerance and is the last round.
-                const double inside = trustRegion_.interiorFraction * roundSettings.trustRadius;
-                const double violationLimit = trustRegion_.warmViolation;
-                // Ipopt's own primal infeasibility counts the slacks' gap too; the NLP's is the rows' violation.
-                const double edge = 0.95 * roundSettings.trustRadius;
-                const int edgeLimit = trustRegion_.edgeIterations;
-                // atEdge: iterations in a row the round's iterate has been feasible at its region's edge.
-                budget = [&nlp, &trajectory, atEdge = 0, roundBudget, inside, edge, edgeLimit, violationLimit, scale,
-                          d](unsigned int iteration, double /*violation*/) mutable
-                {
-                    if (iteration < static_cast<unsigned int>(roundBudget))
-                    {
-                        // At the region's edge and feasible for edgeLimit iterations in a row: the region has
-                        // been crossed; re-centring goes on faster than iterating against the box.
-                        if (edgeLimit <= 0 || iteration == 0)
-                            return true;
-                        const bool crossed = nlp->constraintViolation() <= violationLimit &&
-                                             distanceMoved(trajectory, nlp->trajectory(), d, scale) >= edge;
-                        atEdge = crossed ? atEdge + 1 : 0;
-                        return atEdge < edgeLimit;
-                    }
-                    if (nlp->constraintViolation() > violationLimit)
-                        return false;
-                    return distanceMoved(trajectory, nlp->trajectory(), d, scale) < inside;
-                };
-            }
-            else
-            {
-                options.maxIterations = std::min(options.maxIterations, roundBudget);
-                if (trustRegion_.warmStart)  // loose inside the sequence, as a polish ends it
-                    options.tolerance = std::max(options.tolerance, trustRegion_.innerTolerance);
-            }
-        }
+        IpoptOptions options;
         Multipliers warm;
-        if (warmStart)
-        {
-            // The barrier continues where the last round left it: its homotopy is what keeps the iterates off
-            // the walls' bad local minima, so a warm round neither restarts it nor skips it.
-            const double mu = std::max(barrier, trustRegion_.warmMuInit);
-            warm = warmMultipliers(*nlp, keys, previous, previousKeys, mu);
-            options.numericOptions.emplace("mu_init", mu);
-            // How far the warm iterate is pushed off its bounds and the multipliers off zero (warmPush): near
-            // enough to keep the last round's point. Larger pushes shorten the first Newton steps' cut by the
-            // fraction-to-the-boundary rule on some scenes and lose others (benchmarks/README.md).
-            const double push = trustRegion_.warmPush;
-            options.numericOptions.emplace("warm_start_bound_push", push);
-            options.numericOptions.emplace("warm_start_bound_frac", push);
-            options.numericOptions.emplace("warm_start_slack_bound_push", push);
-            options.numericOptions.emplace("warm_start_slack_bound_frac", push);
-            options.numericOptions.emplace("warm_start_mult_bound_push", push);
-        }
+        bool warmStart = false;
+        const TrajectoryOptimizer::Budget budget = prepareRound(options, warm, warmStart);
         OptimizationResult round =
-            TrajectoryOptimizer::optimize(*nlp, ptc, options, progress, warmStart ? &warm : nullptr, budget);
-        ++rounds;
-        const unsigned int iterations = total.iterations + round.iterations, roundIterations = round.iterations;
-        const double time = total.time + round.time, evaluation = total.evaluationTime + round.evaluationTime,
-                     linear = total.linearSolverTime + round.linearSolverTime, built = total.buildTime + build;
-        previous = std::move(round.multipliers);
-        barrier = round.barrier;
-        violationBefore = warmStart ? previousViolation : std::numeric_limits<double>::infinity();
-        previousViolation = round.constraintViolation;
-        previousKeys = keys;
-        total = std::move(round);
-        total.iterations = iterations;
-        total.time = time;
-        total.evaluationTime = evaluation;
-        total.linearSolverTime = linear;
-        total.buildTime = built;
-        Trajectory result = nlp->trajectory();
+            TrajectoryOptimizer::optimize(*nlp_, ptc_, options, progress_, warmStart ? &warm : nullptr, budget);
+        const unsigned int roundIterations = round.iterations;
+        accumulate(std::move(round), warmStart, build);
+        Trajectory result = nlp_->trajectory();
         // How far the result moved from the centre of its region (positions; rotations times the lever arm).
-        const double moved = distanceMoved(trajectory, result, d, scale);
-        if (linearized && ptc())
+        const double moved = distanceMoved(trajectory_, result, d_, scale_);
+        if (linearized_ && ptc_())
         {
             // Out of time: FCL's check of the round would run past the limit; the centre is the answer.
-            total.objective = centreObjective;
-            total.constraintViolation = centreViolation <= meshTolerance ? 0.0 : centreViolation;
+            total_.objective = centreObjective_;
+            total_.constraintViolation = centreViolation_ <= meshTolerance_ ? 0.0 : centreViolation_;
             break;
         }
-        if (linearized && total.status != OptimizationStatus::STOPPED && total.status != OptimizationStatus::FAILED)
+        if (linearized_ && total_.status != OptimizationStatus::STOPPED &&
+            total_.status != OptimizationStatus::FAILED && !meshRoundAccepted(result, moved))
         {
-            auto witnesses = witnessesAt(result, &trajectory, centreWitnesses.get());
-            const double violation = meshViolation(*witnesses, result);
-            const bool accepted =
-                violation <= meshTolerance || (centreViolation > meshTolerance && violation < 0.9 * centreViolation);
-            OMPL_DEBUG("TrustRegionSolver: round %u (radius %g) moved %g; FCL's distances fall short by %g (%s)",
-                       rounds, roundSettings.trustRadius, moved, violation, accepted ? "accepted" : "undone");
-            if (!accepted)
-            {
-                // The centre stays; the next round starts cold in half the region.
-                total.objective = centreObjective;
-                total.constraintViolation = centreViolation <= meshTolerance ? 0.0 : centreViolation;
-                previous = Multipliers();
-                roundSettings.trustRadius *= 0.5;
-                if (polish || roundSettings.trustRadius < smallestRadius)
-                    break;
-                continue;
-            }
-            centreWitnesses = std::move(witnesses);
-            centreViolation = violation;
-            centreObjective = total.objective;
-            total.constraintViolation = violation <= meshTolerance ? 0.0 : violation;
+            if (polish_ || radius_ < smallestRadius_)
+                break;
+            continue;
         }
         result.rebase();
-        trajectory = result;
-        if (accept && sequence && total.constraintViolation <= options_.constraintTolerance)
-            feasibleEnds.push_back({total.objective, total.constraintViolation, trajectory});
+        trajectory_ = result;
+        if (accept_ && sequence_ && total_.constraintViolation <= constraintTolerance)
+            feasibleEnds_.push_back({total_.objective, total_.constraintViolation, trajectory_});
         OMPL_DEBUG(
-            "TrustRegionSolver: round %u (radius %g, %s, %zu rows): %s after %u iterations, moved %g, "
+            "TrustRegionSolver: round %u (radius %g, %s, %u rows): %s after %u iterations, moved %g, "
             "objective %g, violation %g (ipopt %d)",
-            rounds, roundSettings.trustRadius, warmStart ? "warm" : "cold", keys.size(), toString(total.status),
-            roundIterations, moved, total.objective, total.constraintViolation, total.ipoptStatus);
-        if (!sequence || polish || total.status == OptimizationStatus::STOPPED ||
-            total.status == OptimizationStatus::FAILED)
+            rounds_, radius_, warmStart ? "warm" : "cold", nlp_->constraintCount(), toString(total_.status),
+            roundIterations, moved, total_.objective, total_.constraintViolation, total_.ipoptStatus);
+        if (!sequence_ || polish_ || total_.status == OptimizationStatus::STOPPED ||
+            total_.status == OptimizationStatus::FAILED)
             break;
-        const bool converged = endsAtUsableIterate(total.status);
-        const bool feasible = total.constraintViolation <= options_.constraintTolerance;
-        // Done when a round converged inside its region; a round that could not reach the goal (infeasible or
-        // out of iterations) within its region continues from where it got, while it still gets somewhere. The
-        // last round is a polish to the full tolerance, with the whole iteration budget, when the rounds stopped at
-        // a loose tolerance or, feasible, on a round's iteration limit.
-        if ((converged && moved < 0.9 * roundSettings.trustRadius) || moved < 0.1 * roundSettings.trustRadius)
+        const bool converged = endsAtUsableIterate(total_.status);
+        const bool feasible = total_.constraintViolation <= constraintTolerance;
+        // Done when a round converged inside its region; a round that could not reach the goal (infeasible or out
+        // of iterations) within its region continues from where it got, while it still gets somewhere. The last
+        // round is a polish to the full tolerance, with the whole iteration budget, when the rounds stopped at a
+        // loose tolerance or, feasible, on a round's iteration limit.
+        if ((converged && moved < 0.9 * radius_) || moved < 0.1 * radius_)
         {
-            const bool loose = converged && options.tolerance > options_.tolerance;
-            const bool unfinished = !converged && feasible && total.status == OptimizationStatus::ITERATION_LIMIT;
+            const bool loose = converged && options.tolerance > tolerance;
+            const bool unfinished = !converged && feasible && total_.status == OptimizationStatus::ITERATION_LIMIT;
             if (!trustRegion_.warmStart || !(loose || unfinished))
                 break;
-            polish = true;
+            polish_ = true;
             continue;
         }
         // A round that went to the edge of its region and still got somewhere: the linearization held that far, so
         // the next region is larger (as TrajOpt's trust region expands after a successful step), up to a limit.
-        if (moved >= 0.9 * roundSettings.trustRadius && total.status != OptimizationStatus::INFEASIBLE)
-            roundSettings.trustRadius = std::min(trustRegion_.growth * roundSettings.trustRadius, largestRadius);
+        if (moved >= 0.9 * radius_ && total_.status != OptimizationStatus::INFEASIBLE)
+        {
+            radius_ = std::min(trustRegion_.growth * radius_, largestRadius_);
+            rebuild_ = rebuild_ || linearized_;
+        }
     }
-    total.multipliers = Multipliers();
+    fallBack();
+    total_.multipliers = Multipliers();
+    total_.rounds = rounds_;
+    return total_;
+}
+
+void ompl_ip::TrustRegionSolver::Sequence::fallBack()
+{
     // Linearized rows keep their margin at the steps and halfway between them only: the sequence's end may still
     // clip an obstacle between, where a feasible round end before it did not.
-    const bool lost = total.status == OptimizationStatus::STOPPED || total.status == OptimizationStatus::FAILED ||
-                      total.constraintViolation > options_.constraintTolerance ||
-                      (linearized && accept && !feasibleEnds.empty() && !accept(trajectory));
-    if (accept && lost && !feasibleEnds.empty())
-    {
-        std::stable_sort(feasibleEnds.begin(), feasibleEnds.end(),
-                         [](const FeasibleEnd &a, const FeasibleEnd &b) { return a.objective < b.objective; });
-        // Past the time limit, only the best: each check costs a PathAcceptance of the whole path.
-        const std::size_t checks = ptc() ? 1 : kFallbackChecks;
-        for (std::size_t i = 0; i < feasibleEnds.size() && i < checks; ++i)
-            if (accept(feasibleEnds[i].trajectory))
-            {
-                OMPL_DEBUG(
-                    "TrustRegionSolver: the sequence ended %s (violation %g); returning a feasible round end "
-                    "(objective %g)",
-                    toString(total.status), total.constraintViolation, feasibleEnds[i].objective);
-                trajectory = feasibleEnds[i].trajectory;
-                total.status = OptimizationStatus::FEASIBLE;
-                total.objective = feasibleEnds[i].objective;
-                total.constraintViolation = feasibleEnds[i].violation;
-                total.fellBack = true;
-                break;
-            }
-    }
-    total.rounds = rounds;
-    return total;
+    const bool lost = total_.status == OptimizationStatus::STOPPED || total_.status == OptimizationStatus::FAILED ||
+                      total_.constraintViolation > solver_.options_.constraintTolerance ||
+                      (linearized_ && accept_ && !feasibleEnds_.empty() && !accept_(trajectory_));
+    if (!accept_ || !lost || feasibleEnds_.empty())
+        return;
+    std::stable_sort(feasibleEnds_.begin(), feasibleEnds_.end(),
+                     [](const FeasibleEnd &a, const FeasibleEnd &b) { return a.objective < b.objective; });
+    // Past the time limit, only the best: each check costs a PathAcceptance of the whole path.
+    const std::size_t checks = ptc_() ? 1 : kFallbackChecks;
+    for (std::size_t i = 0; i < feasibleEnds_.size() && i < checks; ++i)
+        if (accept_(feasibleEnds_[i].trajectory))
+        {
+            OMPL_DEBUG(
+                "TrustRegionSolver: the sequence ended %s (violation %g); returning a feasible round end "
+                "(objective %g)",
+                toString(total_.status), total_.constraintViolation, feasibleEnds_[i].objective);
+            trajectory_ = feasibleEnds_[i].trajectory;
+            total_.status = OptimizationStatus::FEASIBLE;
+            total_.objective = feasibleEnds_[i].objective;
+            total_.constraintViolation = feasibleEnds_[i].violation;
+            total_.fellBack = true;
+            return;
+        }
+}
+
+ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajectory,
+                                                              const ompl::base::PlannerTerminationCondition &ptc,
+                                                              const TrajectoryOptimizer::Progress &progress,
+                                                              const Anchor &anchor, const Accept &accept) const
+{
+    Sequence sequence(*this, trajectory, ptc, progress, anchor, accept);
+    return sequence.run();
 }

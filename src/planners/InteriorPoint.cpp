@@ -72,7 +72,6 @@ ompl_ip::MotionProblemSettings ompl_ip::InteriorPoint::scaledSettings() const
     MotionProblemSettings settings = settings_;
     const double unit = lengthUnit();
     settings.margin *= unit;
-    settings.trustRadius *= unit;
     if (settings.maxStep > 0.0)
         settings.maxStep *= unit;
     settings.geometryLengthScale *= unit;
@@ -86,6 +85,13 @@ ompl_ip::MotionProblemSettings ompl_ip::InteriorPoint::scaledSettings() const
     settings.geodesicWeight *= perArea;
     settings.flowWeight *= perArea;
     return settings;
+}
+
+ompl_ip::TrustRegionSettings ompl_ip::InteriorPoint::scaledTrustRegion() const
+{
+    TrustRegionSettings scaled = trustRegion_;
+    scaled.radius *= lengthUnit();
+    return scaled;
 }
 
 bool ompl_ip::InteriorPoint::needsGeodesicField() const

@@ -76,6 +76,7 @@ void ompl_ip::InteriorPoint::setTrustRegionSettings(const TrustRegionSettings &s
         throw InputError("InteriorPoint: edge_iterations must be at least 0, not " +
                          std::to_string(settings.edgeIterations));
     positive("inner_tolerance", settings.innerTolerance);
+    nonNegative("trust_region", settings.radius);
     trustRegion_ = settings;
 }
 
@@ -150,7 +151,7 @@ std::string ompl_ip::InteriorPoint::getInitialization() const
 
 void ompl_ip::InteriorPoint::setTrustRegion(double radius)
 {
-    settings_.trustRadius = nonNegative("trust_region", radius);
+    trustRegion_.radius = nonNegative("trust_region", radius);
 }
 
 void ompl_ip::InteriorPoint::setGeodesicWeight(double w)
@@ -220,7 +221,7 @@ void ompl_ip::InteriorPoint::setPreset(const std::string &preset)
     // region, so the first region is half as large again and the rounds end sooner; in SE(3) the same settings
     // send wall_hole_L's rounds wandering, so they stay off there.
     settings_.constraintCurvature = plane;
-    settings_.trustRadius = plane ? 0.3 : 0.2;
+    trustRegion_.radius = plane ? 0.3 : 0.2;
     trustRegion_.coldRoundIterations = plane ? 8 : TrustRegionSettings().coldRoundIterations;
     ipopt_.stallIterations = plane ? 3 : IpoptOptions().stallIterations;
     if (preset == "paper")
@@ -228,6 +229,40 @@ void ompl_ip::InteriorPoint::setPreset(const std::string &preset)
         // The paper's formulation: one softmin row per step and midpoint over every pair, one Ipopt solve.
         settings_.collisionPerObstacle = false;
         settings_.collisionSampling = CollisionSampling::MIDPOINTS;
-        settings_.trustRadius = 0.0;
+        trustRegion_.radius = 0.0;
     }
+}
+
+const std::map<std::string, std::string> &ompl_ip::InteriorPoint::retiredParameters()
+{
+    static const std::map<std::string, std::string> retired = []
+    {
+        std::map<std::string, std::string> ways = {
+            {"acceleration_weight", "setAccelerationWeight()"},
+            {"velocity_weight", "setVelocityWeight()"},
+            {"postural_weight", "setPosturalWeight()"},
+            {"softmin_temperature", "setSoftminTemperature()"},
+            {"collision_midpoints", "setCollisionSampling(\"midpoints\") (the paper's preset samples midpoints)"},
+            {"collision_sampling", "setCollisionSampling() (the preset sets it)"},
+            {"constraint_curvature", "setConstraintCurvature() (the preset sets it)"},
+            {"max_step", "setMaxStep()"},
+            {"collision_per_obstacle", "setCollisionPerObstacle() (the preset sets it)"},
+            {"trust_region", "setTrustRegion(), or preset=paper for one solve without regions"},
+            {"mu_strategy", "setMuStrategy()"},
+            {"stall_iterations", "setStallIterations() (the preset sets it)"},
+            {"stall_tolerance", "setStallTolerance()"},
+            {"hessian_mode", "setHessianMode()"},
+            {"orientation_search", "setOrientationSearch()"},
+            {"perturbation", "setPerturbation()"},
+            {"attractor", "setAttractor(), or preset=paper for the paper's formulation"},
+            {"geodesic_weight", "setGeodesicWeight()"},
+            {"flow_weight", "setFlowWeight()"},
+            {"heat_inflation", "setHeatInflation()"},
+            {"geometry_length_scale", "setGeometryLengthScale()"}};
+        for (const char *field : {"round_iterations", "cold_round_iterations", "warm_mu", "warm_push",
+                                  "interior_fraction", "edge_iterations", "warm_start", "inner_tolerance"})
+            ways.emplace(field, "setTrustRegionSettings() (a TrustRegionSettings field)");
+        return ways;
+    }();
+    return retired;
 }

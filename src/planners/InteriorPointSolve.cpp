@@ -70,7 +70,7 @@ ompl_ip::OptimizationResult ompl_ip::InteriorPoint::optimizeTrajectory(Trajector
         ++iterations_;
         constraintViolation_ = violation;
     };
-    const TrustRegionSolver solver(scene_, settings, goal, ipopt_, trustRegion_);
+    const TrustRegionSolver solver(scene_, settings, goal, ipopt_, scaledTrustRegion());
     OptimizationResult result = solver.solve(trajectory, ptc, progress, anchor, accept);
     rounds_ += result.rounds;
     return result;
@@ -330,6 +330,7 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         breakdown_.evaluation += lastResult_.evaluationTime;
         breakdown_.linearSolver += lastResult_.linearSolverTime;
         breakdown_.build += lastResult_.buildTime;
+        breakdown_.nlpBuilds += lastResult_.nlpBuilds;
         constraintViolation_ = lastResult_.constraintViolation;
         // Interrupted by the termination condition: the unconverged trajectory is not worth the time of checking it
         // (the check would run past the time limit).

@@ -217,6 +217,12 @@ void ompl_ip::PlannerRegistry::setParameters(ompl::base::Planner &planner,
     {
         if (!planner.params().hasParam(key))
         {
+            if (dynamic_cast<const InteriorPoint *>(&planner))
+                if (auto retired = InteriorPoint::retiredParameters().find(key);
+                    retired != InteriorPoint::retiredParameters().end())
+                    throw InputError(
+                        "planner " + planner.getName() + ": parameter \"" + key +
+                        "\" is no longer a planner parameter; set it in C++ with InteriorPoint::" + retired->second);
             std::vector<std::string> known;
             planner.params().getParamNames(known);
             throw InputError("planner " + planner.getName() + " has no parameter \"" + key +

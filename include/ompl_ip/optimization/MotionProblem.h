@@ -7,6 +7,8 @@
 #include "ompl_ip/optimization/TrajectoryNlp.h"
 #include "ompl_ip/optimization/constraints/CollisionConstraint.h"
 
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -62,13 +64,19 @@ namespace ompl_ip
         CollisionSampling collisionSampling{CollisionSampling::MIDPOINTS};  //!< where collisions are constrained
         bool constraintCurvature{false};   //!< add the softmin's curvature to the Hessian (CollisionConstraint)
         bool collisionPerObstacle{false};  //!< one collision row per step and obstacle instead of per step
-        double maxStep{-1.0};     //!< largest position change per step (StepBoundConstraint); 0: 4 r_min; < 0: none
-        double trustRadius{0.0};  //!< > 0: every variable within this of the initial trajectory (rotations / L)
+        double maxStep{-1.0};  //!< largest position change per step (StepBoundConstraint); 0: 4 r_min; < 0: none
+        double collisionReach{std::numeric_limits<double>::infinity()};  //!< collision rows only for obstacles
+                                                                         //!< a keypoint reaches moving this far
         MeshClearancePtr
             meshClearance;  //!< set: collision rows on the robot's mesh (MeshClearanceConstraint), not its spheres
         std::shared_ptr<const std::vector<ClearanceWitness>>
             meshWitnesses;  //!< with meshClearance: FCL's witnesses at the initial trajectory, when known already
     };
+
+    /** \brief The keys (ConstraintTerm::rowKey()) of the collision rows buildMotionProblem() gives \e initial under
+        \e settings: problems whose keys agree have the same collision rows. */
+    std::vector<std::uint64_t> collisionRowKeys(const ScenePtr &scene, const Trajectory &initial,
+                                                const MotionProblemSettings &settings);
 
     /** \brief The motion optimization problem (paper, Tables I and II) for \e scene from \e initial (whose q_0
         is the start; in 3D with a POSE goal its last chart must be centred on the goal orientation): objective

@@ -28,6 +28,11 @@ namespace ompl_ip
         /** \brief Evaluate everything at \e x (size T n). */
         void update(const double *x);
 
+        /** \brief Take \e trajectory's configurations and chart centres (q_0 among them) and evaluate there:
+            the terms built on this evaluation then see the new charts. \e trajectory has the shape of the seed
+            (steps and dimension); nothing is allocated. */
+        void reset(const Trajectory &trajectory);
+
         /** \brief T. */
         unsigned int steps() const { return steps_; }
 

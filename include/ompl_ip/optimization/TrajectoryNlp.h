@@ -42,6 +42,21 @@ namespace ompl_ip
             where they are tighter; the initial point is clamped into them (before setup()). */
         void limitVariables(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
 
+        /** \brief Moves the problem to start from \e centre, whose configurations and chart centres (its q_0
+            among them) replace the current ones, with the variables within [\e lower, \e upper] (size
+            variableCount()) and the coordinate bounds of the constructor: the region of a trust-region round. The
+            terms, rows and patterns stay, so a solver re-solves the problem with the structure it has analysed.
+            \e centre has the shape of the initial trajectory; the initial point is \e centre clamped into the
+            bounds. Before or after setup(). */
+        void recentre(const Trajectory &centre, const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
+
+        /** \brief Which rows take part (\e active: one entry per row; empty: all), after setup(). A row left out
+            is free (its bounds infinite) and, until the next call, keeps the value it has at the current point,
+            with no Jacobian and no curvature: it constrains nothing and adds no barrier term, and the pattern stays.
+            What a trust-region round does with the collision rows of obstacles beyond its reach, which are
+            satisfied there and cannot become active. */
+        void setActiveRows(const std::vector<bool> &active);
+
         /** \brief Add an objective term (before setup()). */
         void addCost(CostTermPtr term);
 
@@ -146,8 +161,12 @@ namespace ompl_ip
         /** \brief Evaluate every constraint (values and Jacobian) if not done at this point. */
         void evaluateConstraints();
 
+        /** \brief Narrows the coordinate bounds to [\e lower, \e upper] and clamps the initial point into them. */
+        void applyRegion(const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
+
         TrajectoryEvaluation evaluation_;
         Eigen::VectorXd initial_, lower_, upper_;
+        Eigen::VectorXd coordinateLower_, coordinateUpper_;  //!< the constructor's bounds, for every variable
         std::vector<CostBlock> costs_;
         std::vector<ConstraintBlock> constraintBlocks_;
         std::vector<ConstraintTermPtr> constraintTerms_;
@@ -157,6 +176,10 @@ namespace ompl_ip
         Eigen::VectorXd constraintValues_, constraintLower_, constraintUpper_;
         std::vector<double> jacobianValues_;
         std::vector<double> curvatureValues_;
+        std::vector<unsigned int> inactiveRows_;     //!< rows left out (setActiveRows())
+        std::vector<unsigned int> inactiveEntries_;  //!< their Jacobian entries
+        Eigen::VectorXd frozenValues_;               //!< their values when they were left out
+        std::vector<double> activeMultipliers_;      //!< the curvature's multipliers, 0 for the rows left out
         bool setup_{false}, costsCurrent_{false}, constraintsCurrent_{false};
     };
 }  // namespace ompl_ip

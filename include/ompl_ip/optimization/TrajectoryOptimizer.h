@@ -59,12 +59,13 @@ namespace ompl_ip
         double time{0.0};                                       //!< wall time of the solve, s
         double evaluationTime{0.0};                             //!< of which in our callbacks, s
         double linearSolverTime{0.0};  //!< of which in MUMPS (Ipopt's factorizations and back-solves), s
-        double buildTime{0.0};         //!< outside the solves: building the NLPs of a sequence (TrustRegionSolver), s
-        Multipliers multipliers;       //!< at the final point (empty when Ipopt did not deliver one)
-        double barrier{0.0};           //!< Ipopt's barrier parameter mu at the last iteration
-        std::string message;           //!< why Ipopt did not start, when it did not (empty otherwise)
-        unsigned int rounds{0};        //!< trust-region rounds of a sequence (TrustRegionSolver; 0 for one solve)
-        bool fellBack{false};          //!< a sequence's result is a kept feasible round end, not its last round's
+        double buildTime{0.0};      //!< outside the solves: building a sequence's NLP and moving it to each region, s
+        Multipliers multipliers;    //!< at the final point (empty when Ipopt did not deliver one)
+        double barrier{0.0};        //!< Ipopt's barrier parameter mu at the last iteration
+        std::string message;        //!< why Ipopt did not start, when it did not (empty otherwise)
+        unsigned int rounds{0};     //!< trust-region rounds of a sequence (TrustRegionSolver; 0 for one solve)
+        bool fellBack{false};       //!< a sequence's result is a kept feasible round end, not its last round's
+        unsigned int nlpBuilds{0};  //!< NLPs a sequence built (TrustRegionSolver; 0 for one solve)
     };
 
     /** \brief Solves a TrajectoryNlp with Ipopt (interior point, sparse, MUMPS), silently unless asked.

@@ -11,6 +11,11 @@ namespace ompl_ip
     /** \brief How TrustRegionSolver drives its rounds. */
     struct TrustRegionSettings
     {
+        /** \brief The first round's region, in the scene's length unit: every position within this of the
+            trajectory the round starts from, every rotation coordinate within this over the lever arm (0: one
+            solve, no region). A region is never smaller than 1.25 times the trajectory's mean step. */
+        double radius{0.0};
+
         /** \brief Ipopt iterations of one round (at most the options' max_iter): a round only has to make progress
             inside its region before it is re-centred; warm-started, the next round continues from there. */
         int roundIterations{10};
@@ -56,14 +61,24 @@ namespace ompl_ip
     };
 
     /** \brief Solves a motion problem (buildMotionProblem()) as a sequence of trust-region rounds: every
-        variable within a box around the trajectory the round starts from (MotionProblemSettings::trustRadius),
-        so that the collision rows of the obstacles within reach are all that can matter and no step jumps a
-        wall; the box is re-centred on the result and grows while the rounds reach its edge.
+        variable within a box around the trajectory the round starts from (TrustRegionSettings::radius), so that no
+        step jumps a wall and the linearized rows stay near their model; the box is re-centred on the result and
+        grows while the rounds reach its edge.
+
+        One NLP serves the whole sequence of the sphere model. It is built once with the collision rows of every
+        step and obstacle; each round moves it to its region in place (TrajectoryNlp::recentre(): the bounds, the
+        start, and in SE(3) the re-based charts) and leaves out the rows of the obstacles beyond the region's
+        reach (TrajectoryNlp::setActiveRows(): free, frozen rows; inactive rows that take part, with their
+        barrier terms, change Ipopt's path: Twistycool took 375 iterations instead of 76). Each round is a new
+        Ipopt solve of that NLP, warm-started: Ipopt's re-solve of one application (ReOptimizeTNLP) keeps the
+        first round's gradient scaling, with which cubicles took 169 iterations instead of 60. The mesh model
+        (MotionProblemSettings::meshClearance) builds a new NLP per round: its rows are FCL's witnesses at the
+        round's centre, linearized there.
 
         Each round after the first is warm-started from the last in primal and dual (the multipliers of the rows
         that persist, matched by TrajectoryNlp::rowKeys(); a small mu_init), so a round costs a few Newton steps
-        instead of Ipopt's whole barrier homotopy; inner rounds stop at a loose tolerance. Without a trust
-        radius, or without obstacles, it is one Ipopt solve. */
+        instead of Ipopt's whole barrier homotopy; inner rounds stop at a loose tolerance. Without a radius, or
+        without obstacles, it is one Ipopt solve. */
     class TrustRegionSolver
     {
     public:
@@ -93,10 +108,13 @@ namespace ompl_ip
         static constexpr unsigned int kFallbackChecks = 3;
 
     private:
+        /** \brief One solve()'s sequence: its state between rounds. */
+        class Sequence;
+
         /** \brief The scene. */
         ScenePtr scene_;
 
-        /** \brief The problem, its trust radius the first round's. */
+        /** \brief The problem. */
         MotionProblemSettings settings_;
 
         /** \brief The goal. */

@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -127,6 +128,10 @@ namespace ompl_ip
             stall window), so set it before changing any of them in C++. Throws
             ompl::Exception for another name. */
         void setPreset(const std::string &preset);
+
+        /** \brief The parameters the ParamSet no longer declares, each with the way to set it now (a C++ setter
+            or the preset): PlannerRegistry refuses them with that message instead of "no parameter". */
+        static const std::map<std::string, std::string> &retiredParameters();
         /** \brief The preset last applied. */
         std::string getPreset() const { return preset_; }
         /** \brief Clearance every step and midpoint keeps (>= 0), in robot sizes (lengthUnit()). */
@@ -165,7 +170,7 @@ namespace ompl_ip
             linearized collision constraints hold, at the price of more solves; good for refining paths. */
         void setTrustRegion(double radius);
         /** \brief Trust-region radius (0 = off). */
-        double getTrustRegion() const { return settings_.trustRadius; }
+        double getTrustRegion() const { return trustRegion_.radius; }
         /** \brief Ipopt's barrier parameter strategy: `adaptive` (with the loqo oracle) or `monotone`. */
         void setMuStrategy(const std::string &strategy);
         /** \brief Ipopt's barrier parameter strategy. */
@@ -296,6 +301,7 @@ namespace ompl_ip
         struct TimeBreakdown
         {
             double optimization{0.0}, evaluation{0.0}, linearSolver{0.0}, build{0.0};
+            unsigned int nlpBuilds{0};  //!< NLPs built, over all the sequences
         };
 
         /** \brief The last solve() call's time breakdown. */
@@ -326,7 +332,8 @@ namespace ompl_ip
         /** \brief How the trust-region rounds are driven (TrustRegionSettings: warm starts, their smallest mu_init and
             push off the bounds, the inner rounds' tolerance, the iterations of a round and of a cold round, the
             interior fraction, the iterations at a region's edge that end a round). Throws ompl::Exception naming the
-            first field out of range, the settings unchanged. The preset sets the cold round's iterations. */
+            first field out of range, the settings unchanged. The preset sets the cold round's iterations and the
+            radius; the radius is in robot sizes here (setTrustRegion()). */
         void setTrustRegionSettings(const TrustRegionSettings &settings);
         /** \brief How the trust-region rounds are driven. */
         const TrustRegionSettings &getTrustRegionSettings() const { return trustRegion_; }
@@ -343,6 +350,9 @@ namespace ompl_ip
 
         /** \brief The problem settings with the length parameters in the scene's units (lengthUnit()). */
         MotionProblemSettings scaledSettings() const;
+
+        /** \brief The trust-region settings with the radius in the scene's units (lengthUnit()). */
+        TrustRegionSettings scaledTrustRegion() const;
 
     private:
         /** \brief The goal of the current problem as the optimizer sees it, or a status why not. */
