@@ -16,6 +16,7 @@
 #include "ompl_ip/io/ProblemFile.h"
 #include "ompl_ip/optimization/MotionProblem.h"
 #include "ompl_ip/optimization/TrajectoryOptimizer.h"
+#include "ompl_ip/optimization/TrustRegionSolver.h"
 #include "ompl_ip/optimization/constraints/GoalPoseConstraint.h"
 #include "ompl_ip/optimization/costs/CliqueCost.h"
 #include "ompl_ip/planners/InteriorPoint.h"
@@ -86,6 +87,10 @@ namespace
     {
         ompl_ip::MotionProblemSettings settings = planner.scaledSettings();
         settings.field = planner.problemField();
+        // The rows of the first round: those within its region's reach.
+        const ompl_ip::TrustRegionSolver solver(problem.scene, settings, goal, ompl_ip::IpoptOptions(),
+                                                planner.scaledTrustRegion());
+        settings.collisionReach = ompl_ip::TrustRegionSolver::reach(solver.firstRadius(initial));
         auto real = ompl_ip::buildMotionProblem(problem.scene, initial, settings, goal);
         unsigned int collisionRows = 0;
         // The collision and step rows come first in buildMotionProblem(), the goal's last.

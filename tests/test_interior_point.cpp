@@ -21,8 +21,12 @@
 
 #include <map>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <thread>
 
@@ -441,4 +445,42 @@ TEST(InteriorPoint, ProgressPropertiesAreReadableWhileSolving)
     reader.join();
     EXPECT_GT(reads.load(), 10);
     EXPECT_GT(std::stol(properties.at("iterations INTEGER")()), 0);
+}
+
+TEST(InteriorPointParameters, TheDocumentedTableIsTheDeclaredParametersAndTheReadmes)
+{
+    // The table in the code names every declared parameter, in order, with the default a new planner has, and
+    // the README shows that table.
+    for (const unsigned int dimension : {2u, 3u})
+    {
+        SCOPED_TRACE(dimension);
+        auto scene = std::make_shared<Scene>(dimension, Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1),
+                                             std::vector<OrientedBox>{}, KeypointRobot::bar(dimension, 0.5, 0.1, 3));
+        InteriorPoint planner(createSpaceInformation(scene), scene);
+        std::vector<std::string> declared;
+        planner.params().getParamNames(declared);
+        std::vector<std::string> documented;
+        for (const InteriorPoint::ParameterDoc &doc : InteriorPoint::parameterDocs())
+        {
+            documented.push_back(doc.name);
+            std::string value;
+            ASSERT_TRUE(planner.params().getParam(doc.name, value)) << doc.name << " is documented, not declared";
+            char *end = nullptr;
+            const double number = std::strtod(value.c_str(), &end);
+            if (end && *end == '\0' && !value.empty())
+                EXPECT_DOUBLE_EQ(number, std::stod(doc.defaultValue)) << doc.name;
+            else
+                EXPECT_EQ(value, doc.defaultValue) << doc.name;
+        }
+        std::sort(documented.begin(), documented.end());
+        std::sort(declared.begin(), declared.end());
+        EXPECT_EQ(documented, declared);
+        EXPECT_LE(declared.size(), 15u);
+    }
+    std::ifstream readme(std::string(OMPL_IP_SOURCE_DIR) + "/README.md");
+    ASSERT_TRUE(readme.good());
+    const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find(InteriorPoint::parameterTable()), std::string::npos)
+        << "README.md's InteriorPoint table is not the code's; it should read:\n"
+        << InteriorPoint::parameterTable();
 }

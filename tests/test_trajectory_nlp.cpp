@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <filesystem>
 #include <fstream>
 
@@ -421,6 +423,83 @@ TEST(TrajectoryNlp, RecentredItIsTheProblemBuiltAtTheNewCentreInItsRegion)
                        Eigen::VectorXd::Constant(n, 1.0));
     EXPECT_THROW(bare.limitVariables(Eigen::VectorXd::Constant(N, 2.0), Eigen::VectorXd::Constant(N, 3.0)),
                  ompl::Exception);
+}
+
+TEST(TrajectoryNlp, ARowLeftOutIsFreeAndFrozenUntilItTakesPartAgain)
+{
+    const Problem problem = loadProblem(problems + "planar_narrow.cfg");
+    const Trajectory initial = Trajectory::straightLine(problem.start, problem.goal, 2, 20);
+    MotionProblemSettings settings;
+    settings.collisionPerObstacle = true;
+    settings.constraintCurvature = true;
+    MotionGoal goal;
+    goal.pose = problem.goal;
+    const auto nlp = buildMotionProblem(problem.scene, initial, settings, goal);
+    const unsigned int m = nlp->constraintCount(), N = nlp->variableCount();
+    std::vector<double> lower(m), upper(m), g(m), before(m), jacobian(nlp->jacobianNonzeroCount());
+    std::vector<int> rows(jacobian.size()), columns(jacobian.size());
+    nlp->jacobianStructure(rows.data(), columns.data());
+    nlp->constraints(before.data());
+    std::vector<bool> active(m, true);
+    for (unsigned int row = 0; row < m; row += 3)
+        active[row] = false;
+    nlp->setActiveRows(active);
+    // At another point: the rows left out keep their values, have no bounds and no Jacobian; the others are
+    // evaluated there.
+    Eigen::VectorXd x(N);
+    nlp->initialPoint(x.data());
+    x.array() += 0.05;
+    nlp->setVariables(x.data());
+    nlp->constraints(g.data());
+    nlp->constraintBounds(lower.data(), upper.data());
+    nlp->jacobianValues(jacobian.data());
+    const auto fresh = buildMotionProblem(problem.scene, initial, settings, goal);
+    fresh->setVariables(x.data());
+    std::vector<double> now(m);
+    fresh->constraints(now.data());
+    for (unsigned int row = 0; row < m; ++row)
+    {
+        SCOPED_TRACE(row);
+        if (active[row])
+        {
+            EXPECT_EQ(g[row], now[row]);
+            EXPECT_TRUE(std::isfinite(lower[row]) || std::isfinite(upper[row]));
+        }
+        else
+        {
+            EXPECT_EQ(g[row], before[row]);
+            EXPECT_EQ(lower[row], -std::numeric_limits<double>::infinity());
+            EXPECT_EQ(upper[row], std::numeric_limits<double>::infinity());
+        }
+    }
+    for (std::size_t e = 0; e < jacobian.size(); ++e)
+    {
+        if (!active[static_cast<std::size_t>(rows[e])])
+        {
+            EXPECT_EQ(jacobian[e], 0.0) << e;
+        }
+    }
+    // The curvature of the rows left out is not in the Hessian: their multipliers count as zero.
+    std::vector<double> multipliers(m, 0.5), withLeftOut(m, 0.5);
+    for (unsigned int row = 0; row < m; ++row)
+    {
+        multipliers[row] = active[row] ? 0.5 : 0.0;
+        withLeftOut[row] = active[row] ? 0.5 : 2.0;
+    }
+    std::vector<double> h(nlp->hessianNonzeroCount()), hLeftOut(h.size());
+    nlp->hessianValues(1.0, multipliers.data(), h.data());
+    nlp->hessianValues(1.0, withLeftOut.data(), hLeftOut.data());
+    EXPECT_EQ(h, hLeftOut);
+    // Taking part again, every row is the problem's.
+    nlp->setActiveRows({});
+    nlp->constraints(g.data());
+    nlp->constraintBounds(lower.data(), upper.data());
+    for (unsigned int row = 0; row < m; ++row)
+    {
+        EXPECT_EQ(g[row], now[row]) << row;
+        EXPECT_TRUE(std::isfinite(lower[row]) || std::isfinite(upper[row])) << row;
+    }
+    EXPECT_THROW(nlp->setActiveRows(std::vector<bool>(m + 1, true)), ompl::Exception);
 }
 
 TEST(CollisionConstraint, RowsBeyondReachAreLeftOut)

@@ -396,9 +396,10 @@ TEST(InteriorPoint, FlowInitializationRanksTheBarsEndsAndStartsFromTheShorterTur
     EXPECT_LT(path->length(), 5.5);  // through 0: 6.9
 }
 
-TEST(TrustRegionSolver, OneProblemServesTheWholeSequence)
+TEST(TrustRegionSolver, AProblemIsBuiltAgainOnlyWhenARoundsReachHasRowsItLacks)
 {
-    // The sphere model: every round after the first re-solves the first round's NLP, moved to its region.
+    // planar_narrow: every round's reach has the rows of the first, so one NLP serves the sequence; on
+    // cartesian_narrow a round's reach gains rows, and the NLP is built again, never more than once a round.
     for (const char *file : {"planar_narrow.cfg", "cartesian_narrow.cfg"})
     {
         SCOPED_TRACE(file);
@@ -409,6 +410,11 @@ TEST(TrustRegionSolver, OneProblemServesTheWholeSequence)
         const OptimizationResult result = solver.solve(trajectory, ompl::base::plannerNonTerminatingCondition());
         EXPECT_TRUE(endsAtUsableIterate(result.status)) << toString(result.status);
         ASSERT_GT(result.rounds, 1u);
-        EXPECT_EQ(result.nlpBuilds, 1u);
+        EXPECT_GE(result.nlpBuilds, 1u);
+        EXPECT_LE(result.nlpBuilds, result.rounds);
+        if (std::string(file) == "planar_narrow.cfg")
+        {
+            EXPECT_EQ(result.nlpBuilds, 1u);
+        }
     }
 }

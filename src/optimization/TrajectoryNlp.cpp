@@ -173,6 +173,8 @@ void ompl_ip::TrajectoryNlp::setActiveRows(const std::vector<bool> &active)
 {
     OMPL_IP_REQUIRE(setup_, "Rows are left out after setup()");
     OMPL_IP_REQUIRE(active.empty() || active.size() == constraintRows_, "Active rows have one entry per row");
+    if (inactiveRows_.empty() && std::find(active.begin(), active.end(), false) == active.end())
+        return;  // all rows took part and still do
     inactiveRows_.clear();
     inactiveEntries_.clear();
     constraintsCurrent_ = false;

@@ -44,6 +44,15 @@ namespace
         return warm;
     }
 
+    /** Whether \e part is \e whole with some entries left out, the order kept. */
+    bool isSubsequence(const std::vector<std::uint64_t> &part, const std::vector<std::uint64_t> &whole)
+    {
+        std::size_t next = 0;
+        for (std::size_t i = 0; i < whole.size() && next < part.size(); ++i)
+            next += whole[i] == part[next] ? 1 : 0;
+        return next == part.size();
+    }
+
     /** How far \e to is from \e from, the centre of a region: the largest change of a position coordinate or of a
         rotation coordinate times \e scale (the lever arm). No allocation: a round's budget asks it every iteration. */
     double distanceMoved(const ompl_ip::Trajectory &from, const ompl_ip::Trajectory &to, unsigned int d, double scale)
@@ -83,19 +92,8 @@ public:
           scale_(solver.settings_.rotationScale > 0.0 ? solver.settings_.rotationScale
                                                       : std::max(solver.scene_->robot().leverArm(), 1e-3))
     {
-        // The trust region protects the linearized collision constraints; without obstacles there are none.
-        radius_ = solver.scene_->hasObstacles() ? trustRegion_.radius : 0.0;
+        radius_ = solver.firstRadius(trajectory);
         sequence_ = radius_ > 0.0;
-        // A region smaller than the spacing of the steps would let a round move each step by less than its own
-        // length: on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely
-        // change shape.
-        if (sequence_)
-        {
-            double travel = 0.0;
-            for (unsigned int t = 1; t <= trajectory.steps(); ++t)
-                travel += (trajectory.configurations().col(t) - trajectory.configurations().col(t - 1)).head(d_).norm();
-            radius_ = std::max(radius_, 1.25 * travel / trajectory.steps());
-        }
         largestRadius_ = trustRegion_.growthLimit * radius_;
         smallestRadius_ = radius_ / 64.0;
         // Rows linearized at FCL's witnesses (MeshClearanceConstraint) are a model only near their centre: a round's
@@ -118,8 +116,8 @@ private:
         return margins.empty() ? solver_.settings_.margin : *std::max_element(margins.begin(), margins.end());
     }
 
-    /** How far a keypoint can move inside the region: sqrt(3) r by translation plus sqrt(3) r by rotation. */
-    double reach() const { return 2.0 * std::sqrt(3.0) * radius_; }
+    /** How far a keypoint can move inside the region. */
+    double reach() const { return TrustRegionSolver::reach(radius_); }
 
     /** FCL's witnesses at \e at; asked only where a patch can have come within the next round's reach since
         \e known was asked at \e centre (the lower bound of the rest is their distance). */
@@ -189,7 +187,7 @@ private:
     std::shared_ptr<const Witnesses> centreWitnesses_;  //!< FCL's witnesses at the centre: the next round's rows
     double centreViolation_{0.0}, centreObjective_{0.0};
     bool rebuild_{true};                        //!< the mesh model's witnesses changed: its rows must be built again
-    std::vector<std::uint64_t> collisionKeys_;  //!< the sphere model's collision rows in nlp_ (every step's)
+    std::vector<std::uint64_t> collisionKeys_;  //!< the sphere model's collision rows in nlp_
     std::size_t collisionFirstRow_{0};          //!< the first of them in nlp_
 
     Multipliers previous_;
@@ -225,24 +223,32 @@ void ompl_ip::TrustRegionSolver::Sequence::prepareProblem()
         nlp_->recentre(trajectory_, centre - r, centre + r);
         return;
     }
-    if (!nlp_)
+    // The sphere model: one NLP with the rows of the obstacles within the first round's reach, moved to each
+    // round's region (recentre()), the rows beyond a round's reach left out as free rows (setActiveRows()); built
+    // again only when a round's reach has rows the NLP lacks. Rows that take part while beyond reach, inactive as
+    // they are, change Ipopt's path (Twistycool: 375 iterations with every row, 76 without), and rows left out
+    // still cost their evaluation and their place in MUMPS's factorization (cartesian_maze with every step's rows:
+    // 134 ms instead of 82; with the rows of 1.5 times the reach, 103 ms), so the NLP has no rows beyond the reach
+    // it was built for.
+    settings.collisionReach = sequence_ ? reach() : inf;
+    std::vector<std::uint64_t> near = collisionRowKeys(solver_.scene_, trajectory_, settings);
+    if (!nlp_ || !isSubsequence(near, collisionKeys_))
     {
-        // The sphere model: one NLP with the rows of every step and obstacle, whatever the region.
         nlp_ = buildMotionProblem(solver_.scene_, trajectory_, settings, solver_.goal_);
         ++total_.nlpBuilds;
-        collisionKeys_ = collisionRowKeys(solver_.scene_, trajectory_, settings);
+        collisionKeys_ = std::move(near);
+        near = collisionKeys_;
         for (const auto &[name, first, count] : nlp_->constraintBlocks())
             if (name == "collision")
                 collisionFirstRow_ = first;
     }
     nlp_->recentre(trajectory_, centre - r, centre + r);
-    if (!sequence_ || collisionKeys_.empty())
+    if (near.size() == collisionKeys_.size())
+    {
+        nlp_->setActiveRows({});
         return;
-    // A round's rows are those of the obstacles within its reach: rows beyond it, inactive as they are, still
-    // change Ipopt's path when they take part (Twistycool: 375 iterations with every row, 76 without them), so
-    // they are left out, frozen at their value. The rows within reach are a subsequence of all the rows.
-    settings.collisionReach = reach();
-    const std::vector<std::uint64_t> near = collisionRowKeys(solver_.scene_, trajectory_, settings);
+    }
+    // The round's rows are a subsequence of the NLP's.
     std::vector<bool> active(nlp_->constraintCount(), true);
     std::size_t next = 0;
     for (std::size_t row = 0; row < collisionKeys_.size(); ++row)
@@ -486,6 +492,26 @@ void ompl_ip::TrustRegionSolver::Sequence::fallBack()
             total_.fellBack = true;
             return;
         }
+}
+
+double ompl_ip::TrustRegionSolver::firstRadius(const Trajectory &initial) const
+{
+    // The trust region protects the linearized collision constraints; without obstacles there are none.
+    if (!scene_->hasObstacles() || trustRegion_.radius <= 0.0)
+        return 0.0;
+    // A region smaller than the spacing of the steps would let a round move each step by less than its own length:
+    // on a long route (OMPL.app's cubicles, 20 robot lengths in 50 steps) the trajectory could barely change shape.
+    const unsigned int d = scene_->dimension();
+    double travel = 0.0;
+    for (unsigned int t = 1; t <= initial.steps(); ++t)
+        travel += (initial.configurations().col(t) - initial.configurations().col(t - 1)).head(d).norm();
+    return std::max(trustRegion_.radius, 1.25 * travel / initial.steps());
+}
+
+double ompl_ip::TrustRegionSolver::reach(double radius)
+{
+    // sqrt(3) r by translation plus sqrt(3) r by rotation (r / L per rotation coordinate, L the lever arm).
+    return radius > 0.0 ? 2.0 * std::sqrt(3.0) * radius : std::numeric_limits<double>::infinity();
 }
 
 ompl_ip::OptimizationResult ompl_ip::TrustRegionSolver::solve(Trajectory &trajectory,

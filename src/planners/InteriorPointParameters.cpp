@@ -266,3 +266,37 @@ const std::map<std::string, std::string> &ompl_ip::InteriorPoint::retiredParamet
     }();
     return retired;
 }
+
+const std::vector<ompl_ip::InteriorPoint::ParameterDoc> &ompl_ip::InteriorPoint::parameterDocs()
+{
+    static const std::vector<ParameterDoc> docs = {
+        {"preset", "auto", "",
+         "the settings groups not tuned per problem: `auto` (the state space's), `plane`, `space`, `paper` (the "
+         "paper's formulation, for the ablation)"},
+        {"time_steps", "50", "steps", "T, the steps of the trajectory"},
+        {"max_time_steps", "200", "steps", "the largest T a refinement may double to"},
+        {"margin", "0.01", "robot sizes", "the clearance every step and midpoint keeps"},
+        {"collision_model", "auto", "",
+         "`spheres` (the sphere cover on the world's distance grid), `mesh` (the robot mesh's patches, FCL's signed "
+         "distance linearized at its witnesses), `auto` (`mesh` to refine a spatial path the cover penetrates)"},
+        {"mesh_patches", "8", "patches", "the mesh model's patches of nearby triangles, one contact each per step"},
+        {"initialization", "flow", "",
+         "the first trajectory: `flow` (along the geodesic field), `straight`, `stationary`"},
+        {"heat_resolution", "0", "nodes", "the heat method's grid along the longest side (0: automatic)"},
+        {"restarts", "1000", "solves", "solves after the first, from other routes or perturbed starts"},
+        {"random_seed", "0", "", "the restarts' seed (0: OMPL's)"},
+        {"anytime", "0", "", "1: keep restarting after a solution, keeping the cheapest"},
+        {"tolerance", "0.001", "", "Ipopt's convergence tolerance (the constraints are held to 1e-4)"},
+        {"max_iterations", "300", "iterations", "Ipopt's iterations per solve"},
+        {"print_level", "0", "", "Ipopt's print level (0: silent)"}};
+    return docs;
+}
+
+std::string ompl_ip::InteriorPoint::parameterTable()
+{
+    std::string table = "| parameter | default | unit | meaning |\n|---|---|---|---|\n";
+    for (const ParameterDoc &doc : parameterDocs())
+        table +=
+            std::string("| `") + doc.name + "` | " + doc.defaultValue + " | " + doc.unit + " | " + doc.meaning + " |\n";
+    return table;
+}

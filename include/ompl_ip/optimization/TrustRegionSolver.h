@@ -65,13 +65,15 @@ namespace ompl_ip
         step jumps a wall and the linearized rows stay near their model; the box is re-centred on the result and
         grows while the rounds reach its edge.
 
-        One NLP serves the whole sequence of the sphere model. It is built once with the collision rows of every
-        step and obstacle; each round moves it to its region in place (TrajectoryNlp::recentre(): the bounds, the
-        start, and in SE(3) the re-based charts) and leaves out the rows of the obstacles beyond the region's
-        reach (TrajectoryNlp::setActiveRows(): free, frozen rows; inactive rows that take part, with their
-        barrier terms, change Ipopt's path: Twistycool took 375 iterations instead of 76). Each round is a new
-        Ipopt solve of that NLP, warm-started: Ipopt's re-solve of one application (ReOptimizeTNLP) keeps the
-        first round's gradient scaling, with which cubicles took 169 iterations instead of 60. The mesh model
+        With the sphere model the NLP of the first round serves the sequence while its rows do: each round moves
+        it to its region in place (TrajectoryNlp::recentre(): the bounds, the start, and in SE(3) the re-based
+        charts) and leaves out, as free rows (TrajectoryNlp::setActiveRows()), its collision rows of obstacles
+        beyond the round's reach; it is built again only when a round's reach has rows it lacks. Rows beyond
+        reach are not kept in the NLP on purpose: taking part, inactive as they are, they change Ipopt's path
+        (Twistycool: 375 iterations instead of 76), and left out they still cost their evaluation and their place
+        in MUMPS's factorization (cartesian_maze with every step's rows: 134 ms instead of 82). Each round is a new
+        Ipopt solve, warm-started: Ipopt's re-solve of one application (ReOptimizeTNLP) keeps the first round's
+        gradient scaling, with which cubicles took 169 iterations instead of 60. The mesh model
         (MotionProblemSettings::meshClearance) builds a new NLP per round: its rows are FCL's witnesses at the
         round's centre, linearized there.
 
@@ -103,6 +105,14 @@ namespace ompl_ip
         OptimizationResult solve(Trajectory &trajectory, const ompl::base::PlannerTerminationCondition &ptc,
                                  const TrajectoryOptimizer::Progress &progress = TrajectoryOptimizer::Progress(),
                                  const Anchor &anchor = Anchor(), const Accept &accept = Accept()) const;
+
+        /** \brief The first round's radius from \e initial: TrustRegionSettings::radius, at least 1.25 times the
+            mean step (0: one solve, without obstacles or without a radius). */
+        double firstRadius(const Trajectory &initial) const;
+
+        /** \brief How far a keypoint can move inside a region of \e radius (infinite for 0): the collision rows of
+            obstacles farther than that plus the margin cannot become active in the round. */
+        static double reach(double radius);
 
         /** \brief How many kept feasible round ends solve() offers to its \e accept at most. */
         static constexpr unsigned int kFallbackChecks = 3;

@@ -129,6 +129,22 @@ namespace ompl_ip
             ompl::Exception for another name. */
         void setPreset(const std::string &preset);
 
+        /** \brief One parameter of the ParamSet, documented. */
+        struct ParameterDoc
+        {
+            const char *name;          //!< the ParamSet's key
+            const char *defaultValue;  //!< as params().getParam() gives it on a new planner
+            const char *unit;          //!< what the value counts or measures (empty: a name or a flag)
+            const char *meaning;       //!< what it sets
+        };
+
+        /** \brief Every declared parameter, in declaration order: the one place the parameters are documented
+            (the README's table is parameterTable(), which a test checks against both). */
+        static const std::vector<ParameterDoc> &parameterDocs();
+
+        /** \brief parameterDocs() as a Markdown table (name, default, unit, meaning). */
+        static std::string parameterTable();
+
         /** \brief The parameters the ParamSet no longer declares, each with the way to set it now (a C++ setter
             or the preset): PlannerRegistry refuses them with that message instead of "no parameter". */
         static const std::map<std::string, std::string> &retiredParameters();
