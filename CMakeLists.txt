@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(ompl_ip VERSION 0.1.0 DESCRIPTION "Interior-point trajectory optimization planners for OMPL" LANGUAGES CXX)
+project(ompl_ip VERSION 0.2.0 DESCRIPTION "Interior-point trajectory optimization planners for OMPL" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -67,7 +67,9 @@ target_link_libraries(ompl_ip
     PUBLIC ompl_ip::ompl Eigen3::Eigen Boost::boost
     PRIVATE fcl PkgConfig::IPOPT assimp::assimp Boost::program_options)
 target_compile_options(ompl_ip PRIVATE ${OMPL_IP_WARNING_FLAGS})
-set_target_properties(ompl_ip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+# Before 1.0 every minor version may break the API and the ABI (the package is SameMinorVersion compatible), so the SONAME carries it.
+set(OMPL_IP_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+set_target_properties(ompl_ip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${OMPL_IP_SOVERSION}
     POSITION_INDEPENDENT_CODE ON)
 
 foreach(part viz tools)
@@ -76,7 +78,7 @@ foreach(part viz tools)
     add_library(ompl_ip::ompl_ip_${part} ALIAS ompl_ip_${part})
     target_link_libraries(ompl_ip_${part} PUBLIC ompl_ip)
     target_compile_options(ompl_ip_${part} PRIVATE ${OMPL_IP_WARNING_FLAGS})
-    set_target_properties(ompl_ip_${part} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    set_target_properties(ompl_ip_${part} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${OMPL_IP_SOVERSION}
         POSITION_INDEPENDENT_CODE ON INSTALL_RPATH_USE_LINK_PATH ON)
 endforeach()
 
