@@ -1,7 +1,6 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
-#include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/JsonObject.h"
 #include "ompl_ip/io/PathFile.h"

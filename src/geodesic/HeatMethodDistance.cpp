@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <limits>
 #include <array>
 #include <utility>
@@ -27,6 +28,9 @@ namespace
 
 struct ompl_ip::HeatMethodDistance::Operators
 {
+    /** \brief Held by every solve: the solvers keep scratch, so solves from several threads run one at a time. */
+    std::mutex solving;
+
     /** \brief Whether the solvers are iterative (3D) rather than Cholesky (2D). */
     bool iterative{false};
 
@@ -299,6 +303,7 @@ Eigen::VectorXd ompl_ip::HeatMethodDistance::distance(const Eigen::Vector3d &sou
 Eigen::VectorXd ompl_ip::HeatMethodDistance::distance(const Eigen::Vector3d &source,
                                                       const std::function<bool()> &interrupted) const
 {
+    const std::lock_guard<std::mutex> lock(ops_->solving);
     const Operators &ops = *ops_;
     const unsigned int dim = grid_.dimension;
     const int s = ops.compact[sourceNode(source)];
@@ -437,6 +442,7 @@ double ompl_ip::HeatMethodDistance::calibrationShift(const Eigen::VectorXd &psi,
 Eigen::VectorXd ompl_ip::HeatMethodDistance::heat(const Eigen::Vector3d &source, double t) const
 {
     OMPL_IP_REQUIRE(t > 0.0 && std::isfinite(t), "HeatMethodDistance: the heat time must be positive");
+    const std::lock_guard<std::mutex> lock(ops_->solving);
     const Operators &ops = *ops_;
     const Eigen::VectorXd u = solveHeat(ops.compact[sourceNode(source)], t, true);
     Eigen::VectorXd full = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid_.size()));

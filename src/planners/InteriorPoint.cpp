@@ -1,4 +1,5 @@
 #include "ompl_ip/planners/InteriorPoint.h"
+#include "ompl_ip/geodesic/GeodesicFieldCache.h"
 #include "ompl_ip/geometry/FclStateValidityChecker.h"
 #include "ompl_ip/geodesic/HeatMethodDistance.h"
 #include "ompl_ip/planners/KeypointGoal.h"
@@ -111,7 +112,7 @@ void ompl_ip::InteriorPoint::buildHeatMethod()
                                   : HeatMethodDistance::passageResolution(*scene_, settings.inflation,
                                                                           scene_->dimension() == 2 ? 100 : 64,
                                                                           scene_->dimension() == 2 ? 400 : 64);
-        heat_ = std::make_shared<HeatMethodDistance>(*scene_, settings);
+        heat_ = GeodesicFieldCache::heatMethod(scene_, settings);
     }
 }
 
@@ -121,7 +122,7 @@ ompl_ip::GeodesicFieldPtr ompl_ip::InteriorPoint::geodesicField(const Eigen::Vec
     if (field_ && (field_->goal() - target).norm() < 1e-12)
         return field_;
     buildHeatMethod();
-    field_ = std::make_shared<GeodesicField>(heat_, target, interrupted);
+    field_ = GeodesicFieldCache::field(heat_, target, interrupted);
     return field_;
 }
 

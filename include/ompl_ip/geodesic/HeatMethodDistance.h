@@ -67,7 +67,10 @@ namespace ompl_ip
         External documentation: K. Crane, C. Weischedel, M. Wardetzky, "Geodesics in Heat: A New Approach to
         Computing Distance Based on Heat Flow", ACM Transactions on Graphics 32(5), 2013, DOI 10.1145/2516971.2516977;
         J. Mainprice, N. Ratliff, M. Toussaint, S. Schaal, "An Interior Point Method Solving Motion Planning Problems
-        with Narrow Passages", IEEE RO-MAN 2020. */
+        with Narrow Passages", IEEE RO-MAN 2020.
+
+        Thread safety: one object may serve several threads (GeodesicFieldCache shares it between planners); its
+        solves (distance(), heat()) run one at a time, since the solvers keep their scratch. */
     class HeatMethodDistance
     {
     public:
