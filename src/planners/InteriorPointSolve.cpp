@@ -142,38 +142,14 @@ bool ompl_ip::InteriorPoint::adaptToChecker(const og::PathGeometric &path, const
     return raised > 0.0;
 }
 
-ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
+namespace
 {
-    checkValidity();
-    const ob::State *start = pis_.nextStart();
-    if (!start || !si_->isValid(start))
+    /** Keeps the goal where the optimizer needs it: the last chart on the goal orientation (SE(3)), the goal angle
+        at the trajectory's winding (SE(2), written into \e goal). */
+    void anchorToGoal(ompl_ip::Trajectory &trajectory, ompl_ip::MotionGoal &goal, const Eigen::Isometry3d &goalPose,
+                      unsigned int d)
     {
-        OMPL_ERROR("%s: no valid start state", getName().c_str());
-        return ob::PlannerStatus::INVALID_START;
-    }
-    const unsigned int d = scene_->dimension();
-    const Eigen::Isometry3d startPose = rigid_body::stateToPose(start, d);
-    MotionGoal goal;
-    Eigen::Isometry3d goalPose;
-    if (auto status = readGoal(start, goal, goalPose))
-        return *status;
-    if (!rng_)
-        rng_ = randomSeed_ ? std::make_unique<ompl::RNG>(randomSeed_) : std::make_unique<ompl::RNG>();
-
-    bestPath_.reset();
-    solves_ = 0;
-    rounds_ = 0;
-    breakdown_ = TimeBreakdown();
-    iterations_ = 0;
-    bestCost_ = std::numeric_limits<double>::infinity();
-    std::optional<og::PathGeometric> approximate;
-    double approximateDistance = std::numeric_limits<double>::infinity();
-
-    // Keep the goal where the optimizer needs it: the last chart on the goal orientation (SE(3)), the goal
-    // angle at the trajectory's winding (SE(2)).
-    auto anchor = [&](Trajectory &trajectory)
-    {
-        if (goal.type != MotionGoal::Type::POSE)
+        if (goal.type != ompl_ip::MotionGoal::Type::POSE)
             return;
         const unsigned int T = trajectory.steps();
         if (d == 3)
@@ -183,14 +159,60 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         }
         else  // the goal yaw at the trajectory's winding, exactly
         {
-            const double yaw = rigid_body::yaw(goalPose), last = trajectory.configurations()(2, T);
+            const double yaw = ompl_ip::rigid_body::yaw(goalPose), last = trajectory.configurations()(2, T);
             goal.angle = yaw + 2.0 * M_PI * std::round((last - yaw) / (2.0 * M_PI));
             trajectory.configurations()(2, T) = goal.angle;
         }
-    };
+    }
 
-    // The geodesic field, when a term or the attractor needs it, towards the end effector's goal.
-    MotionProblemSettings settings = scaledSettings();
+    /** With swept rows, every other restart solves their relaxation, the rows at the steps and midpoints: the swept
+        rows' barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
+        inside a passage (wall_hole_L's L) can get stuck on that where the relaxation reaches a path the independent
+        check accepts. */
+    ompl_ip::MotionProblemSettings relaxedOnOddRestarts(const ompl_ip::MotionProblemSettings &settings,
+                                                        unsigned int restart)
+    {
+        ompl_ip::MotionProblemSettings s = settings;
+        if (settings.collisionSampling == ompl_ip::CollisionSampling::SWEPT && restart % 2 == 1)
+            s.collisionSampling = ompl_ip::CollisionSampling::MIDPOINTS;
+        return s;
+    }
+
+    /** The margins raised where the checker disagreed with the model, for \e steps steps: each new step the larger
+        of its old neighbours' (empty stays empty). */
+    std::vector<double> resampledMargins(const std::vector<double> &old, unsigned int steps)
+    {
+        if (old.empty())
+            return old;
+        std::vector<double> margins(steps + 1);
+        const double ratio = static_cast<double>(old.size() - 1) / steps;
+        for (unsigned int t = 0; t <= steps; ++t)
+        {
+            const double at = t * ratio;
+            margins[t] = std::max(old[static_cast<std::size_t>(std::floor(at))],
+                                  old[std::min(old.size() - 1, static_cast<std::size_t>(std::ceil(at)))]);
+        }
+        return margins;
+    }
+}  // namespace
+
+ompl_ip::InteriorPoint::Candidate ompl_ip::InteriorPoint::examine(const Trajectory &result, const MotionGoal &goal,
+                                                                  const Eigen::Isometry3d &goalPose) const
+{
+    Candidate c{result.toPath(si_), false, 0.0, PathCheck()};
+    if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
+        rigid_body::poseToState(goalPose, c.path.getState(c.path.getStateCount() - 1), scene_->dimension());
+    c.reached = pdef_->getGoal()->isSatisfied(c.path.getState(c.path.getStateCount() - 1), &c.distance);
+    c.acceptance = acceptance_->check(c.path);
+    return c;
+}
+
+std::optional<ob::PlannerStatus> ompl_ip::InteriorPoint::solveSettings(const ob::PlannerTerminationCondition &ptc,
+                                                                       const MotionGoal &goal,
+                                                                       const Eigen::Isometry3d &goalPose,
+                                                                       MotionProblemSettings &settings)
+{
+    settings = scaledSettings();
     if (scene_->meshes().robot && collisionModel_ != "spheres")
     {
         if (!meshClearance_)
@@ -198,27 +220,35 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         settings.meshClearance = meshClearance_;
     }
     settings.posturalPose = goalPose;  // the goal state, or for a keypoint goal the start's orientation there
+    if (!needsGeodesicField())
+        return std::nullopt;
+    // The geodesic field, towards the end effector's goal.
     const Eigen::Vector3d &effector = scene_->robot().keypoints()[scene_->robot().endEffector()].position;
     const Eigen::Vector3d target =
         goal.type == MotionGoal::Type::POSE ? Eigen::Vector3d(goalPose * effector) : goal.point;
-    if (needsGeodesicField())
+    try
     {
-        try
-        {
-            settings.field = geodesicField(target, [&ptc] { return ptc(); });
-        }
-        catch (const Interrupted &)
-        {
-            return ob::PlannerStatus::TIMEOUT;
-        }
-        catch (const ompl::Exception &e)
-        {
-            OMPL_ERROR("%s: no geodesic field to the goal: %s", getName().c_str(), e.what());
-            return ob::PlannerStatus::INVALID_GOAL;
-        }
+        settings.field = geodesicField(target, [&ptc] { return ptc(); });
     }
+    catch (const Interrupted &)
+    {
+        return ob::PlannerStatus::TIMEOUT;
+    }
+    catch (const ompl::Exception &e)
+    {
+        OMPL_ERROR("%s: no geodesic field to the goal: %s", getName().c_str(), e.what());
+        return ob::PlannerStatus::INVALID_GOAL;
+    }
+    return std::nullopt;
+}
 
-    std::vector<Trajectory> alternatives;  // the flow's other candidates, solved before random restarts
+ompl_ip::Trajectory ompl_ip::InteriorPoint::firstSolveTrajectory(const Eigen::Isometry3d &start,
+                                                                 const Eigen::Isometry3d &goalPose,
+                                                                 const MotionGoal &goal,
+                                                                 MotionProblemSettings &settings,
+                                                                 std::vector<Trajectory> &alternatives)
+{
+    const unsigned int d = scene_->dimension();
     // Automatic: the sphere cover, unless it penetrates the world along much of a spatial path given (it blocks the
     // passage the path passes). In the plane the cover's trust-region rounds push it out of the few states where
     // it blocks OMPL.app's reference paths, faster than the mesh model (benchmarks/README.md).
@@ -237,160 +267,149 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
     }
     Trajectory trajectory = settings.meshClearance && kept ? *std::move(kept)
                             : initialPath_ ? Trajectory::fromPath(*initialPath_, d, stepsAlong(*initialPath_))
-                                           : initialTrajectory(startPose, goalPose, goal, false, &alternatives);
+                                           : initialTrajectory(start, goalPose, goal, false, &alternatives);
+    return trajectory;
+}
+
+void ompl_ip::InteriorPoint::fitMarginToPath(const Trajectory &trajectory, MotionProblemSettings &settings) const
+{
+    // The margin fits the passages of the path to refine: at most half its smallest clearance on the real geometry
+    // (the default margin of a robot 395 across is 3.95; alpha-1.5's passage keeps 0.26).
+    double clearance = std::numeric_limits<double>::infinity();
+    std::size_t where = 0;
+    const std::vector<ClearanceWitness> witnesses =
+        MeshClearanceConstraint::witnesses(*settings.meshClearance, TrajectoryEvaluation(scene_->robot(), trajectory),
+                                           settings.collisionSampling != CollisionSampling::STEPS);
+    for (std::size_t i = 0; i < witnesses.size(); ++i)
+        if (witnesses[i].distance < clearance)
+        {
+            clearance = witnesses[i].distance;
+            where = i / settings.meshClearance->patchCount();
+        }
+    const double margin = std::max(kSmallestMargin * lengthUnit(), std::min(settings.margin, 0.5 * clearance));
+    if (margin < settings.margin)
+        OMPL_DEBUG("%s: margin %g (the initial path keeps %g, least at %s %zu of %u)", getName().c_str(), margin,
+                   clearance, where < trajectory.steps() ? "step" : "halfway pose",
+                   where < trajectory.steps() ? where + 1 : where - trajectory.steps() + 1, trajectory.steps());
+    settings.margin = margin;
+}
+
+std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::refinedAfterRejection(const Trajectory &result,
+                                                                                 const Candidate &candidate,
+                                                                                 bool converged,
+                                                                                 MotionProblemSettings &settings,
+                                                                                 bool &warned) const
+{
+    const unsigned int d = scene_->dimension();
+    if (settings.meshClearance && result.steps() < maxTimeSteps_)
+    {
+        // The mesh model's rows hold at the steps and halfway between them only: where the checker finds the path
+        // clipping between those, the steps are too long for the passage. Twice the steps, from the path given
+        // (valid, where the result is not) or else from the result.
+        const unsigned int steps =
+            std::max(std::min(2 * result.steps(), maxTimeSteps_),
+                     initialPath_ ? static_cast<unsigned int>(initialPath_->getStateCount() - 1) : 0u);
+        Trajectory more = initialPath_ ? Trajectory::fromPath(*initialPath_, d, steps, true) : result.resampled(steps);
+        settings.stepMargins = resampledMargins(settings.stepMargins, more.steps());
+        return more;
+    }
+    // The checker's robot does not fit the model at this stretch: the same trajectory, a larger margin there.
+    if (adaptToChecker(candidate.path, candidate.acceptance, settings, warned))
+        return result;
+    // The optimum clips an obstacle between steps: refine the same trajectory rather than report it.
+    if (converged && result.steps() < maxTimeSteps_)
+    {
+        Trajectory more = result.resampled(std::min(2 * result.steps(), maxTimeSteps_));
+        settings.stepMargins = resampledMargins(settings.stepMargins, more.steps());
+        return more;
+    }
+    return std::nullopt;
+}
+
+ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    const ob::State *start = pis_.nextStart();
+    if (!start || !si_->isValid(start))
+    {
+        OMPL_ERROR("%s: no valid start state", getName().c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    const unsigned int d = scene_->dimension();
+    const Eigen::Isometry3d startPose = rigid_body::stateToPose(start, d);
+    MotionGoal goal;
+    Eigen::Isometry3d goalPose;
+    if (auto status = readGoal(start, goal, goalPose))
+        return *status;
+    if (!rng_)
+        rng_ = randomSeed_ ? std::make_unique<ompl::RNG>(randomSeed_) : std::make_unique<ompl::RNG>();
+    bestPath_.reset();
+    bestCost_ = std::numeric_limits<double>::infinity();
+    solves_ = 0;
+    rounds_ = 0;
+    iterations_ = 0;
+    breakdown_ = TimeBreakdown();
+    std::optional<og::PathGeometric> approximate;
+    double approximateDistance = std::numeric_limits<double>::infinity();
+    const auto anchor = [&](Trajectory &trajectory) { anchorToGoal(trajectory, goal, goalPose, d); };
+    MotionProblemSettings settings;
+    if (auto status = solveSettings(ptc, goal, goalPose, settings))
+        return *status;
+    std::vector<Trajectory> alternatives;  // the flow's other candidates, solved before random restarts
+    Trajectory trajectory = firstSolveTrajectory(startPose, goalPose, goal, settings, alternatives);
     anchor(trajectory);
     if (settings.meshClearance && ptc())
         return ob::PlannerStatus::TIMEOUT;  // FCL's witnesses below are not interruptible
     if (settings.meshClearance && initialPath_)
-    {
-        // The margin fits the passages of the path to refine: at most half its smallest clearance on the real
-        // geometry (the default margin of a robot 395 across is 3.95; alpha-1.5's passage keeps 0.26).
-        double clearance = std::numeric_limits<double>::infinity();
-        std::size_t where = 0;
-        const std::vector<ClearanceWitness> witnesses = MeshClearanceConstraint::witnesses(
-            *settings.meshClearance, TrajectoryEvaluation(scene_->robot(), trajectory),
-            settings.collisionSampling != CollisionSampling::STEPS);
-        for (std::size_t i = 0; i < witnesses.size(); ++i)
-            if (witnesses[i].distance < clearance)
-            {
-                clearance = witnesses[i].distance;
-                where = i / settings.meshClearance->patchCount();
-            }
-        const double margin = std::max(kSmallestMargin * lengthUnit(), std::min(settings.margin, 0.5 * clearance));
-        if (margin < settings.margin)
-            OMPL_DEBUG("%s: margin %g (the initial path keeps %g, least at %s %zu of %u)", getName().c_str(), margin,
-                       clearance, where < trajectory.steps() ? "step" : "halfway pose",
-                       where < trajectory.steps() ? where + 1 : where - trajectory.steps() + 1, trajectory.steps());
-        settings.margin = margin;
-    }
-
-    // A trajectory as the path OMPL gets (ending exactly at a goal state), whether it reaches the goal (and how
-    // far from it it ends) and whether it is valid (and if not, why).
-    struct Check
-    {
-        og::PathGeometric path;
-        bool reached{false};
-        double distance{0.0};
-        PathCheck acceptance;
-    };
-    auto check = [&](const Trajectory &result)
-    {
-        Check c{result.toPath(si_), false, 0.0, PathCheck()};
-        if (goal.type == MotionGoal::Type::POSE)  // end exactly at the goal state OMPL asked for
-            rigid_body::poseToState(goalPose, c.path.getState(c.path.getStateCount() - 1), d);
-        c.reached = pdef_->getGoal()->isSatisfied(c.path.getState(c.path.getStateCount() - 1), &c.distance);
-        c.acceptance = acceptance_->check(c.path);
-        return c;
-    };
+        fitMarginToPath(trajectory, settings);
     const auto accept = [&](const Trajectory &result)
     {
-        const Check c = check(result);
+        const Candidate c = examine(result, goal, goalPose);
         return c.reached && c.acceptance.accepted;
     };
 
-    // With swept rows, every other restart solves their relaxation, the rows at the steps and midpoints: the swept
-    // rows' barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
-    // inside a passage (wall_hole_L's L) can get stuck on that where the relaxation reaches a path the independent
-    // check accepts. The first restart is the relaxation from the first trajectory; then the flow's other candidates
-    // and other routes, then random perturbations.
+    // The first restart is the swept rows' relaxation from the first trajectory (relaxedOnOddRestarts()); then the
+    // flow's other candidates and other routes, then random perturbations.
     const Trajectory first = trajectory;
-    const auto sampling = [&](unsigned int restart)
-    {
-        MotionProblemSettings s = settings;
-        if (settings.collisionSampling == CollisionSampling::SWEPT && restart % 2 == 1)
-            s.collisionSampling = CollisionSampling::MIDPOINTS;
-        return s;
-    };
-    // The margins raised where the SpaceInformation's checker disagreed with the model (adaptToChecker()), kept
-    // per step when the trajectory is refined to more steps (each new step the larger of its old neighbours').
     bool warnedDisagreement = false;
-    auto resampleStepMargins = [&settings](unsigned int steps)
-    {
-        if (settings.stepMargins.empty())
-            return;
-        const std::vector<double> old = settings.stepMargins;
-        const double ratio = static_cast<double>(old.size() - 1) / steps;
-        settings.stepMargins.resize(steps + 1);
-        for (unsigned int t = 0; t <= steps; ++t)
-        {
-            const double at = t * ratio;
-            settings.stepMargins[t] = std::max(old[static_cast<std::size_t>(std::floor(at))],
-                                               old[std::min(old.size() - 1, static_cast<std::size_t>(std::ceil(at)))]);
-        }
-    };
     unsigned int restarts = 0;
     std::size_t nextAlternative = 0;
     RouteSearch routeSearch;  // other routes, each avoiding the passages of the routes before it
     while (!ptc())
     {
         Trajectory result = trajectory;
-        lastResult_ = optimizeTrajectory(result, sampling(restarts), goal, ptc, anchor, accept);
-        ++solves_;
-        breakdown_.optimization += lastResult_.time;
-        breakdown_.evaluation += lastResult_.evaluationTime;
-        breakdown_.linearSolver += lastResult_.linearSolverTime;
-        breakdown_.build += lastResult_.buildTime;
-        breakdown_.nlpBuilds += lastResult_.nlpBuilds;
-        constraintViolation_ = lastResult_.constraintViolation;
+        lastResult_ = optimizeTrajectory(result, relaxedOnOddRestarts(settings, restarts), goal, ptc, anchor, accept);
+        recordSolve();
         // Interrupted by the termination condition: the unconverged trajectory is not worth the time of checking it
         // (the check would run past the time limit).
         if (lastResult_.status == OptimizationStatus::STOPPED && ptc())
             break;
-        Check c = check(result);
-        og::PathGeometric &path = c.path;
-        const bool reached = c.reached, valid = c.acceptance.accepted;
-        const double distance = c.distance;
-        const std::string &reason = c.acceptance.reason;
-        const bool converged = endsAtUsableIterate(lastResult_.status);
-        lastPath_ = path;
-        lastPathValid_ = valid;
-        lastPathReached_ = reached;
-        OMPL_DEBUG("%s: solve %u (T = %u): %s after %u iterations, %.1f ms; path %s%s", getName().c_str(), solves_,
-                   result.steps(), toString(lastResult_.status), lastResult_.iterations, 1e3 * lastResult_.time,
-                   valid ? "valid" : "invalid: ", reason.c_str());
-        if (valid && reached)
+        const Candidate c = examine(result, goal, goalPose);
+        const bool valid = c.acceptance.accepted;
+        recordCandidate(c, result.steps());
+        if (valid && c.reached)
         {
             if (lastResult_.objective < bestCost_)
             {
-                bestPath_ = path;
+                bestPath_ = c.path;
                 bestCost_ = lastResult_.objective;
             }
             if (!anytime_)
                 break;
         }
-        else if (valid && distance < approximateDistance)
+        else if (valid && c.distance < approximateDistance)
         {
-            approximate = path;
-            approximateDistance = distance;
+            approximate = c.path;
+            approximateDistance = c.distance;
         }
-        if (!valid && reached && settings.meshClearance && result.steps() < maxTimeSteps_)
-        {
-            // The mesh model's rows hold at the steps and halfway between them only: where the checker finds the
-            // path clipping between those, the steps are too long for the passage. Twice the steps, from the path
-            // given (valid, where the result is not) or else from the result.
-            const unsigned int steps =
-                std::max(std::min(2 * result.steps(), maxTimeSteps_),
-                         initialPath_ ? static_cast<unsigned int>(initialPath_->getStateCount() - 1) : 0u);
-            trajectory = initialPath_ ? Trajectory::fromPath(*initialPath_, d, steps, true) : result.resampled(steps);
-            anchor(trajectory);
-            resampleStepMargins(trajectory.steps());
-            continue;
-        }
-        if (!valid && reached && adaptToChecker(path, c.acceptance, settings, warnedDisagreement))
-        {
-            // The checker's robot does not fit the model at this stretch: the same trajectory, a larger margin there.
-            trajectory = result;
-            anchor(trajectory);
-            continue;
-        }
-        // The optimum clips an obstacle between steps: refine the same trajectory rather than report it.
-        if (converged && !valid && reached && result.steps() < maxTimeSteps_)
-        {
-            trajectory = result.resampled(std::min(2 * result.steps(), maxTimeSteps_));
-            anchor(trajectory);
-            resampleStepMargins(trajectory.steps());
-            continue;
-        }
+        if (!valid && c.reached)
+            if (std::optional<Trajectory> again = refinedAfterRejection(
+                    result, c, endsAtUsableIterate(lastResult_.status), settings, warnedDisagreement))
+            {
+                trajectory = *std::move(again);
+                anchor(trajectory);
+                continue;
+            }
         if (restarts >= restarts_)
             break;
         ++restarts;
@@ -405,7 +424,34 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
             trajectory = initialTrajectory(startPose, goalPose, goal, true);
         anchor(trajectory);
     }
+    return reportSolution(approximate, approximateDistance, ptc);
+}
 
+void ompl_ip::InteriorPoint::recordSolve()
+{
+    ++solves_;
+    breakdown_.optimization += lastResult_.time;
+    breakdown_.evaluation += lastResult_.evaluationTime;
+    breakdown_.linearSolver += lastResult_.linearSolverTime;
+    breakdown_.build += lastResult_.buildTime;
+    breakdown_.nlpBuilds += lastResult_.nlpBuilds;
+    constraintViolation_ = lastResult_.constraintViolation;
+}
+
+void ompl_ip::InteriorPoint::recordCandidate(const Candidate &candidate, unsigned int steps)
+{
+    lastPath_ = candidate.path;
+    lastPathValid_ = candidate.acceptance.accepted;
+    lastPathReached_ = candidate.reached;
+    OMPL_DEBUG("%s: solve %u (T = %u): %s after %u iterations, %.1f ms; path %s%s", getName().c_str(), solves_, steps,
+               toString(lastResult_.status), lastResult_.iterations, 1e3 * lastResult_.time,
+               lastPathValid_ ? "valid" : "invalid: ", candidate.acceptance.reason.c_str());
+}
+
+ob::PlannerStatus ompl_ip::InteriorPoint::reportSolution(const std::optional<og::PathGeometric> &approximate,
+                                                         double approximateDistance,
+                                                         const ob::PlannerTerminationCondition &ptc)
+{
     if (bestPath_)
     {
         pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*bestPath_), false, 0.0, getName());

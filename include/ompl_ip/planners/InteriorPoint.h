@@ -450,6 +450,54 @@ namespace ompl_ip
         /** \brief The fraction of the steps of \e trajectory where the sphere cover falls short of \e margin. */
         double coverBlockedFraction(const Trajectory &trajectory, double margin) const;
 
+        /** \brief A solve's trajectory as OMPL gets it: the path (ending exactly at a goal state), whether it
+            reaches the goal and how far from it it ends, and the acceptance's verdict. */
+        struct Candidate
+        {
+            ompl::geometric::PathGeometric path;
+            bool reached{false};
+            double distance{0.0};
+            PathCheck acceptance;
+        };
+
+        /** \brief \e result as a Candidate for the goal of this solve. */
+        Candidate examine(const Trajectory &result, const MotionGoal &goal, const Eigen::Isometry3d &goalPose) const;
+
+        /** \brief The problem settings of a solve towards \e goal: the collision model's, the postural pose and
+            the geodesic field (computed within \e ptc); a status when there is no field to be had. */
+        std::optional<ompl::base::PlannerStatus> solveSettings(const ompl::base::PlannerTerminationCondition &ptc,
+                                                               const MotionGoal &goal,
+                                                               const Eigen::Isometry3d &goalPose,
+                                                               MotionProblemSettings &settings);
+
+        /** \brief The first trajectory of a solve: the path given, or the initialization's (\e alternatives: the
+            flow's other candidates); for a mesh robot also the model (settings.meshClearance kept or dropped). */
+        Trajectory firstSolveTrajectory(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
+                                        const MotionGoal &goal, MotionProblemSettings &settings,
+                                        std::vector<Trajectory> &alternatives);
+
+        /** \brief The mesh model's margin for refining the path \e trajectory follows: at most half its smallest
+            clearance on the real geometry (FCL's witnesses), at least kSmallestMargin robot sizes. */
+        void fitMarginToPath(const Trajectory &trajectory, MotionProblemSettings &settings) const;
+
+        /** \brief After a solve whose path reaches the goal and is rejected: the trajectory to solve again
+            (more steps, or a larger margin where the checker disagreed with the model), or none. */
+        std::optional<Trajectory> refinedAfterRejection(const Trajectory &result, const Candidate &candidate,
+                                                        bool converged, MotionProblemSettings &settings,
+                                                        bool &warned) const;
+
+        /** \brief Adds the last solve (lastResult_) to the counts and the time breakdown. */
+        void recordSolve();
+
+        /** \brief Keeps \e candidate, the last solve's (of \e steps steps), as lastPath() and says what it was. */
+        void recordCandidate(const Candidate &candidate, unsigned int steps);
+
+        /** \brief The end of solve(): the best path as an exact solution, else \e approximate (\e approximateDistance
+            from the goal), else TIMEOUT or ABORT. */
+        ompl::base::PlannerStatus reportSolution(const std::optional<ompl::geometric::PathGeometric> &approximate,
+                                                 double approximateDistance,
+                                                 const ompl::base::PlannerTerminationCondition &ptc);
+
         /** \brief When the SpaceInformation's checker rejects a state or motion of \e path (\e check) that the
             scene finds free: warns once per solve (\e warned), and doubles \e settings' margin at the steps of the
             rejected stretch (settings.stepMargins, one per step of \e path), up to kMaxAdaptedMargin robot sizes.
