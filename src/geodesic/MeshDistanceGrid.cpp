@@ -54,33 +54,38 @@ Eigen::VectorXd ompl_ip::MeshDistanceGrid::nodeValues(const TriangleMesh &mesh, 
 {
     OMPL_IP_REQUIRE(band >= 1, "The exact band of a mesh distance grid is at least 1 cell");
     started_ = std::chrono::steady_clock::now();
+    Closest closest{std::vector<double>(grid_.size(), std::numeric_limits<double>::infinity()),
+                    std::vector<int>(grid_.size(), -1)};
+    measureBand(mesh, band, closest);
+    sweepClosest(mesh, closest);
+    return signedByWinding(mesh, closest);
+}
+
+Eigen::Vector3d ompl_ip::MeshDistanceGrid::nodePosition(int i, int j, int k) const
+{
+    Eigen::Vector3d p = grid_.position(i, j, k);
+    if (grid_.dimension == 2)
+        p.z() = sliceHeight_;
+    return p;
+}
+
+void ompl_ip::MeshDistanceGrid::tryTriangle(const TriangleMesh &mesh, std::size_t n, const Eigen::Vector3d &p, int t,
+                                            Closest &closest)
+{
+    ++evaluations_;
+    const double d = (closestPointOnTriangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)) - p).norm();
+    if (d < closest.distance[n])
+    {
+        closest.distance[n] = d;
+        closest.triangle[n] = t;
+    }
+}
+
+void ompl_ip::MeshDistanceGrid::measureBand(const TriangleMesh &mesh, int band, Closest &closest)
+{
     const RegularGrid &g = grid_;
     const bool planar = g.dimension == 2;
-    const int nx = g.counts[0], ny = g.counts[1], nz = g.counts[2];
-    const double h = g.spacing;
-    auto node = [&](int i, int j, int k)
-    {
-        Eigen::Vector3d p = g.position(i, j, k);
-        if (planar)
-            p.z() = sliceHeight_;
-        return p;
-    };
-    std::vector<double> distance(g.size(), std::numeric_limits<double>::infinity());
-    std::vector<int> closest(g.size(), -1);
-    auto tryTriangle = [&](std::size_t n, const Eigen::Vector3d &p, int t)
-    {
-        ++evaluations_;
-        const double d =
-            (closestPointOnTriangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)) - p).norm();
-        if (d < distance[n])
-        {
-            distance[n] = d;
-            closest[n] = t;
-        }
-    };
-
-    // 1. Exact distances in a band around every triangle.
-    const double reach = band * h;
+    const double h = g.spacing, reach = band * h;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     {
         Eigen::AlignedBox3d box;
@@ -102,15 +107,19 @@ Eigen::VectorXd ompl_ip::MeshDistanceGrid::nodeValues(const TriangleMesh &mesh, 
         for (int k = lo[2]; k <= hi[2]; ++k)
             for (int j = lo[1]; j <= hi[1]; ++j)
                 for (int i = lo[0]; i <= hi[0]; ++i)
-                    tryTriangle(g.index(i, j, k), node(i, j, k), static_cast<int>(t));
+                    tryTriangle(mesh, g.index(i, j, k), nodePosition(i, j, k), static_cast<int>(t), closest);
     }
     // A world whose band misses the grid entirely still needs one seed.
-    if (std::none_of(closest.begin(), closest.end(), [](int t) { return t >= 0; }))
+    if (std::none_of(closest.triangle.begin(), closest.triangle.end(), [](int t) { return t >= 0; }))
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-            tryTriangle(0, node(0, 0, 0), static_cast<int>(t));
+            tryTriangle(mesh, 0, nodePosition(0, 0, 0), static_cast<int>(t), closest);
+}
 
-    // 2. Fast sweeping of the closest triangle, two rounds over every sweep direction.
-    const int directions = planar ? 4 : 8;
+void ompl_ip::MeshDistanceGrid::sweepClosest(const TriangleMesh &mesh, Closest &closest)
+{
+    const RegularGrid &g = grid_;
+    const int nx = g.counts[0], ny = g.counts[1], nz = g.counts[2];
+    const int directions = g.dimension == 2 ? 4 : 8;
     for (int round = 0; round < 2; ++round)
         for (int dir = 0; dir < directions; ++dir)
         {
@@ -122,20 +131,26 @@ Eigen::VectorXd ompl_ip::MeshDistanceGrid::nodeValues(const TriangleMesh &mesh, 
                         const int i = di > 0 ? ii : nx - 1 - ii, j = dj > 0 ? jj : ny - 1 - jj,
                                   k = dk > 0 ? kk : nz - 1 - kk;
                         const std::size_t n = g.index(i, j, k);
-                        const Eigen::Vector3d p = node(i, j, k);
+                        const Eigen::Vector3d p = nodePosition(i, j, k);
                         const int neighbours[3][3] = {{i - di, j, k}, {i, j - dj, k}, {i, j, k - dk}};
                         for (const auto &q : neighbours)
                         {
                             if (q[0] < 0 || q[0] >= nx || q[1] < 0 || q[1] >= ny || q[2] < 0 || q[2] >= nz)
                                 continue;
-                            const int t = closest[g.index(q[0], q[1], q[2])];
-                            if (t >= 0 && t != closest[n])
-                                tryTriangle(n, p, t);
+                            const int t = closest.triangle[g.index(q[0], q[1], q[2])];
+                            if (t >= 0 && t != closest.triangle[n])
+                                tryTriangle(mesh, n, p, t, closest);
                         }
                     }
         }
+}
 
-    // 3. Sign: the winding number along a ray parallel to x through every row.
+Eigen::VectorXd ompl_ip::MeshDistanceGrid::signedByWinding(const TriangleMesh &mesh, const Closest &closest) const
+{
+    const RegularGrid &g = grid_;
+    const bool planar = g.dimension == 2;
+    const int nx = g.counts[0], ny = g.counts[1], nz = g.counts[2];
+    const double h = g.spacing;
     const double offsetY = h * 1.234567e-4 * std::sqrt(2.0), offsetZ = h * 2.345678e-4 * std::sqrt(3.0);
     std::vector<std::vector<std::pair<double, int>>> crossings(static_cast<std::size_t>(ny) * nz);
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
@@ -186,7 +201,7 @@ Eigen::VectorXd ompl_ip::MeshDistanceGrid::nodeValues(const TriangleMesh &mesh, 
                 while (next < row.size() && row[next].first < x)
                     winding += row[next++].second;
                 const std::size_t n = g.index(i, j, k);
-                values[static_cast<Eigen::Index>(n)] = winding != 0 ? -distance[n] : distance[n];
+                values[static_cast<Eigen::Index>(n)] = winding != 0 ? -closest.distance[n] : closest.distance[n];
             }
         }
     return values;

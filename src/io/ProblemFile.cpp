@@ -219,6 +219,135 @@ namespace
             settings.simplify = benchmark.boolean("simplify");
         return settings;
     }
+    /** Whether the problem is spatial: any start or goal key with a z or an axis (OMPL.app's rule). */
+    bool isSpatial(const Section &problemSection)
+    {
+        for (const ompl_ip::cfg::Entry &entry : problemSection.entries())
+            for (const char *marker : {".z", ".axis."})
+                if ((boost::algorithm::starts_with(entry.key, "start") ||
+                     boost::algorithm::starts_with(entry.key, "goal")) &&
+                    entry.key.find(marker) != std::string::npos)
+                    return true;
+        return false;
+    }
+
+    /** The robot and world meshes the [problem] section names, relative to the cfg's folder (a [robot] section's
+        spheres win over a robot mesh). */
+    void loadMeshes(const Section &problemSection, const Section &robotSection, const std::string &file,
+                    std::shared_ptr<ompl_ip::TriangleMesh> &robotMesh,
+                    std::shared_ptr<ompl_ip::TriangleMesh> &worldMesh)
+    {
+        const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+        auto meshFile = [&](const std::string &key)
+        {
+            const std::filesystem::path name(problemSection.text(key));
+            const std::string path = (name.is_absolute() ? name : folder / name).string();
+            try
+            {
+                return std::make_shared<ompl_ip::TriangleMesh>(ompl_ip::mesh_file::load(path));
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(problemSection.where(key) + " = " + problemSection.text(key) + ": " + e.what());
+            }
+        };
+        if (problemSection.has("world"))
+            worldMesh = meshFile("world");
+        if (!problemSection.has("robot"))
+            return;
+        if (robotSection.present())
+        {
+            problemSection.use("robot");
+            OMPL_WARN("%s: the [robot] section's spheres are the robot; the robot mesh is not used",
+                      problemSection.where("robot").c_str());
+        }
+        else
+            robotMesh = meshFile("robot");
+    }
+
+    /** The bounds of the robot's origin: volume.min/max.*, or without any of them the world mesh's box widened to
+        the start and the goal, as OMPL.app does. */
+    void readVolume(const Section &problemSection, const ompl_ip::TriangleMesh *worldMesh,
+                    const ompl_ip::Problem &problem, unsigned int dimension, Eigen::Vector3d &lower,
+                    Eigen::Vector3d &upper)
+    {
+        lower = upper = Eigen::Vector3d::Zero();
+        const char *axes[] = {"x", "y", "z"};
+        bool anyVolume = false;
+        for (const ompl_ip::cfg::Entry &entry : problemSection.entries())
+            anyVolume = anyVolume || boost::algorithm::starts_with(entry.key, "volume.");
+        if (anyVolume || !worldMesh)
+        {
+            for (unsigned int i = 0; i < dimension; ++i)
+            {
+                lower[i] = problemSection.number(std::string("volume.min.") + axes[i]);
+                upper[i] = problemSection.number(std::string("volume.max.") + axes[i]);
+                if (!(lower[i] < upper[i]))
+                    throw InputError(problemSection.where(std::string("volume.max.") + axes[i]) + " = " +
+                                     problemSection.text(std::string("volume.max.") + axes[i]) +
+                                     ": must exceed volume.min." + axes[i]);
+            }
+            return;
+        }
+        Eigen::AlignedBox3d box = worldMesh->bounds();
+        box.extend(problem.start.translation());
+        box.extend(problem.goal.translation());
+        lower = box.min();
+        upper = box.max();
+        for (unsigned int i = 0; i < dimension; ++i)
+            if (!(lower[i] < upper[i]))
+                throw InputError(problemSection.where("world") + ": the world mesh and the start and goal span no " +
+                                 "volume along " + axes[i] + "; give volume.min/max." + axes[i]);
+        OMPL_INFORM(
+            "%s: no volume.* bounds: the world mesh's box widened to the start and goal, [%g %g %g] - "
+            "[%g %g %g]",
+            problem.file.c_str(), lower.x(), lower.y(), lower.z(), upper.x(), upper.y(), upper.z());
+    }
+
+    /** The [meshes] section's options of the scene. */
+    ompl_ip::MeshSceneOptions meshOptions(const Section &meshSection, const std::string &file)
+    {
+        ompl_ip::MeshSceneOptions options;
+        options.name = file;
+        options.omplAppCentring = true;  // a cfg's poses are those of the robot mesh moved by minus its vertex mean
+        if (meshSection.has("sphere_count"))
+            options.sphereCount = meshSection.count("sphere_count", meshSection.number("sphere_count"));
+        if (meshSection.has("sdf_resolution"))
+        {
+            const double resolution = meshSection.number("sdf_resolution");
+            if (resolution < 4)
+                throw InputError(meshSection.where("sdf_resolution") + " = " + meshSection.text("sdf_resolution") +
+                                 ": must be at least 4");
+            options.sdfResolution = meshSection.count("sdf_resolution", resolution);
+        }
+        return options;
+    }
+
+    /** The other keys OMPL.app knows: the optimization objective is used, the rest said once. */
+    void readOmplAppKeys(const Section &problemSection, ompl_ip::Problem &problem)
+    {
+        if (problemSection.has("objective"))
+        {
+            problem.objective = boost::algorithm::to_lower_copy(problemSection.text("objective"));
+            if (problem.objective != "length" && problem.objective != "max min clearance" &&
+                problem.objective != "mechanical work")
+            {
+                OMPL_WARN("%s = %s: unknown objective (length, max min clearance or mechanical work), ignored",
+                          problemSection.where("objective").c_str(), problem.objective.c_str());
+                problem.objective.clear();
+            }
+            if (problemSection.has("objective.threshold"))
+                problem.objectiveThreshold = problemSection.number("objective.threshold");
+        }
+        problemSection.ignore("control",
+                              "control-based planning (OMPL.app's cars, blimp, quadrotor) is not supported: "
+                              "the rigid body's geometric problem is planned");
+        problemSection.ignore("statespace", "the state space is SE(2) or SE(3), by the start and goal keys");
+        problemSection.ignore("turningradius", "a car's turning radius does not apply to a free rigid body");
+        problemSection.ignore("sampler", "OMPL's default (uniform) state sampler is used");
+        problemSection.ignore("solution_length", "not used");
+        problemSection.ignore("objective.threshold", "used only with an objective");
+    }
 }  // namespace
 
 ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::string &file)
@@ -242,51 +371,12 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
     problem.file = file;
     const std::string stem = file.substr(file.find_last_of('/') + 1);
     problem.name = problemSection.has("name") ? problemSection.text("name") : stem.substr(0, stem.rfind(".cfg"));
-
-    // SE(3) when any z or axis key is present (OMPL.app's rule).
-    bool spatial = false;
-    for (const cfg::Entry &entry : problemSection.entries())
-        for (const char *marker : {".z", ".axis."})
-            if ((boost::algorithm::starts_with(entry.key, "start") ||
-                 boost::algorithm::starts_with(entry.key, "goal")) &&
-                entry.key.find(marker) != std::string::npos)
-                spatial = true;
-    const unsigned int dimension = spatial ? 3 : 2;
-
+    const unsigned int dimension = isSpatial(problemSection) ? 3 : 2;
     if (!robotSection.present() && !problemSection.has("robot"))
         throw InputError(file + ": the robot is missing: give `[problem] robot = MESH` or a [robot] section " +
                          "(`bar = ...` or `sphere.N = ...`)");
-    // Mesh files, relative to the cfg's folder.
-    const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-    auto meshFile = [&](const std::string &key)
-    {
-        const std::filesystem::path name(problemSection.text(key));
-        const std::string path = (name.is_absolute() ? name : folder / name).string();
-        try
-        {
-            return std::make_shared<TriangleMesh>(mesh_file::load(path));
-        }
-        catch (const InputError &e)
-        {
-            throw InputError(problemSection.where(key) + " = " + problemSection.text(key) + ": " + e.what());
-        }
-    };
     std::shared_ptr<TriangleMesh> robotMesh, worldMesh;
-    if (problemSection.has("world"))
-        worldMesh = meshFile("world");
-    if (problemSection.has("robot"))
-    {
-        if (robotSection.present())
-        {
-            problemSection.use("robot");
-            OMPL_WARN("%s: the [robot] section's spheres are the robot; the robot mesh is not used",
-                      problemSection.where("robot").c_str());
-        }
-        else
-        {
-            robotMesh = meshFile("robot");
-        }
-    }
+    loadMeshes(problemSection, robotSection, file, robotMesh, worldMesh);
 
     problem.start = readPose(problemSection, "start", dimension);
     problem.goal = readPose(problemSection, "goal", dimension);
@@ -298,56 +388,13 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
                              ": must not be negative");
         problem.threshold = threshold;
     }
-
-    Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();
-    const char *axes[] = {"x", "y", "z"};
-    bool anyVolume = false;
-    for (const cfg::Entry &entry : problemSection.entries())
-        anyVolume = anyVolume || boost::algorithm::starts_with(entry.key, "volume.");
-    if (!anyVolume && worldMesh)
-    {
-        // OMPL.app: the world mesh's bounding box, widened to include the start and the goal.
-        Eigen::AlignedBox3d box = worldMesh->bounds();
-        box.extend(problem.start.translation());
-        box.extend(problem.goal.translation());
-        lower = box.min();
-        upper = box.max();
-        for (unsigned int i = 0; i < dimension; ++i)
-            if (!(lower[i] < upper[i]))
-                throw InputError(problemSection.where("world") + ": the world mesh and the start and goal span no " +
-                                 "volume along " + axes[i] + "; give volume.min/max." + axes[i]);
-        OMPL_INFORM(
-            "%s: no volume.* bounds: the world mesh's box widened to the start and goal, [%g %g %g] - "
-            "[%g %g %g]",
-            file.c_str(), lower.x(), lower.y(), lower.z(), upper.x(), upper.y(), upper.z());
-    }
-    else
-        for (unsigned int i = 0; i < dimension; ++i)
-        {
-            lower[i] = problemSection.number(std::string("volume.min.") + axes[i]);
-            upper[i] = problemSection.number(std::string("volume.max.") + axes[i]);
-            if (!(lower[i] < upper[i]))
-                throw InputError(problemSection.where(std::string("volume.max.") + axes[i]) + " = " +
-                                 problemSection.text(std::string("volume.max.") + axes[i]) +
-                                 ": must exceed volume.min." + axes[i]);
-        }
+    Eigen::Vector3d lower, upper;
+    readVolume(problemSection, worldMesh.get(), problem, dimension, lower, upper);
 
     std::vector<OrientedBox> boxes;
     readObstacles(obstacleSection, dimension, boxes, problem.obstacleKeys);
-    MeshSceneOptions options;
-    options.name = file;
-    options.omplAppCentring = true;  // a cfg's poses are those of the robot mesh moved by minus its vertex mean
-    options.boxes = boxes;
-    if (meshSection.has("sphere_count"))
-        options.sphereCount = meshSection.count("sphere_count", meshSection.number("sphere_count"));
-    if (meshSection.has("sdf_resolution"))
-    {
-        const double resolution = meshSection.number("sdf_resolution");
-        if (resolution < 4)
-            throw InputError(meshSection.where("sdf_resolution") + " = " + meshSection.text("sdf_resolution") +
-                             ": must be at least 4");
-        options.sdfResolution = meshSection.count("sdf_resolution", resolution);
-    }
+    MeshSceneOptions options = meshOptions(meshSection, file);
+    options.boxes = std::move(boxes);
     if (!robotMesh)
         options.keypointRobot = readRobot(robotSection, dimension);
     problem.scene = meshScene(dimension, robotMesh, worldMesh, lower, upper, options);
@@ -367,29 +414,7 @@ ompl_ip::Problem ompl_ip::parseProblem(const std::string &text, const std::strin
         benchmarkSection.warnUnused();
     }
     problem.planners = readPlanners(sections.section("planner"));
-
-    // The other keys OMPL.app knows: the optimization objective is used, the rest said once.
-    if (problemSection.has("objective"))
-    {
-        problem.objective = boost::algorithm::to_lower_copy(problemSection.text("objective"));
-        if (problem.objective != "length" && problem.objective != "max min clearance" &&
-            problem.objective != "mechanical work")
-        {
-            OMPL_WARN("%s = %s: unknown objective (length, max min clearance or mechanical work), ignored",
-                      problemSection.where("objective").c_str(), problem.objective.c_str());
-            problem.objective.clear();
-        }
-        if (problemSection.has("objective.threshold"))
-            problem.objectiveThreshold = problemSection.number("objective.threshold");
-    }
-    problemSection.ignore("control",
-                          "control-based planning (OMPL.app's cars, blimp, quadrotor) is not supported: "
-                          "the rigid body's geometric problem is planned");
-    problemSection.ignore("statespace", "the state space is SE(2) or SE(3), by the start and goal keys");
-    problemSection.ignore("turningradius", "a car's turning radius does not apply to a free rigid body");
-    problemSection.ignore("sampler", "OMPL's default (uniform) state sampler is used");
-    problemSection.ignore("solution_length", "not used");
-    problemSection.ignore("objective.threshold", "used only with an objective");
+    readOmplAppKeys(problemSection, problem);
     problemSection.use("name");
     problemSection.warnUnused();
     robotSection.warnUnused();

@@ -6,6 +6,7 @@
 #include "ompl_ip/geometry/TriangleMesh.h"
 
 #include <chrono>
+#include <vector>
 
 namespace ompl_ip
 {
@@ -90,6 +91,28 @@ namespace ompl_ip
 
         /** \brief The node distances (signed) of \e mesh on grid_: the constructor's work. */
         Eigen::VectorXd nodeValues(const TriangleMesh &mesh, int band);
+
+        /** \brief The unsigned distance of every node and the triangle it was measured to (-1: none yet). */
+        struct Closest
+        {
+            std::vector<double> distance;
+            std::vector<int> triangle;
+        };
+
+        /** \brief Node (i, j, k)'s position, at the slice height in 2D. */
+        Eigen::Vector3d nodePosition(int i, int j, int k) const;
+
+        /** \brief Measures node \e n at \e p to triangle \e t of \e mesh, keeping it when nearer. */
+        void tryTriangle(const TriangleMesh &mesh, std::size_t n, const Eigen::Vector3d &p, int t, Closest &closest);
+
+        /** \brief Step 1: exact distances to every triangle at the nodes within \e band cells of it. */
+        void measureBand(const TriangleMesh &mesh, int band, Closest &closest);
+
+        /** \brief Step 2: fast sweeping of the closest triangle, two rounds over every sweep direction. */
+        void sweepClosest(const TriangleMesh &mesh, Closest &closest);
+
+        /** \brief Step 3: the distances signed by the winding number along a ray parallel to x through every row. */
+        Eigen::VectorXd signedByWinding(const TriangleMesh &mesh, const Closest &closest) const;
     };
 }  // namespace ompl_ip
 
