@@ -157,9 +157,106 @@ void ompl_ip::SeededInteriorPoint::getPlannerData(ob::PlannerData &data) const
         addPathToPlannerData(*bestPath_, data);
 }
 
-ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
+void ompl_ip::SeededInteriorPoint::solveDirect(const ob::PlannerTerminationCondition &stop,
+                                               const ob::PlannerTerminationCondition &seedStop, Portfolio &portfolio)
 {
-    checkValidity();
+    try
+    {
+        if (direct_->solve(stop) != ob::PlannerStatus::EXACT_SOLUTION || !directProblem_->getSolutionPath())
+            return;
+        auto path = std::make_shared<og::PathGeometric>(*directProblem_->getSolutionPath()->as<og::PathGeometric>());
+        offer(path, refiner_->cost(*path), "direct");
+        const double directTime = ompl::time::seconds(ompl::time::now() - portfolio.begin);
+        portfolio.seedDeadline = directTime + std::min(seedPatience_, seedPatienceRatio_ * directTime);
+        portfolio.directFound = true;
+        // The optimizer's path is smooth, not shortest: OMPL's shortcut of it is offered too, and kept when it
+        // passes the checks and is better in the objective (length without one). The shortcut ends with the direct
+        // solve's own condition too: once the seed side has its path (or the solve is over), a shorter direct path
+        // is not worth waiting for.
+        if (!refiner_->getShortcut() || stop())
+            return;
+        auto shortcut = std::make_shared<og::PathGeometric>(*path);
+        og::PathSimplifier simplifier(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
+        simplifier.simplify(*shortcut,
+                            ob::plannerOrTerminationCondition(ob::plannerOrTerminationCondition(seedStop, stop),
+                                                              ob::timedPlannerTerminationCondition(0.5)));
+        if (isValidPath(*shortcut))
+            offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
+    }
+    catch (const std::exception &e)
+    {
+        OMPL_ERROR("%s: InteriorPoint alone failed: %s", getName().c_str(), e.what());
+    }
+}
+
+std::shared_ptr<og::PathGeometric> ompl_ip::SeededInteriorPoint::runSeedPlanner(
+    const ob::PlannerTerminationCondition &seedStop, bool seeded, double &approximateDifference,
+    ob::PlannerStatus &status, ob::PlannerStatus &seedStatus)
+{
+    // The seed, on a clone of the problem (the inner planner's solutions must not land in ours).
+    ob::PlannerPtr seeder;
+    try
+    {
+        seeder = PlannerRegistry::instance().create(PlannerSpec::parse(seedPlanner_), si_);
+    }
+    catch (const ompl::Exception &e)  // the seed planner's name or parameters
+    {
+        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+        seedStatus = ob::PlannerStatus::ABORT;
+        return nullptr;
+    }
+    ob::ProblemDefinitionPtr clone = pdef_->clone();
+    clone->clearSolutionPaths();
+    seeder->setProblemDefinition(clone);
+    seeder->setup();
+    const ompl::time::point seedBegin = ompl::time::now();
+    seedStatus = seeder->solve(seedStop);
+    seedTime_ = seedTime_ + ompl::time::seconds(ompl::time::now() - seedBegin);
+    if (seedStatus == ob::PlannerStatus::EXACT_SOLUTION && clone->getSolutionPath())
+        return std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>());
+    if (seedStatus == ob::PlannerStatus::INVALID_START || seedStatus == ob::PlannerStatus::INVALID_GOAL ||
+        seedStatus == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE || seeded)
+        return nullptr;
+    // The seed planner's approximate path is ours too (the closest one so far): a status without a path would say
+    // nothing.
+    if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION && clone->getSolutionPath() &&
+        clone->getSolutionDifference() < approximateDifference)
+    {
+        approximateDifference = clone->getSolutionDifference();
+        pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>()),
+                               true, approximateDifference, getName() + " (approximate seed)");
+    }
+    if (approximateDifference < std::numeric_limits<double>::infinity())
+        status = ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    else if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+        status = ob::PlannerStatus::TIMEOUT;
+    else
+        status = seedStatus;
+    return nullptr;
+}
+
+bool ompl_ip::SeededInteriorPoint::shortcutSeed(og::PathGeometric &seed, const og::PathGeometric &unsimplified,
+                                                bool whole, const ob::PlannerTerminationCondition &seedStop)
+{
+    // Shortcut first (OMPL's own, a few milliseconds): the answer when the refinement does not finish. The seed
+    // planner checked motions at the space's resolution; a clip between its checks is repaired before the seed
+    // counts as a solution (never a path the independent check refuses).
+    og::PathSimplifier shortcutter(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
+    if (whole)
+        // Not to be refined (a direct path exists): OMPL's whole simplifier, as a user runs it on RRTConnect's path
+        // (at most 1 s, and within the seed side's patience).
+        shortcutter.simplify(seed,
+                             ob::plannerOrTerminationCondition(seedStop, ob::timedPlannerTerminationCondition(1.0)));
+    else
+    {
+        shortcutter.reduceVertices(seed);
+        ompl_compatibility::partialShortcutPath(shortcutter, seed);
+    }
+    return repair_->repairSimplified(seed, unsimplified, [&] { return seedStop; }).valid;
+}
+
+void ompl_ip::SeededInteriorPoint::resetSolve()
+{
     {
         const std::lock_guard<std::mutex> lock(bestMutex_);
         bestPath_.reset();
@@ -167,68 +264,68 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
         source_.clear();
     }
     seedTime_ = refineTime_ = 0.0;
-    const ob::OptimizationObjectivePtr objective = pdef_->getOptimizationObjective();
-    refiner_->setObjective(objective);
+    refiner_->setObjective(pdef_->getOptimizationObjective());
     refiner_->setGoal(pdef_->getGoal());
+}
 
+bool ompl_ip::SeededInteriorPoint::isStraightToGoal(const og::PathGeometric &seed) const
+{
+    // A seed shortcut to one segment is the space's own interpolation from the start to the goal state: no path is
+    // shorter (the metric's triangle inequality). (To a goal region another end could be nearer.)
+    const ob::OptimizationObjectivePtr &objective = pdef_->getOptimizationObjective();
+    const bool lengthObjective =
+        !objective || dynamic_cast<const ob::PathLengthOptimizationObjective *>(objective.get()) != nullptr;
+    return seed.getStateCount() == 2 && lengthObjective && pdef_->getGoal()->hasType(ob::GOAL_STATE);
+}
+
+bool ompl_ip::SeededInteriorPoint::refineSeed(const og::PathGeometric &seed,
+                                              const ob::PlannerTerminationCondition &seedStop, Portfolio &portfolio)
+{
+    // A direct path ends a refinement under way (the patience is for finding a seed, not for refining it).
+    auto refined = std::make_shared<og::PathGeometric>(seed);
+    const ompl::time::point refineBegin = ompl::time::now();
+    const bool improved = refiner_->refine(
+        *refined, ob::plannerOrTerminationCondition(
+                      seedStop, ob::PlannerTerminationCondition(
+                                    [this, &portfolio] { return !anytime_ && portfolio.directFound.load(); })));
+    refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
+    if (!improved)
+    {
+        OMPL_DEBUG("%s: refinement kept the seed: %s", getName().c_str(), refiner_->lastResult().reason.c_str());
+        return false;
+    }
+    return offer(refined, refiner_->lastResult().costAfter, "refinement");
+}
+
+ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    resetSolve();
     // The portfolio: InteriorPoint alone in a thread of its own. Without anytime, a refined seed ends the direct
     // solve; a direct path found after t seconds leaves the seed side min(seed_patience, seed_patience_ratio t)
     // more to find a shorter path (the seed, shortcut, not refined), and then ends it and the direct path's own
     // shortcut too.
-    std::atomic<bool> found{false}, quit{false};
-    std::atomic<double> directTime{std::numeric_limits<double>::infinity()};
-    std::atomic<double> seedDeadline{std::numeric_limits<double>::infinity()};
-    const ompl::time::point begin = ompl::time::now();
+    Portfolio portfolio;
+    portfolio.begin = ompl::time::now();
     const ob::PlannerTerminationCondition stop = ob::plannerOrTerminationCondition(
-        ptc,
-        ob::PlannerTerminationCondition([this, &found, &quit] { return quit.load() || (!anytime_ && found.load()); }));
-    const ob::PlannerTerminationCondition seedStop = ob::plannerOrTerminationCondition(
         ptc, ob::PlannerTerminationCondition(
-                 [this, &quit, &seedDeadline, begin] {
-                     return quit.load() || (!anytime_ && ompl::time::seconds(ompl::time::now() - begin) > seedDeadline);
-                 }));
+                 [this, &portfolio] { return portfolio.quit.load() || (!anytime_ && portfolio.found.load()); }));
+    const ob::PlannerTerminationCondition seedStop = ob::plannerOrTerminationCondition(
+        ptc,
+        ob::PlannerTerminationCondition(
+            [this, &portfolio]
+            {
+                return portfolio.quit.load() ||
+                       (!anytime_ && ompl::time::seconds(ompl::time::now() - portfolio.begin) > portfolio.seedDeadline);
+            }));
     std::thread direct;
-    std::atomic<bool> directFound{false};
     if (portfolio_)
     {
         if (!direct_ || directSource_ != pdef_.get())
             prepareDirect();
         direct_->clear();
         directProblem_->clearSolutionPaths();
-        direct = std::thread(
-            [this, &stop, &seedStop, &directFound, &directTime, &seedDeadline, begin]
-            {
-                try
-                {
-                    if (direct_->solve(stop) == ob::PlannerStatus::EXACT_SOLUTION && directProblem_->getSolutionPath())
-                    {
-                        auto path = std::make_shared<og::PathGeometric>(
-                            *directProblem_->getSolutionPath()->as<og::PathGeometric>());
-                        offer(path, refiner_->cost(*path), "direct");
-                        directTime = ompl::time::seconds(ompl::time::now() - begin);
-                        seedDeadline = directTime + std::min(seedPatience_, seedPatienceRatio_ * directTime);
-                        directFound = true;
-                        // The optimizer's path is smooth, not shortest: OMPL's shortcut of it is offered too, and
-                        // kept when it passes the checks and is better in the objective (length without one).
-                        // The shortcut ends with the direct solve's own condition too: once the seed side has
-                        // its path (or the solve is over), a shorter direct path is not worth waiting for.
-                        if (refiner_->getShortcut() && !stop())
-                        {
-                            auto shortcut = std::make_shared<og::PathGeometric>(*path);
-                            og::PathSimplifier simplifier(si_, pdef_->getGoal(), pdef_->getOptimizationObjective());
-                            simplifier.simplify(*shortcut, ob::plannerOrTerminationCondition(
-                                                               ob::plannerOrTerminationCondition(seedStop, stop),
-                                                               ob::timedPlannerTerminationCondition(0.5)));
-                            if (isValidPath(*shortcut))
-                                offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
-                        }
-                    }
-                }
-                catch (const std::exception &e)
-                {
-                    OMPL_ERROR("%s: InteriorPoint alone failed: %s", getName().c_str(), e.what());
-                }
-            });
+        direct = std::thread([this, &stop, &seedStop, &portfolio] { solveDirect(stop, seedStop, portfolio); });
     }
     struct Joiner  // the direct solve ends with this call, whichever way it returns
     {
@@ -240,76 +337,27 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
             if (thread.joinable())
                 thread.join();
         }
-    } joiner{direct, quit};
+    } joiner{direct, portfolio.quit};
 
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     bool seeded = false;
     double approximateDifference = std::numeric_limits<double>::infinity();
     while (!seedStop())
     {
-        // The seed, on a clone of the problem (the inner planner's solutions must not land in ours).
-        ob::PlannerPtr seeder;
-        try
-        {
-            seeder = PlannerRegistry::instance().create(PlannerSpec::parse(seedPlanner_), si_);
-        }
-        catch (const ompl::Exception &e)
-        {
-            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-            return ob::PlannerStatus::ABORT;
-        }
-        ob::ProblemDefinitionPtr clone = pdef_->clone();
-        clone->clearSolutionPaths();
-        seeder->setProblemDefinition(clone);
-        seeder->setup();
-        const ompl::time::point seedBegin = ompl::time::now();
-        const ob::PlannerStatus seedStatus = seeder->solve(seedStop);
-        seedTime_ = seedTime_ + ompl::time::seconds(ompl::time::now() - seedBegin);
+        ob::PlannerStatus seedStatus = ob::PlannerStatus::UNKNOWN;
+        const std::shared_ptr<og::PathGeometric> seed =
+            runSeedPlanner(seedStop, seeded, approximateDifference, status, seedStatus);
         if (seedStatus == ob::PlannerStatus::INVALID_START || seedStatus == ob::PlannerStatus::INVALID_GOAL ||
-            seedStatus == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+            seedStatus == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE || seedStatus == ob::PlannerStatus::ABORT)
             return seedStatus;
-        if (seedStatus != ob::PlannerStatus::EXACT_SOLUTION || !clone->getSolutionPath())
+        if (!seed)
         {
-            if (!seeded)
-            {
-                // The seed planner's approximate path is ours too (the closest one so far): a status without a
-                // path would say nothing.
-                if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION && clone->getSolutionPath() &&
-                    clone->getSolutionDifference() < approximateDifference)
-                {
-                    approximateDifference = clone->getSolutionDifference();
-                    pdef_->addSolutionPath(
-                        std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>()), true,
-                        approximateDifference, getName() + " (approximate seed)");
-                }
-                if (approximateDifference < std::numeric_limits<double>::infinity())
-                    status = ob::PlannerStatus::APPROXIMATE_SOLUTION;
-                else if (seedStatus == ob::PlannerStatus::APPROXIMATE_SOLUTION)
-                    status = ob::PlannerStatus::TIMEOUT;
-                else
-                    status = seedStatus;
-            }
             if (!anytime_ || seedStop())
                 break;
             continue;
         }
-        auto seed = std::make_shared<og::PathGeometric>(*clone->getSolutionPath()->as<og::PathGeometric>());
-        // Shortcut first (OMPL's own, a few milliseconds): the answer when the refinement does not finish. The seed
-        // planner checked motions at the space's resolution; a clip between its checks is repaired before the seed
-        // counts as a solution (never a path the independent check refuses).
         const og::PathGeometric unsimplified = *seed;
-        og::PathSimplifier shortcutter(si_, pdef_->getGoal(), objective);
-        if (!anytime_ && directFound)
-            // Not to be refined (a direct path exists): OMPL's whole simplifier, as a user runs it on RRTConnect's
-            // path (at most 1 s, and within the seed side's patience).
-            shortcutter.simplify(
-                *seed, ob::plannerOrTerminationCondition(seedStop, ob::timedPlannerTerminationCondition(1.0)));
-        else
-        {
-            shortcutter.reduceVertices(*seed);
-            ompl_compatibility::partialShortcutPath(shortcutter, *seed);
-        }
-        const bool seedValid = repair_->repairSimplified(*seed, unsimplified, [&] { return seedStop; }).valid;
+        const bool seedValid = shortcutSeed(*seed, unsimplified, !anytime_ && portfolio.directFound, seedStop);
         if (seedValid)
         {
             seeded = true;
@@ -320,38 +368,23 @@ ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminati
             OMPL_DEBUG("%s: the seed clips an obstacle and could not be repaired; refining it", getName().c_str());
 
         // After a direct path (without anytime), the shortcut seed was the seed side's last chance to be shorter.
-        if (!anytime_ && directFound)
+        if (!anytime_ && portfolio.directFound)
             break;
-        // A seed shortcut to one segment is the space's own interpolation from the start to the goal state: no
-        // path is shorter (the metric's triangle inequality), so there is nothing to refine, nor for the direct
-        // solve to find, anytime or not. (To a goal region another end could be nearer.)
-        const bool lengthObjective =
-            !objective || dynamic_cast<const ob::PathLengthOptimizationObjective *>(objective.get()) != nullptr;
-        if (seedValid && seed->getStateCount() == 2 && lengthObjective && pdef_->getGoal()->hasType(ob::GOAL_STATE))
+        // Nothing is shorter than the straight segment: nothing to refine, nor for the direct solve to find.
+        if (seedValid && isStraightToGoal(*seed))
         {
             OMPL_DEBUG("%s: the seed is the straight segment to the goal: nothing to refine", getName().c_str());
-            found = true;
-            quit = true;
+            portfolio.found = true;
+            portfolio.quit = true;
             break;
         }
-        // The refinement of the seed.
-        auto refined = std::make_shared<og::PathGeometric>(*seed);
-        const ompl::time::point refineBegin = ompl::time::now();
-        // A direct path ends a refinement under way (the patience is for finding a seed, not for refining it).
-        const bool improved = refiner_->refine(
-            *refined, ob::plannerOrTerminationCondition(
-                          seedStop, ob::PlannerTerminationCondition([this, &directFound]
-                                                                    { return !anytime_ && directFound.load(); })));
-        refineTime_ = refineTime_ + ompl::time::seconds(ompl::time::now() - refineBegin);
-        if (improved && offer(refined, refiner_->lastResult().costAfter, "refinement"))
+        if (refineSeed(*seed, seedStop, portfolio))
         {
             seeded = true;
             status = ob::PlannerStatus::EXACT_SOLUTION;
         }
-        else if (!improved)
-            OMPL_DEBUG("%s: refinement kept the seed: %s", getName().c_str(), refiner_->lastResult().reason.c_str());
         if (seeded)
-            found = true;
+            portfolio.found = true;
         if (!anytime_ && seeded)
             break;  // without a valid path yet, another seed gets the time that is left
     }

@@ -6,6 +6,7 @@
 #include "ompl_ip/planners/PathRepair.h"
 
 #include <ompl/base/Planner.h>
+#include <ompl/util/Time.h>
 
 #include <atomic>
 #include <limits>
@@ -152,6 +153,45 @@ namespace ompl_ip
 
         /** \brief direct_ on a clone of the current problem definition, set up (the geodesic field to its goal). */
         void prepareDirect();
+
+        /** \brief What the two sides of one solve() share. */
+        struct Portfolio
+        {
+            std::atomic<bool> found{false};        //!< a path is there (ends the direct solve without anytime)
+            std::atomic<bool> quit{false};         //!< the solve is over
+            std::atomic<bool> directFound{false};  //!< the direct solve found a path
+            std::atomic<double> seedDeadline{std::numeric_limits<double>::infinity()};  //!< the seed side's end, s
+            ompl::time::point begin;                                                    //!< the solve's start
+        };
+
+        /** \brief The direct side: InteriorPoint alone (until \e stop), its path offered with its shortcut (until
+            \e seedStop too); sets the seed side's deadline from the time it took. */
+        void solveDirect(const ompl::base::PlannerTerminationCondition &stop,
+                         const ompl::base::PlannerTerminationCondition &seedStop, Portfolio &portfolio);
+
+        /** \brief One run of the seed planner on a clone of the problem (until \e seedStop; \e seedStatus its
+            status): its exact path, or null. Without an exact seed yet (\e seeded false), \e status says what the
+            solve has then: an approximate path, the closest so far (\e approximateDifference), is added to the
+            problem definition. Throws ompl::Exception for a seed planner the registry refuses. */
+        std::shared_ptr<ompl::geometric::PathGeometric> runSeedPlanner(
+            const ompl::base::PlannerTerminationCondition &seedStop, bool seeded, double &approximateDifference,
+            ompl::base::PlannerStatus &status, ompl::base::PlannerStatus &seedStatus);
+
+        /** \brief Clears the last solve's path, cost, source and times, and sets the refiner's objective and goal. */
+        void resetSolve();
+
+        /** \brief Whether \e seed is one segment to a goal state under a length objective: nothing is shorter. */
+        bool isStraightToGoal(const ompl::geometric::PathGeometric &seed) const;
+
+        /** \brief The refinement of \e seed (until \e seedStop, or a direct path without anytime), offered: whether
+            it improved the seed and was kept. */
+        bool refineSeed(const ompl::geometric::PathGeometric &seed,
+                        const ompl::base::PlannerTerminationCondition &seedStop, Portfolio &portfolio);
+
+        /** \brief The seed shortcut (OMPL's whole simplifier when \e whole: it will not be refined) and repaired
+            against its \e unsimplified self: whether it is accepted. */
+        bool shortcutSeed(ompl::geometric::PathGeometric &seed, const ompl::geometric::PathGeometric &unsimplified,
+                          bool whole, const ompl::base::PlannerTerminationCondition &seedStop);
     };
 }  // namespace ompl_ip
 
