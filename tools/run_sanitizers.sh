@@ -56,12 +56,12 @@ if [[ $which == tsan || $which == all ]]; then
     t0=$(date +%s)
     # Only what the threaded tests need: the library, the command-line program and their test programs.
     configure_and_build "$dir" thread --target ompl_ip_cli test_interior_point test_seeded_interior_point \
-        test_keypoint_goal test_cli_benchmark test_isolated_benchmark
+        test_keypoint_goal test_cli_benchmark test_isolated_benchmark test_geodesic_field_cache
     echo "tsan: built in $(( $(date +%s) - t0 )) s" >&2
     t0=$(date +%s)
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
     # The tests with threads of their own or of OMPL's (solve(double)'s timer thread, Benchmark).
-    threaded='Thread|Progress|Portfolio|TwoPlanners|StopsOn|CliBenchmark|Benchmark|SeededInteriorPoint'
+    threaded='Thread|Progress|Portfolio|TwoPlanners|StopsOn|CliBenchmark|Benchmark|SeededInteriorPoint|GeodesicFieldCache'
     ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 1500 -R "$threaded" -E NOT_BUILT > "$dir.test.log" 2>&1 || status=1
     tail -3 "$dir.test.log" >&2
     reports=$(grep -c "WARNING: ThreadSanitizer" "$dir.test.log" || true)
