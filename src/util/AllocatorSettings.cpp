@@ -25,7 +25,7 @@ bool ompl_ip::keepAllocatorWorkspace()
                        for (const auto &setting : settings)
                            if (mallopt(setting.parameter, static_cast<int>(setting.value)) != 1)
                            {
-                               OMPL_WARN("glibc refused mallopt(%s, %zu)", setting.name, setting.value);
+                               OMPL_DEBUG("glibc refused mallopt(%s, %zu)", setting.name, setting.value);
                                accepted = false;
                            }
                    });
