@@ -18,16 +18,11 @@ bool ompl_ip::keepAllocatorWorkspace()
                        {
                            int parameter;
                            std::size_t value;
-                           const char *name;
-                       } settings[] = {{M_MMAP_THRESHOLD, AllocatorSettings::kMmapThreshold, "M_MMAP_THRESHOLD"},
-                                       {M_TOP_PAD, AllocatorSettings::kTopPad, "M_TOP_PAD"},
-                                       {M_TRIM_THRESHOLD, AllocatorSettings::kTrimThreshold, "M_TRIM_THRESHOLD"}};
+                       } settings[] = {{M_MMAP_THRESHOLD, AllocatorSettings::kMmapThreshold},
+                                       {M_TOP_PAD, AllocatorSettings::kTopPad},
+                                       {M_TRIM_THRESHOLD, AllocatorSettings::kTrimThreshold}};
                        for (const auto &setting : settings)
-                           if (mallopt(setting.parameter, static_cast<int>(setting.value)) != 1)
-                           {
-                               OMPL_DEBUG("glibc refused mallopt(%s, %zu)", setting.name, setting.value);
-                               accepted = false;
-                           }
+                           accepted = mallopt(setting.parameter, static_cast<int>(setting.value)) == 1 && accepted;
                    });
     return accepted;
 }

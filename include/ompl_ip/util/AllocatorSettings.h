@@ -32,8 +32,8 @@ namespace ompl_ip
         planar_narrow solve took 55 ms or 80 ms by that history alone). Set explicitly, blocks up to 32 MiB come
         from the heap and are reused; the heap grows 16 MiB at a time and gives back only what exceeds 1 GiB.
         The settings are process-wide (they affect the whole program's allocations, in the same way). Returns
-        whether glibc accepted all three (a debug message names one it refused; AddressSanitizer's allocator refuses
-        them all, and the program then runs on with its allocator as it was). */
+        whether glibc accepted all three (silently: the program decides what a refusal means; AddressSanitizer's
+       allocator refuses them all, and the program then runs on with its allocator as it was). */
     bool keepAllocatorWorkspace();
 }  // namespace ompl_ip
 
