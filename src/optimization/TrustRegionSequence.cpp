@@ -98,8 +98,7 @@ void ompl_ip::TrustRegionSolver::Sequence::prepareProblem()
     {
         nlp_ = buildMotionProblem(solver_.scene_, trajectory_, settings, solver_.goal_);
         ++total_.nlpBuilds;
-        collisionKeys_ = std::move(near);
-        near = collisionKeys_;
+        collisionKeys_ = near;
         for (const auto &[name, first, count] : nlp_->constraintBlocks())
             if (name == "collision")
                 collisionFirstRow_ = first;
