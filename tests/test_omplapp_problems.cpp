@@ -164,13 +164,24 @@ TEST_P(OmplAppProblems, OurPlannersReportOnlyIndependentlyValidPathsAndSeededSol
         ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << planner << ": " << r.err;
         EXPECT_EQ(jsonField(r.out, "exact"), jsonField(r.out, "valid")) << planner << ": " << r.out;
         EXPECT_EQ(r.exitCode == 0, jsonField(r.out, "valid") == "true") << planner << ": " << r.out;
-        // SeededInteriorPoint solved every quick problem in every run of issue 11's benchmark (at most 20 s; it
-        // ends when solved): it must here. InteriorPoint alone does not solve Barriers.
+        // SeededInteriorPoint solves every quick problem in every run of the benchmarks (at most 20 s; it ends when
+        // solved): it must here. InteriorPoint alone must solve the planar ones (below).
         if (std::string(planner) == "SeededInteriorPoint")
         {
             EXPECT_EQ(r.exitCode, 0) << planner << ": " << r.out << r.err;
         }
     }
+}
+
+TEST_P(OmplAppProblems, InteriorPointAloneSolvesThePlanarProblems)
+{
+    // The planar mazes' thin walls: the flow's route rounds their ends closer than the robot's body reaches, and
+    // the route kept off them (centredRoute()) is what the first solves start from.
+    if (std::string(GetParam().file).rfind("2D/", 0) != 0)
+        GTEST_SKIP() << GetParam().file << ": not planar";
+    const CliResult r = runCli("plan '" + cfg_ + "' --planner InteriorPoint --seed 1 --json --time 20");
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_EQ(jsonField(r.out, "valid"), "true") << r.out;
 }
 
 TEST_P(OmplAppProblems, RefineAcceptsOmplAppsReferencePathAndKeepsItValid)

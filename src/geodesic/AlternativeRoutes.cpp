@@ -1,5 +1,6 @@
 #include "ompl_ip/geodesic/AlternativeRoutes.h"
 #include "ompl_ip/geodesic/GridShortestPaths.h"
+#include "ompl_ip/util/Exception.h"
 
 #include <algorithm>
 #include <array>
@@ -8,6 +9,21 @@
 
 namespace
 {
+    /** \brief The signed distance from \e p to the nearest obstacle of \e scene, with its gradient there. */
+    double obstacleDistance(const ompl_ip::Scene &scene, const Eigen::Vector3d &p, Eigen::Vector3d &gradient)
+    {
+        double distance = std::numeric_limits<double>::infinity();
+        gradient.setZero();
+        Eigen::Vector3d g;
+        for (const ompl_ip::SignedDistanceFieldPtr &sdf : scene.obstacleDistances())
+            if (const double value = sdf->compute(p, &g); value < distance)
+            {
+                distance = value;
+                gradient = g;
+            }
+        return distance;
+    }
+
     /** \brief The middle of the passage at \e p, where the route runs along \e direction (unit): from the grid node
         nearest \e p, up the obstacles' distance over the allowed nodes of the slab through \e p across the route, one
         spacing thick, to where it stops rising; its clearance in \e clearance. A route that hugs an edge of a hole
@@ -109,4 +125,39 @@ std::vector<Eigen::Vector3d> ompl_ip::routeAvoiding(const GeodesicField &field,
     const Eigen::VectorXd distances = paths.distance(source);
     return GridShortestPaths::descend(grid, distances, allowed, start, field.goal(),
                                       GeodesicField::kStreamlineFinish * grid.spacing);
+}
+
+std::vector<Eigen::Vector3d> ompl_ip::centredRoute(const Scene &scene, std::vector<Eigen::Vector3d> route,
+                                                   double clearance, double step)
+{
+    OMPL_IP_REQUIRE(clearance > 0.0 && std::isfinite(clearance) && step > 0.0 && std::isfinite(step),
+                    "centredRoute: the clearance and the step must be positive and finite");
+    const unsigned int d = scene.dimension();
+    // Each move but the last is a whole step: no more than this many reach the clearance from a wall.
+    const double moves = std::ceil(clearance / step) + 1.0;
+    for (std::size_t i = 1; i + 1 < route.size(); ++i)
+    {
+        Eigen::Vector3d p = route[i], gradient, next;
+        double distance = obstacleDistance(scene, p, gradient);
+        for (double k = 0; k < moves && distance < clearance; ++k)
+        {
+            if (d == 2)
+                gradient.z() = 0.0;
+            if (gradient.norm() < 1e-9)
+                break;
+            const double move = std::min(clearance - distance, step);
+            Eigen::Vector3d q = (p + move * gradient.normalized()).cwiseMax(scene.lowerBound());
+            q = q.cwiseMin(scene.upperBound());
+            if (d == 2)
+                q.z() = p.z();
+            const double further = obstacleDistance(scene, q, next);
+            if (further <= distance + 0.25 * move)
+                break;  // the middle of the passage: the distance no longer grows this way
+            p = q;
+            distance = further;
+            gradient = next;
+        }
+        route[i] = p;
+    }
+    return route;
 }

@@ -23,6 +23,11 @@ namespace
     /** \brief How much lower (relative) another flow candidate's score must be to go before the least turned one. */
     constexpr double kInitialCandidateMargin = 0.05;
 
+    /** \brief How much lower (relative) the centred route's best score must be for it to go before the flow's own.
+        Centred first, OMPL.app's Maze_planar (11 % lower) took 33 iterations instead of 113 and Apartment (23 %) 553
+        instead of 1925, but Abstract (8 %) 1133 instead of 396. */
+    constexpr double kCentredRouteMargin = 0.1;
+
     /** \brief The end effector's route down the geodesic flow: points from the start to the goal and their arc
         lengths. */
     struct FlowRoute
@@ -52,6 +57,21 @@ namespace
         for (const ompl_ip::Keypoint &k : robot.keypoints())
             spread += (k.position - mean) * (k.position - mean).transpose();
         return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
+    }
+
+    /** \brief How far the robot reaches across \e axis (through its end effector): the largest distance of a
+        keypoint sphere's surface from that line. What a route of the end effector, the body along it, must keep
+        from the obstacles. */
+    double crossSection(const ompl_ip::KeypointRobot &robot, const Eigen::Vector3d &axis)
+    {
+        const Eigen::Vector3d &b = robot.keypoints()[robot.endEffector()].position;
+        double across = 0.0;
+        for (const ompl_ip::Keypoint &k : robot.keypoints())
+        {
+            const Eigen::Vector3d v = k.position - b;
+            across = std::max(across, (v - v.dot(axis) * axis).norm() + k.radius);
+        }
+        return across;
     }
 
     /** \brief Whether two trajectories put every keypoint within \e tolerance of each other at every step. */
@@ -160,7 +180,29 @@ std::vector<Eigen::Vector3d> ompl_ip::InteriorPoint::flowRoute(const Eigen::Isom
 std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectories(const Eigen::Isometry3d &start,
                                                                           const Eigen::Isometry3d &goalPose)
 {
-    return trajectoriesAlong(flowRoute(start, goalPose), start, goalPose);
+    const std::vector<Eigen::Vector3d> route = flowRoute(start, goalPose);
+    if (route.size() < 2)
+        return {};
+    RankedTrajectories ranked = rankedAlong(route, start, goalPose, "flow's");
+    // The same route kept the body's reach across its axis from the obstacles where the passage is wide enough (the
+    // middle of it where not): the end effector's geodesic rounds corners at the field's inflation, and a body wider
+    // than that starts across them (the thin walls of OMPL.app's planar mazes). The centred route goes first when
+    // its best candidate scores clearly lower (kCentredRouteMargin); then the two alternate.
+    const KeypointRobot &robot = scene_->robot();
+    const double step = 0.25 * field_->spacing();
+    RankedTrajectories centred = rankedAlong(
+        centredRoute(*scene_, route, crossSection(robot, principalAxis(robot)), step), start, goalPose, "centred");
+    if (centred.front().first < (1.0 - kCentredRouteMargin) * ranked.front().first)
+        std::swap(ranked, centred);
+    RankedTrajectories merged;
+    for (std::size_t i = 0; i < std::max(ranked.size(), centred.size()); ++i)
+    {
+        if (i < ranked.size())
+            merged.push_back(std::move(ranked[i]));
+        if (i < centred.size())
+            merged.push_back(std::move(centred[i]));
+    }
+    return distinctMotions(std::move(merged));
 }
 
 std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const std::vector<Eigen::Vector3d> &points,
@@ -169,6 +211,13 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const
 {
     if (points.size() < 2)
         return {};
+    return distinctMotions(rankedAlong(points, start, goalPose, "other"));
+}
+
+ompl_ip::InteriorPoint::RankedTrajectories ompl_ip::InteriorPoint::rankedAlong(
+    const std::vector<Eigen::Vector3d> &points, const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose,
+    const char *which) const
+{
     FlowRoute route;
     route.points = points;
     route.arc.assign(1, 0.0);
@@ -177,7 +226,7 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const
 
     // The candidate orientations along the route: either end of the body axis ahead, and in space a quarter turn
     // about it at a time (an L or a plate fits a passage one way round), ranked by their score.
-    std::vector<std::pair<double, Trajectory>> ranked;
+    RankedTrajectories ranked;
     const unsigned int ends = orientationSearch_ ? 2 : 1,
                        rolls = orientationSearch_ && scene_->dimension() == 3 ? 4 : 1;
     for (unsigned int end = 0; end < ends; ++end)
@@ -186,8 +235,8 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const
             Trajectory candidate =
                 orientedAlongFlow(*scene_, timeSteps_, route, start, goalPose, end == 1, 0.5 * M_PI * r);
             const double score = initializationScore(*scene_, si_, candidate);
-            OMPL_DEBUG("%s: flow candidate with the %s end ahead, turned by %u quarter turns: score %.3f",
-                       getName().c_str(), end == 1 ? "farther" : "nearer", r, score);
+            OMPL_DEBUG("%s: candidate on the %s route with the %s end ahead, turned by %u quarter turns: score %.3f",
+                       getName().c_str(), which, end == 1 ? "farther" : "nearer", r, score);
             ranked.emplace_back(score, std::move(candidate));
         }
     // The least turned alignment (the nearer end ahead, no turn about the axis: ranked[0]) stays first unless
@@ -199,6 +248,11 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::trajectoriesAlong(const
         if (&entry != &ranked.front() && entry.first > (1.0 - kInitialCandidateMargin) * leastTurned)
             entry.first = std::max(entry.first, leastTurned);
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    return ranked;
+}
+
+std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::distinctMotions(RankedTrajectories ranked) const
+{
     // Only motions that differ: a bar turned about its own axis moves its keypoints nowhere else.
     std::vector<Trajectory> distinct;
     const double tolerance = 0.05 * lengthUnit();

@@ -165,15 +165,14 @@ namespace
         }
     }
 
-    /** With swept rows, every other restart solves their relaxation, the rows at the steps and midpoints: the swept
-        rows' barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
+    /** \e settings with swept rows relaxed, for \e relax, to rows at the steps and midpoints: the swept rows'
+        barrier keeps every iterate off every wall along the whole motion, and an elongated body that must turn
         inside a passage (wall_hole_L's L) can get stuck on that where the relaxation reaches a path the independent
-        check accepts. */
-    ompl_ip::MotionProblemSettings relaxedOnOddRestarts(const ompl_ip::MotionProblemSettings &settings,
-                                                        unsigned int restart)
+        check accepts (InteriorPoint::nextStart() says when). */
+    ompl_ip::MotionProblemSettings relaxedIf(const ompl_ip::MotionProblemSettings &settings, bool relax)
     {
         ompl_ip::MotionProblemSettings s = settings;
-        if (settings.collisionSampling == ompl_ip::CollisionSampling::SWEPT && restart % 2 == 1)
+        if (settings.collisionSampling == ompl_ip::CollisionSampling::SWEPT && relax)
             s.collisionSampling = ompl_ip::CollisionSampling::MIDPOINTS;
         return s;
     }
@@ -326,6 +325,28 @@ std::optional<ompl_ip::Trajectory> ompl_ip::InteriorPoint::refinedAfterRejection
     return std::nullopt;
 }
 
+ompl_ip::Trajectory ompl_ip::InteriorPoint::nextStart(Restarts &restarts, const Eigen::Isometry3d &startPose,
+                                                      const Eigen::Isometry3d &goalPose, const MotionGoal &goal,
+                                                      const MotionProblemSettings &settings)
+{
+    // The first restart is the swept rows' relaxation from the first trajectory; then the flow's other candidates
+    // and other routes, then random perturbations. Every other one of these is relaxed, except that another route
+    // always is: it is a way round the passages the routes before it failed in, and the relaxation is what finds a
+    // first path there (OMPL.app's Barriers, solved from its first other route, relaxed, at twice the steps).
+    ++restarts.count;
+    restarts.relaxed = restarts.count % 2 == 1;
+    if (restarts.count == 1 && settings.collisionSampling == CollisionSampling::SWEPT)
+        return restarts.first;
+    if (restarts.nextAlternative < restarts.alternatives.size())
+        return restarts.alternatives[restarts.nextAlternative++];
+    if (std::optional<Trajectory> other = anotherRoute(restarts.routes, startPose, goalPose, settings.field))
+    {
+        restarts.relaxed = true;
+        return *std::move(other);
+    }
+    return initialTrajectory(startPose, goalPose, goal, true);
+}
+
 ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)
 {
     checkValidity();
@@ -368,17 +389,14 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
         return c.reached && c.acceptance.accepted;
     };
 
-    // The first restart is the swept rows' relaxation from the first trajectory (relaxedOnOddRestarts()); then the
-    // flow's other candidates and other routes, then random perturbations.
-    const Trajectory first = trajectory;
+    Restarts restarts;  // where the next solve starts when this one fails (nextStart())
+    restarts.first = trajectory;
+    restarts.alternatives = std::move(alternatives);
     bool warnedDisagreement = false;
-    unsigned int restarts = 0;
-    std::size_t nextAlternative = 0;
-    RouteSearch routeSearch;  // other routes, each avoiding the passages of the routes before it
     while (!ptc())
     {
         Trajectory result = trajectory;
-        lastResult_ = optimizeTrajectory(result, relaxedOnOddRestarts(settings, restarts), goal, ptc, anchor, accept);
+        lastResult_ = optimizeTrajectory(result, relaxedIf(settings, restarts.relaxed), goal, ptc, anchor, accept);
         recordSolve();
         // Interrupted by the termination condition: the unconverged trajectory is not worth the time of checking it
         // (the check would run past the time limit).
@@ -410,18 +428,10 @@ ob::PlannerStatus ompl_ip::InteriorPoint::solve(const ob::PlannerTerminationCond
                 anchor(trajectory);
                 continue;
             }
-        if (restarts >= restarts_)
+        if (restarts.count >= restarts_)
             break;
-        ++restarts;
         settings.stepMargins.clear();  // another trajectory: the model's margins as they were
-        if (restarts == 1 && settings.collisionSampling == CollisionSampling::SWEPT)
-            trajectory = first;
-        else if (nextAlternative < alternatives.size())
-            trajectory = alternatives[nextAlternative++];
-        else if (std::optional<Trajectory> other = anotherRoute(routeSearch, startPose, goalPose, settings.field))
-            trajectory = *other;
-        else
-            trajectory = initialTrajectory(startPose, goalPose, goal, true);
+        trajectory = nextStart(restarts, startPose, goalPose, goal, settings);
         anchor(trajectory);
     }
     return reportSolution(approximate, approximateDistance, ptc);

@@ -33,6 +33,14 @@ namespace ompl_ip
         found by closing, in turn, the narrowest passage of each route found (narrowestPassage()). */
     std::vector<Eigen::Vector3d> routeAvoiding(const GeodesicField &field, const std::vector<ClosedPassage> &closed,
                                                const Eigen::Vector3d &start);
+
+    /** \brief \e route (points from a start to a goal, its ends kept) with each point moved up the obstacles'
+        distance gradient, in moves of at most \e step, until it is \e clearance from them or stops gaining (the
+        middle of a passage narrower than twice that; in the plane within the plane). A shortest route rounds
+        corners at its field's inflation; a body that reaches farther than that across the route needs it farther
+        out. Throws ompl_ip::Exception on a clearance or step that is not positive and finite. */
+    std::vector<Eigen::Vector3d> centredRoute(const Scene &scene, std::vector<Eigen::Vector3d> route, double clearance,
+                                              double step);
 }  // namespace ompl_ip
 
 #endif

@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ompl_ip
@@ -408,7 +409,10 @@ namespace ompl_ip
             the body's principal axis along the flow in the middle of the motion: with either end of the axis ahead,
             and in space turned by quarter turns about it (setOrientationSearch(); else the nearer end only),
             ranked by length in the state space plus the depth their keypoints reach into obstacles, and
-            only those whose keypoints move differently. Empty when the streamline does not reach the goal. */
+            only those whose keypoints move differently. Along the flow's route and along the same route kept the
+            body's reach across its principal axis from the obstacles (or in the middle of a narrower passage): the
+            route whose best scores lower first, then alternately. Empty when the streamline does not reach the
+            goal. */
         std::vector<Trajectory> flowTrajectories(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
 
         /** \brief The end effector's route down the geodesic flow from \e start to \e goalPose's (the streamline,
@@ -429,9 +433,37 @@ namespace ompl_ip
         std::optional<Trajectory> anotherRoute(RouteSearch &search, const Eigen::Isometry3d &start,
                                                const Eigen::Isometry3d &goalPose, const GeodesicFieldPtr &field);
 
+        /** \brief Where the solves after the first start, and how (nextStart()). */
+        struct Restarts
+        {
+            Trajectory first{2, 1};                //!< the first solve's trajectory
+            std::vector<Trajectory> alternatives;  //!< the flow's other candidates, best first
+            std::size_t nextAlternative{0};        //!< the next of them to solve
+            RouteSearch routes;                    //!< other routes, each avoiding the passages of those before
+            unsigned int count{0};                 //!< restarts so far
+            bool relaxed{false};                   //!< whether the current solve has the swept rows relaxed
+        };
+
+        /** \brief The trajectory of the next restart, counted in \e restarts, which also says whether its solve
+            relaxes the swept rows to rows at the steps and midpoints. */
+        Trajectory nextStart(Restarts &restarts, const Eigen::Isometry3d &startPose, const Eigen::Isometry3d &goalPose,
+                             const MotionGoal &goal, const MotionProblemSettings &settings);
+
         /** \brief The ranked, distinct trajectories whose end effector follows \e route (flowTrajectories()). */
         std::vector<Trajectory> trajectoriesAlong(const std::vector<Eigen::Vector3d> &route,
                                                   const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
+
+        /** \brief Trajectories with their scores, best first. */
+        using RankedTrajectories = std::vector<std::pair<double, Trajectory>>;
+
+        /** \brief The trajectories whose end effector follows \e route, in every orientation
+            flowTrajectories() tries, ranked by their score (the least turned first unless another is clearly
+            better); \e which names the route in the debug messages. */
+        RankedTrajectories rankedAlong(const std::vector<Eigen::Vector3d> &route, const Eigen::Isometry3d &start,
+                                       const Eigen::Isometry3d &goalPose, const char *which) const;
+
+        /** \brief The trajectories of \e ranked, in order, without those whose keypoints move as an earlier one's. */
+        std::vector<Trajectory> distinctMotions(RankedTrajectories ranked) const;
 
         /** \brief Optimizes \e trajectory (replaced by the result, rebased) under \e settings: one Ipopt solve, or
             the trust-region sequence (setTrustRegion()); \e anchor re-centres the goal chart before each solve;
