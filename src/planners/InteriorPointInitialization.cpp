@@ -23,9 +23,15 @@ namespace
     /** \brief How much lower (relative) another flow candidate's score must be to go before the least turned one. */
     constexpr double kInitialCandidateMargin = 0.05;
 
+    /** \brief How much less deep into obstacles than the flow's the centred route's best candidate must reach for
+        the centred route to be tried. On OMPL.app's problems: UniqueSolutionMaze (0.31 of the depth) is solved from
+        it and times out from the flow's alone; Abstract (0.52) took 1133 iterations from it instead of 396, and
+        Barriers (0.76) spent 8 s on one of its candidates. */
+    constexpr double kCentredDepthRatio = 0.4;
+
     /** \brief How much lower (relative) the centred route's best score must be for it to go before the flow's own.
-        Centred first, OMPL.app's Maze_planar (11 % lower) took 33 iterations instead of 113 and Apartment (23 %) 553
-        instead of 1925, but Abstract (8 %) 1133 instead of 396. */
+        Centred first, OMPL.app's Maze_planar (11 % lower) took 33 iterations instead of 113 and Apartment (23 %) 171
+        instead of 1925. */
     constexpr double kCentredRouteMargin = 0.1;
 
     /** \brief The end effector's route down the geodesic flow: points from the start to the goal and their arc
@@ -149,6 +155,15 @@ namespace
         return trajectory;
     }
 
+    /** \brief How deep \e trajectory's keypoint spheres reach into obstacles, summed over its steps. */
+    double penetrationDepth(const ompl_ip::Scene &scene, const ompl_ip::Trajectory &trajectory)
+    {
+        double depth = 0.0;
+        for (unsigned int t = 0; t <= trajectory.steps(); ++t)
+            depth += std::max(0.0, -scene.keypointClearance(trajectory.pose(t)));
+        return depth;
+    }
+
     /** \brief How good a start \e trajectory is: its length in the state space (a turn the long way round is
         one the optimizer rarely undoes), plus the depth its keypoint spheres reach into obstacles, summed over the
         steps. The depth counts no more than a length: weighted ten times, it put first on wall_hole_L a clear
@@ -157,10 +172,7 @@ namespace
                                const ompl_ip::Trajectory &trajectory)
     {
         constexpr double penetrationWeight = 1.0;
-        double depth = 0.0;
-        for (unsigned int t = 0; t <= trajectory.steps(); ++t)
-            depth += std::max(0.0, -scene.keypointClearance(trajectory.pose(t)));
-        return trajectory.toPath(si).length() + penetrationWeight * depth;
+        return trajectory.toPath(si).length() + penetrationWeight * penetrationDepth(scene, trajectory);
     }
 }  // namespace
 
@@ -186,12 +198,20 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectories(const 
     RankedTrajectories ranked = rankedAlong(route, start, goalPose, "flow's");
     // The same route kept the body's reach across its axis from the obstacles where the passage is wide enough (the
     // middle of it where not): the end effector's geodesic rounds corners at the field's inflation, and a body wider
-    // than that starts across them (the thin walls of OMPL.app's planar mazes). The centred route goes first when
-    // its best candidate scores clearly lower (kCentredRouteMargin); then the two alternate.
+    // than that starts across them (the thin walls of OMPL.app's planar mazes). Its candidates are used where they
+    // reach much less deep into the obstacles (kCentredDepthRatio), alternating with the flow's, first where they
+    // also score clearly lower (kCentredRouteMargin). Elsewhere the flow's route alone is used: its failed solves
+    // cost time, and another alternative changes which restarts are relaxed.
     const KeypointRobot &robot = scene_->robot();
     const double step = 0.25 * field_->spacing();
     RankedTrajectories centred = rankedAlong(
         centredRoute(*scene_, route, crossSection(robot, principalAxis(robot)), step), start, goalPose, "centred");
+    const double flowDepth = penetrationDepth(*scene_, ranked.front().second),
+                 centredDepth = penetrationDepth(*scene_, centred.front().second);
+    OMPL_DEBUG("%s: the best candidates reach %g deep into obstacles on the flow's route, %g on the centred one",
+               getName().c_str(), flowDepth, centredDepth);
+    if (!(centredDepth <= kCentredDepthRatio * flowDepth))
+        return distinctMotions(std::move(ranked));
     if (centred.front().first < (1.0 - kCentredRouteMargin) * ranked.front().first)
         std::swap(ranked, centred);
     RankedTrajectories merged;

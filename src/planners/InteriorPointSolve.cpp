@@ -330,9 +330,8 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::nextStart(Restarts &restarts, const 
                                                       const MotionProblemSettings &settings)
 {
     // The first restart is the swept rows' relaxation from the first trajectory; then the flow's other candidates
-    // and other routes, then random perturbations. Every other one of these is relaxed, except that another route
-    // always is: it is a way round the passages the routes before it failed in, and the relaxation is what finds a
-    // first path there (OMPL.app's Barriers, solved from its first other route, relaxed, at twice the steps).
+    // and other routes, then random perturbations. Every other restart is relaxed (OMPL.app's Barriers is solved
+    // from its first other route, relaxed, at twice the steps).
     ++restarts.count;
     restarts.relaxed = restarts.count % 2 == 1;
     if (restarts.count == 1 && settings.collisionSampling == CollisionSampling::SWEPT)
@@ -340,10 +339,7 @@ ompl_ip::Trajectory ompl_ip::InteriorPoint::nextStart(Restarts &restarts, const 
     if (restarts.nextAlternative < restarts.alternatives.size())
         return restarts.alternatives[restarts.nextAlternative++];
     if (std::optional<Trajectory> other = anotherRoute(restarts.routes, startPose, goalPose, settings.field))
-    {
-        restarts.relaxed = true;
         return *std::move(other);
-    }
     return initialTrajectory(startPose, goalPose, goal, true);
 }
 

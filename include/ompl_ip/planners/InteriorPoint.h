@@ -409,10 +409,9 @@ namespace ompl_ip
             the body's principal axis along the flow in the middle of the motion: with either end of the axis ahead,
             and in space turned by quarter turns about it (setOrientationSearch(); else the nearer end only),
             ranked by length in the state space plus the depth their keypoints reach into obstacles, and
-            only those whose keypoints move differently. Along the flow's route and along the same route kept the
-            body's reach across its principal axis from the obstacles (or in the middle of a narrower passage): the
-            route whose best scores lower first, then alternately. Empty when the streamline does not reach the
-            goal. */
+            only those whose keypoints move differently. Along the flow's route, or where the same route kept the
+            body's reach across its principal axis from the obstacles (centredRoute()) scores clearly lower, along
+            that one and the flow's alternately. Empty when the streamline does not reach the goal. */
         std::vector<Trajectory> flowTrajectories(const Eigen::Isometry3d &start, const Eigen::Isometry3d &goalPose);
 
         /** \brief The end effector's route down the geodesic flow from \e start to \e goalPose's (the streamline,
