@@ -33,12 +33,9 @@ namespace
 {
     const char *const kPlannerHelp =
         "planner, NAME or NAME[key=value,...]: OMPL's geometric planners and ours (InteriorPoint, "
-        "SeededInteriorPoint). The default, SeededInteriorPoint, solved every problem either InteriorPoint or "
-        "RRTConnect solved in the project's benchmarks (OMPL.app's 15 problems: 12 solved at least once, InteriorPoint "
-        "alone "
-        "5, RRTConnect 11) with paths no longer than RRTConnect's simplified ones; InteriorPoint alone is faster where "
-        "it "
-        "succeeds (narrow passages: 0.1-0.3 s)";
+        "SeededInteriorPoint). The default, SeededInteriorPoint, runs InteriorPoint beside RRTConnect and refines "
+        "RRTConnect's path; InteriorPoint alone is faster where it succeeds (benchmarks/README.md has both on "
+        "OMPL.app's problems)";
 
     /** The geodesic field for a picture of \e planner's problem: InteriorPoint's own when it has one, else the one an
         InteriorPoint set up on the same problem computes (its grid, inflation and resolution rule). */

@@ -180,7 +180,12 @@ void ompl_ip::SeededInteriorPoint::solveDirect(const ob::PlannerTerminationCondi
         simplifier.simplify(*shortcut,
                             ob::plannerOrTerminationCondition(ob::plannerOrTerminationCondition(seedStop, stop),
                                                               ob::timedPlannerTerminationCondition(0.5)));
-        if (isValidPath(*shortcut))
+        // OMPL's shortcuts are checked at the space's resolution only: one that clips a corner is repaired (a detour
+        // for the clipped segment, within a second), not dropped.
+        const RepairResult repaired = repair_->repairSimplified(
+            *shortcut, og::PathGeometric(si_),
+            [&stop] { return ob::plannerOrTerminationCondition(stop, ob::timedPlannerTerminationCondition(1.0)); });
+        if (repaired.valid)
             offer(shortcut, refiner_->cost(*shortcut), "direct, shortcut");
     }
     catch (const std::exception &e)
