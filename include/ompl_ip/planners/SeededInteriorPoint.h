@@ -188,10 +188,10 @@ namespace ompl_ip
         bool refineSeed(const ompl::geometric::PathGeometric &seed,
                         const ompl::base::PlannerTerminationCondition &seedStop, Portfolio &portfolio);
 
-        /** \brief The seed shortcut (OMPL's whole simplifier when \e whole: it will not be refined) and repaired
-            against its \e unsimplified self: whether it is accepted. */
+        /** \brief The seed simplified by OMPL's whole simplifier and repaired against its \e unsimplified self:
+            whether it is accepted. */
         bool shortcutSeed(ompl::geometric::PathGeometric &seed, const ompl::geometric::PathGeometric &unsimplified,
-                          bool whole, const ompl::base::PlannerTerminationCondition &seedStop);
+                          const ompl::base::PlannerTerminationCondition &seedStop);
     };
 }  // namespace ompl_ip
 
