@@ -68,7 +68,7 @@ namespace
     /** \brief How far the robot reaches across \e axis (through its end effector): the largest distance of a
         keypoint sphere's surface from that line. What a route of the end effector, the body along it, must keep
         from the obstacles. */
-    double crossSection(const ompl_ip::KeypointRobot &robot, const Eigen::Vector3d &axis)
+    double reachAcrossAxis(const ompl_ip::KeypointRobot &robot, const Eigen::Vector3d &axis)
     {
         const Eigen::Vector3d &b = robot.keypoints()[robot.endEffector()].position;
         double across = 0.0;
@@ -205,7 +205,7 @@ std::vector<ompl_ip::Trajectory> ompl_ip::InteriorPoint::flowTrajectories(const 
     const KeypointRobot &robot = scene_->robot();
     const double step = 0.25 * field_->spacing();
     RankedTrajectories centred = rankedAlong(
-        centredRoute(*scene_, route, crossSection(robot, principalAxis(robot)), step), start, goalPose, "centred");
+        centredRoute(*scene_, route, reachAcrossAxis(robot, principalAxis(robot)), step), start, goalPose, "centred");
     const double flowDepth = penetrationDepth(*scene_, ranked.front().second),
                  centredDepth = penetrationDepth(*scene_, centred.front().second);
     OMPL_DEBUG("%s: the best candidates reach %g deep into obstacles on the flow's route, %g on the centred one",
