@@ -9,21 +9,6 @@
 
 namespace
 {
-    /** \brief The signed distance from \e p to the nearest obstacle of \e scene, with its gradient there. */
-    double obstacleDistance(const ompl_ip::Scene &scene, const Eigen::Vector3d &p, Eigen::Vector3d &gradient)
-    {
-        double distance = std::numeric_limits<double>::infinity();
-        gradient.setZero();
-        Eigen::Vector3d g;
-        for (const ompl_ip::SignedDistanceFieldPtr &sdf : scene.obstacleDistances())
-            if (const double value = sdf->compute(p, &g); value < distance)
-            {
-                distance = value;
-                gradient = g;
-            }
-        return distance;
-    }
-
     /** \brief The middle of the passage at \e p, where the route runs along \e direction (unit): from the grid node
         nearest \e p, up the obstacles' distance over the allowed nodes of the slab through \e p across the route, one
         spacing thick, to where it stops rising; its clearance in \e clearance. A route that hugs an edge of a hole
@@ -138,19 +123,19 @@ std::vector<Eigen::Vector3d> ompl_ip::centredRoute(const Scene &scene, std::vect
     for (std::size_t i = 1; i + 1 < route.size(); ++i)
     {
         Eigen::Vector3d p = route[i], gradient, next;
-        double distance = obstacleDistance(scene, p, gradient);
-        for (double k = 0; k < moves && distance < clearance; ++k)
+        double distance = scene.signedDistance(p, &gradient);
+        for (int k = 0; k < moves && distance < clearance; ++k)
         {
             if (d == 2)
                 gradient.z() = 0.0;
             if (gradient.norm() < 1e-9)
                 break;
             const double move = std::min(clearance - distance, step);
-            Eigen::Vector3d q = (p + move * gradient.normalized()).cwiseMax(scene.lowerBound());
-            q = q.cwiseMin(scene.upperBound());
+            Eigen::Vector3d q =
+                (p + move * gradient.normalized()).cwiseMax(scene.lowerBound()).cwiseMin(scene.upperBound());
             if (d == 2)
-                q.z() = p.z();
-            const double further = obstacleDistance(scene, q, next);
+                q.z() = p.z();  // the plane's bounds say nothing of z
+            const double further = scene.signedDistance(q, &next);
             if (further <= distance + 0.25 * move)
                 break;  // the middle of the passage: the distance no longer grows this way
             p = q;

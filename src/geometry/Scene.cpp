@@ -78,11 +78,19 @@ double ompl_ip::Scene::worldDistanceSeconds() const
     return worldDistanceSeconds_;
 }
 
-double ompl_ip::Scene::signedDistance(const Eigen::Vector3d &p) const
+double ompl_ip::Scene::signedDistance(const Eigen::Vector3d &p, Eigen::Vector3d *gradient) const
 {
     double distance = std::numeric_limits<double>::infinity();
+    if (gradient)
+        gradient->setZero();
+    Eigen::Vector3d g;
     for (const SignedDistanceFieldPtr &sdf : obstacleDistances())
-        distance = std::min(distance, sdf->compute(p));
+        if (const double value = sdf->compute(p, gradient ? &g : nullptr); value < distance)
+        {
+            distance = value;
+            if (gradient)
+                *gradient = g;
+        }
     return distance;
 }
 

@@ -127,11 +127,6 @@ bool ompl_ip::SeededInteriorPoint::offer(const std::shared_ptr<og::PathGeometric
     return true;
 }
 
-bool ompl_ip::SeededInteriorPoint::isValidPath(const og::PathGeometric &path) const
-{
-    return repair_->acceptance().check(path).accepted;
-}
-
 std::string ompl_ip::SeededInteriorPoint::lastSource() const
 {
     const std::lock_guard<std::mutex> lock(bestMutex_);

@@ -89,8 +89,9 @@ namespace ompl_ip
             than its centre moves). Bounds how fast the validity check's geometry moves with the state. */
         double checkedLeverArm() const;
 
-        /** \brief The signed distance from \e p to the nearest obstacle (+infinity without obstacles). */
-        double signedDistance(const Eigen::Vector3d &p) const;
+        /** \brief The signed distance from \e p to the nearest obstacle (+infinity without obstacles), and with
+            \e gradient its gradient there (that obstacle's; zero without obstacles). */
+        double signedDistance(const Eigen::Vector3d &p, Eigen::Vector3d *gradient = nullptr) const;
 
         /** \brief The smallest keypoint clearance of the robot at \e pose: the minimum over keypoints and
             obstacles of signed distance minus radius (negative when a sphere penetrates an obstacle). This is the

@@ -148,9 +148,6 @@ namespace ompl_ip
             solution: whether it was kept. Thread-safe. */
         bool offer(const std::shared_ptr<ompl::geometric::PathGeometric> &path, double cost, const std::string &source);
 
-        /** \brief Whether \e path passes PathAcceptance. */
-        bool isValidPath(const ompl::geometric::PathGeometric &path) const;
-
         /** \brief direct_ on a clone of the current problem definition, set up (the geodesic field to its goal). */
         void prepareDirect();
 
