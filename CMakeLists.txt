@@ -65,7 +65,7 @@ target_include_directories(ompl_ip PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_ip
     PUBLIC ompl_ip::ompl Eigen3::Eigen Boost::boost
-    PRIVATE fcl PkgConfig::IPOPT assimp::assimp Boost::program_options)
+    PRIVATE fcl PkgConfig::IPOPT assimp::assimp Boost::program_options ${CMAKE_DL_LIBS})
 target_compile_options(ompl_ip PRIVATE ${OMPL_IP_WARNING_FLAGS})
 # Before 1.0 every minor version may break the API and the ABI (the package is SameMinorVersion compatible), so the SONAME carries it.
 set(OMPL_IP_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

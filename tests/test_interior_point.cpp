@@ -4,6 +4,7 @@
 #include "ompl_ip/geometry/PathVerifier.h"
 #include "ompl_ip/geometry/SceneSpaceInformation.h"
 #include "ompl_ip/io/ProblemFile.h"
+#include "ompl_ip/optimization/TrajectoryOptimizer.h"
 #include "ompl_ip/planners/InteriorPoint.h"
 #include "ompl_ip/planners/KeypointGoal.h"
 #include "ompl_ip/planners/PlannerRegistry.h"
@@ -153,9 +154,13 @@ TEST(InteriorPoint, SolvesThePaperNarrowPassagesFromTheStraightLine)
 TEST(InteriorPoint, TwoPlannersSolveAtOnceInTwoThreads)
 {
     // Two planners of one process solving at the same time (as SeededInteriorPoint's portfolio does): MUMPS keeps
-    // process-wide state, and overlapping Ipopt solves used to end the process with a Fortran runtime error.
+    // process-wide state, and overlapping calls into it end the process with a Fortran runtime error. Each call
+    // takes the library's lock, and the solves otherwise run at once: each gives what it gives alone.
     const Problem problem = loadProblem(problems + "planar_narrow.cfg");
     Harness first = plannerFor(problem, problem.goal), second = plannerFor(problem, problem.goal);
+    expectValidExact(first, first.planner->solve(ob::plannerNonTerminatingCondition()));
+    const unsigned int alone = first.planner->lastResult().iterations;
+    EXPECT_TRUE(TrajectoryOptimizer::solvesRunAtOnce()) << "Ipopt's calls into MUMPS do not reach the library's lock";
     ob::PlannerStatus firstStatus, secondStatus;
     for (int repeat = 0; repeat < 3; ++repeat)
     {
@@ -166,6 +171,8 @@ TEST(InteriorPoint, TwoPlannersSolveAtOnceInTwoThreads)
         other.join();
         expectValidExact(first, firstStatus);
         expectValidExact(second, secondStatus);
+        EXPECT_EQ(first.planner->lastResult().iterations, alone);
+        EXPECT_EQ(second.planner->lastResult().iterations, alone);
     }
 }
 

@@ -1,5 +1,6 @@
 #include "ompl_ip/optimization/TrajectoryOptimizer.h"
 #include "IpoptAdapter.h"
+#include "MumpsCallLock.h"
 #include "ompl_ip/util/Exception.h"
 
 #include <ompl/util/Console.h>
@@ -8,10 +9,50 @@
 #include <IpSolveStatistics.hpp>
 
 #include <chrono>
+#include <atomic>
 #include <mutex>
 
 namespace
 {
+    /** \brief Whether a solve's calls into MUMPS went through the per-call lock (MumpsCallLock.h). */
+    std::atomic<bool> &callsLocked()
+    {
+        static std::atomic<bool> locked{false};
+        return locked;
+    }
+
+    /** \brief Serializes whole Ipopt solves, from before the application's creation to after its destruction, until
+        one has been seen to call MUMPS through the per-call lock (MumpsCallLock.h); from then on it holds nothing. */
+    class WholeSolveLock
+    {
+    public:
+        WholeSolveLock() : lock_(mutex(), std::defer_lock)
+        {
+            if (!callsLocked().load())
+                lock_.lock();
+            before_ = ompl_ip::mumpsCallsThroughLock();
+        }
+
+        ~WholeSolveLock()
+        {
+            if (lock_.owns_lock() && ompl_ip::mumpsCallsThroughLock() > before_)
+                callsLocked() = true;
+        }
+
+        WholeSolveLock(const WholeSolveLock &) = delete;
+        WholeSolveLock &operator=(const WholeSolveLock &) = delete;
+
+    private:
+        static std::mutex &mutex()
+        {
+            static std::mutex wholeSolves;
+            return wholeSolves;
+        }
+
+        std::unique_lock<std::mutex> lock_;
+        unsigned long before_{0};
+    };
+
     ompl_ip::OptimizationStatus mapStatus(Ipopt::ApplicationReturnStatus status)
     {
         using S = ompl_ip::OptimizationStatus;
@@ -78,6 +119,11 @@ bool ompl_ip::endsAtUsableIterate(OptimizationStatus status)
            status == OptimizationStatus::STALLED || status == OptimizationStatus::FEASIBLE;
 }
 
+bool ompl_ip::TrajectoryOptimizer::solvesRunAtOnce()
+{
+    return callsLocked().load();
+}
+
 ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp &nlp,
                                                                    const ompl::base::PlannerTerminationCondition &ptc,
                                                                    const IpoptOptions &options,
@@ -85,10 +131,12 @@ ompl_ip::OptimizationResult ompl_ip::TrajectoryOptimizer::optimize(TrajectoryNlp
                                                                    const Multipliers *warmStart, const Budget &budget)
 {
     // MUMPS as Debian builds it (sequential, with its MPI stub) keeps module-level state (its load balancing), so
-    // two solves at once in one process corrupt it (a Fortran runtime error ends the process): Ipopt solves are
-    // serialized process-wide, from the application's creation to its destruction (the lock outlives `app`).
-    static std::mutex mumpsMutex;
-    const std::lock_guard<std::mutex> lock(mumpsMutex);
+    // two calls into it at once in one process corrupt it (a Fortran runtime error ends the process). Each call
+    // takes a process-wide lock where Ipopt's calls reach this library's dmumps_c (MumpsCallLock.h); the rest of
+    // Ipopt keeps its state per application (its tags are thread-local), so solves then run at once. Until a solve
+    // has been seen to call MUMPS through that lock, whole solves are serialized, from the application's creation to
+    // its destruction (the lock outlives `app`).
+    const WholeSolveLock wholeSolve;
     auto it = options.stringOptions.find("linear_solver");
     if (it != options.stringOptions.end() && it->second != "mumps")
         OMPL_IP_THROW("Ipopt's linear_solver must be mumps on this stack, not " + it->second);

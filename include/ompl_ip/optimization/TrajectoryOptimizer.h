@@ -97,6 +97,14 @@ namespace ompl_ip
                                            const IpoptOptions &options = IpoptOptions(),
                                            const Progress &progress = Progress(),
                                            const Multipliers *warmStart = nullptr, const Budget &budget = Budget());
+
+        /** \brief Whether optimize() calls in several threads run at once. Sequential MUMPS is not thread-safe, and
+            Ipopt 3.11 calls it without a lock, so the library takes one process-wide lock around each call into
+            MUMPS (as Ipopt 3.14 does itself) by interposing dmumps_c, where the dynamic linker resolves Ipopt's
+            calls to the library's definition (it comes before MUMPS in the lookup order). True once a solve has
+            been seen to call MUMPS through that lock; until then, and for good where it is not reached, whole
+            solves take turns. */
+        static bool solvesRunAtOnce();
     };
 }  // namespace ompl_ip
 
