@@ -370,6 +370,40 @@ TEST(InteriorPoint, PresetsFollowTheStateSpaceUnlessOneIsNamed)
     }
 }
 
+TEST(InteriorPoint, CopyConfigurationTakesTheCppSettingsAndTheParameters)
+{
+    auto si = createSpaceInformation(emptyScene(3));
+    InteriorPoint source(si), copy(si);
+    source.setName("source");
+    source.setPreset("plane");    // a preset other than the space's own
+    source.setTrustRegion(0.45);  // C++ settings after it
+    source.setAccelerationWeight(3.5);
+    source.setTimeSteps(37);
+    source.setRestarts(2);
+    source.setCollisionModel("mesh");
+    source.setMeshPatches(5);
+    source.setInitialization("straight");
+    ASSERT_TRUE(source.params().setParam("margin", "0.07"));
+    copy.copyConfiguration(source);
+    EXPECT_EQ(copy.getName(), "InteriorPoint") << "the name is not configuration";
+    EXPECT_EQ(copy.getPreset(), "plane");
+    EXPECT_DOUBLE_EQ(copy.getTrustRegion(), 0.45);
+    EXPECT_DOUBLE_EQ(copy.getAccelerationWeight(), 3.5);
+    EXPECT_EQ(copy.getTimeSteps(), 37u);
+    EXPECT_EQ(copy.getRestarts(), 2u);
+    EXPECT_EQ(copy.getCollisionModel(), "mesh");
+    EXPECT_EQ(copy.getMeshPatches(), 5u);
+    EXPECT_EQ(copy.getInitialization(), "straight");
+    EXPECT_DOUBLE_EQ(copy.getMargin(), 0.07);
+    EXPECT_EQ(copy.getConstraintCurvature(), source.getConstraintCurvature());
+    EXPECT_EQ(copy.getStallIterations(), source.getStallIterations());
+    // Every declared parameter reads the same.
+    std::map<std::string, std::string> a, b;
+    source.params().getParams(a);
+    copy.params().getParams(b);
+    EXPECT_EQ(a, b);
+}
+
 TEST(InteriorPoint, TheDeclaredParametersAreWhatAUserTunes)
 {
     auto si = createSpaceInformation(emptyScene(2));

@@ -188,8 +188,7 @@ void ompl_ip::InteriorPoint::setCollisionModel(const std::string &model)
 {
     if (model != "spheres" && model != "mesh" && model != "auto")
         throw InputError("InteriorPoint: unknown collision_model '" + model + "' (spheres, mesh or auto)");
-    collisionModel_ = model;
-    meshClearance_.reset();
+    collisionModel_ = model;  // the mesh's clearance, when built, serves every model
 }
 
 void ompl_ip::InteriorPoint::setGeometryLengthScale(double rho)
@@ -299,4 +298,40 @@ std::string ompl_ip::InteriorPoint::parameterTable()
         table +=
             std::string("| `") + doc.name + "` | " + doc.defaultValue + " | " + doc.unit + " | " + doc.meaning + " |\n";
     return table;
+}
+
+void ompl_ip::InteriorPoint::copyConfiguration(const InteriorPoint &other)
+{
+    if (&other == this)
+        return;
+    settings_ = other.settings_;
+    ipopt_ = other.ipopt_;
+    trustRegion_ = other.trustRegion_;
+    timeSteps_ = other.timeSteps_;
+    maxTimeSteps_ = other.maxTimeSteps_;
+    restarts_ = other.restarts_;
+    orientationSearch_ = other.orientationSearch_;
+    initialCandidates_ = other.initialCandidates_;
+    routeAlternatives_ = other.routeAlternatives_;
+    perturbation_ = other.perturbation_;
+    randomSeed_ = other.randomSeed_;
+    anytime_ = other.anytime_;
+    initialization_ = other.initialization_;
+    preset_ = other.preset_;
+    const HeatMethodSettings &h = other.heatSettings_;
+    const bool sameField = heatInflation_ == other.heatInflation_ && heatResolution_ == other.heatResolution_ &&
+                           heatSettings_.resolution == h.resolution && heatSettings_.timeFactor == h.timeFactor &&
+                           heatSettings_.inflation == h.inflation && heatSettings_.margin == h.margin &&
+                           heatSettings_.rasterization == h.rasterization;
+    heatInflation_ = other.heatInflation_;
+    heatResolution_ = other.heatResolution_;
+    heatSettings_ = h;
+    if (!sameField)
+    {
+        heat_.reset();  // from GeodesicFieldCache again, for these settings
+        field_.reset();
+    }
+    collisionModel_ = other.collisionModel_;
+    meshPatches_ = other.meshPatches_;
+    meshClearance_ = other.scene_ == scene_ ? other.meshClearance_ : nullptr;
 }

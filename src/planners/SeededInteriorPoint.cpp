@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <thread>
 
 namespace ob = ompl::base;
@@ -92,14 +91,15 @@ void ompl_ip::SeededInteriorPoint::prepareDirect()
 {
     if (!direct_)
         direct_ = std::make_shared<InteriorPoint>(si_, scene_);
-    // The refinement's parameters (the user's knobs), but the direct solve keeps its own restarts (InteriorPoint's
-    // default: nothing else sets them) and takes our initialization: it has no path to follow, and restarts and its
+    // The refinement's configuration (the user's parameters and C++ settings), but the direct solve keeps its own
+    // restarts and attractor (InteriorPoint's defaults: the refiner has none and the Euclidean one, for a path
+    // that already found its way) and takes our initialization: it has no path to follow, and restarts and its
     // first trajectory are how it looks for one.
-    std::map<std::string, std::string> values;
-    refiner_->optimizer().params().getParams(values);
-    for (const auto &[key, value] : values)
-        if (key != "restarts" && key != "initialization")
-            direct_->params().setParam(key, value);
+    const unsigned int restarts = direct_->getRestarts();
+    const std::string attractor = direct_->getAttractor();
+    direct_->copyConfiguration(refiner_->optimizer());
+    direct_->setRestarts(restarts);
+    direct_->setAttractor(attractor);
     direct_->setInitialization(directInitialization_);
     direct_->setName(getName() + " (direct)");
     directProblem_ = pdef_->clone();

@@ -371,6 +371,11 @@ namespace ompl_ip
         /** \brief The trust-region settings with the radius in the scene's units (lengthUnit()). */
         TrustRegionSettings scaledTrustRegion() const;
 
+        /** \brief Takes every setting of \e other (parameters and the C++ settings alike; not its name, problem,
+            initial path or results), for a second planner that solves as \e other would. The two share the robot
+            mesh's clearance when they plan in the same scene (it is immutable). */
+        void copyConfiguration(const InteriorPoint &other);
+
     private:
         /** \brief The goal of the current problem as the optimizer sees it, or a status why not. */
         std::optional<ompl::base::PlannerStatus> readGoal(const ompl::base::State *start, MotionGoal &goal,
