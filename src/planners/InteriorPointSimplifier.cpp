@@ -9,8 +9,11 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <thread>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -103,40 +106,92 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, double ma
     return refine(path, ob::timedPlannerTerminationCondition(maxTime));
 }
 
-ob::PlannerStatus ompl_ip::InteriorPointSimplifier::solveByModel(const ob::PlannerTerminationCondition &ptc,
-                                                                 const ompl::time::point &begin)
+ompl_ip::InteriorPoint &ompl_ip::InteriorPointSimplifier::meshOptimizer(const og::PathGeometric &initial)
 {
-    // With collision_model auto, a spatial mesh robot is tried on its cheap sphere cover first, for a share of the
-    // time, then on the optimizer's own choice (the mesh where the cover blocks the path): the cover refines most
-    // of OMPL.app's paths in a second or two, where it does not block them, and fails slowly where it does.
+    if (!meshOptimizer_)
+    {
+        meshOptimizer_ = std::make_shared<InteriorPoint>(si_, scene_);
+        meshOptimizer_->setName("InteriorPointSimplifier (mesh)");
+    }
+    meshOptimizer_->copyConfiguration(*optimizer_);  // the user's settings of optimizer(), as they are now
+    meshOptimizer_->setCollisionModel("mesh");
+    meshOptimizer_->clear();
+    const ob::ProblemDefinitionPtr pdef = optimizer_->getProblemDefinition()->clone();
+    pdef->clearSolutionPaths();
+    meshOptimizer_->setProblemDefinition(pdef);
+    meshOptimizer_->setInitialPath(initial);
+    if (!meshOptimizer_->isSetup())
+        meshOptimizer_->setup();
+    return *meshOptimizer_;
+}
+
+ob::PlannerStatus ompl_ip::InteriorPointSimplifier::solveByModel(const ob::PlannerTerminationCondition &ptc,
+                                                                 const ompl::time::point &begin,
+                                                                 const og::PathGeometric &initial)
+{
+    solvedBy_ = optimizer_.get();
     if (optimizer_->getCollisionModel() != "auto" || scene_->dimension() != 3 || !scene_->meshes().robot)
         return optimizer_->solve(ptc);
-    const double share = std::isfinite(timeLimit_) ? kSphereShare * timeLimit_ : kSphereSeconds;
+    // With collision_model auto, a spatial mesh robot is optimized on its sphere cover and on its mesh at once, a
+    // thread each: the cover refines in a second or two the paths it does not block, and sometimes those it does
+    // (where the path can move away from the walls); the mesh model refines those it blocks (the alpha puzzles,
+    // Apartment), slowly. Which one succeeds is not known before. The first valid path ends the other solve; the
+    // mesh model's last checks (FCL's distances of a round, the acceptance of its path) are not interruptible, so
+    // its solve ends kCheckReserve of the time before the limit.
+    InteriorPoint &mesh = meshOptimizer(initial);
+    std::atomic<bool> coverSolved{false}, meshSolved{false};
+    const ob::PlannerTerminationCondition coverPtc =
+        ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return meshSolved.load(); }));
+    ob::PlannerTerminationCondition meshPtc =
+        ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return coverSolved.load(); }));
+    if (std::isfinite(timeLimit_))
+    {
+        const double left = (1.0 - kCheckReserve) * timeLimit_ - ompl::time::seconds(ompl::time::now() - begin);
+        meshPtc = ob::plannerOrTerminationCondition(meshPtc, ob::timedPlannerTerminationCondition(std::max(0.0, left)));
+    }
     optimizer_->setCollisionModel("spheres");
-    ob::PlannerStatus status;
+    ob::PlannerStatus coverStatus, meshStatus;
+    std::exception_ptr coverError, meshError;
+    std::thread cover(
+        [&]
+        {
+            try
+            {
+                coverStatus = optimizer_->solve(coverPtc);
+            }
+            catch (...)
+            {
+                coverError = std::current_exception();
+            }
+            coverSolved = coverStatus == ob::PlannerStatus::EXACT_SOLUTION;
+        });
     try
     {
-        status = optimizer_->solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(share)));
+        meshStatus = mesh.solve(meshPtc);
     }
     catch (...)
     {
-        optimizer_->setCollisionModel("auto");
-        throw;
+        meshError = std::current_exception();
     }
+    meshSolved = meshStatus == ob::PlannerStatus::EXACT_SOLUTION;
+    cover.join();
     optimizer_->setCollisionModel("auto");
-    if (status == ob::PlannerStatus::EXACT_SOLUTION || ptc())
-        return status;
-    OMPL_DEBUG("InteriorPointSimplifier: the sphere cover gave no valid path in %g s; the optimizer's own model next",
-               share);
-    optimizer_->clear();
-    optimizer_->getProblemDefinition()->clearSolutionPaths();
-    if (!std::isfinite(timeLimit_))
-        return optimizer_->solve(ptc);
-    // The mesh model's last checks (FCL's distances of a round, the acceptance of its path) are not interruptible:
-    // its solve ends kCheckReserve of the time before the limit.
-    const double left = (1.0 - kCheckReserve) * timeLimit_ - ompl::time::seconds(ompl::time::now() - begin);
-    return optimizer_->solve(
-        ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(std::max(0.0, left))));
+    mesh.clearInitialPath();
+    if (coverError)
+        std::rethrow_exception(coverError);
+    if (meshError)
+        std::rethrow_exception(meshError);
+    OMPL_DEBUG("InteriorPointSimplifier: the sphere cover's solve: %s; the mesh's: %s", coverStatus.asString().c_str(),
+               meshStatus.asString().c_str());
+    // Both can have finished before either saw the other's end: the better path.
+    const auto costOf = [this](const InteriorPoint &planner)
+    { return cost(*planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()); };
+    if (meshSolved && (!coverSolved || better(costOf(mesh), costOf(*optimizer_))))
+    {
+        solvedBy_ = &mesh;
+        return meshStatus;
+    }
+    return coverSolved ? coverStatus : meshStatus == ob::PlannerStatus::TIMEOUT ? coverStatus : meshStatus;
 }
 
 bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc)
@@ -184,11 +239,12 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
     // The optimizer starts from a path the acceptance passes: the repaired shortcut when there is one (OMPL's
     // shortcuts are checked at its resolution only, and clip corners the exact rows then start inside), else the
     // input.
-    optimizer_->setInitialPath(fallback ? shortcut : (shortcut_ ? path : initial));
+    const og::PathGeometric &start = fallback ? shortcut : (shortcut_ ? path : initial);
+    optimizer_->setInitialPath(start);
     ob::PlannerStatus status;
     try
     {
-        status = solveByModel(ptc, begin);
+        status = solveByModel(ptc, begin, start);
     }
     catch (...)
     {
@@ -196,11 +252,11 @@ bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob:
         throw;
     }
     optimizer_->clearInitialPath();
-    result_.iterations = optimizer_->lastResult().iterations;
-    result_.steps = optimizer_->lastPath() ? static_cast<unsigned int>(optimizer_->lastPath()->getStateCount() - 1) : 0;
+    result_.iterations = solvedBy_->lastResult().iterations;
+    result_.steps = solvedBy_->lastPath() ? static_cast<unsigned int>(solvedBy_->lastPath()->getStateCount() - 1) : 0;
     if (status != ob::PlannerStatus::EXACT_SOLUTION)
         return fallBack(path, fallback, std::string("the optimizer found no valid path (") + status.asString() + ")");
-    const auto refined = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    const auto refined = *solvedBy_->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
     if (goal_ && !goal_->isSatisfied(refined.getState(refined.getStateCount() - 1)))
         return fallBack(path, fallback, "the refined path does not end in the goal");
     const double after = cost(refined);

@@ -54,10 +54,10 @@ namespace ompl_ip
         vertices as steps on the mesh model.
 
         Collision model (InteriorPoint's `collision_model`): with `auto` (the default) a spatial mesh robot is
-        optimized on its sphere cover first, for kSphereShare of the time, and where that gives no valid path on
-        the optimizer's own choice, the robot mesh (MeshClearanceConstraint) where the cover penetrates the world
-        along the path; that solve ends kCheckReserve of the time before the limit. Planar robots, and `spheres` or
-        `mesh` named, are solved once on that model.
+        optimized on its sphere cover and on the robot mesh (MeshClearanceConstraint) at once, in two threads (a
+        second InteriorPoint with optimizer()'s configuration, copyConfiguration()); the first valid path ends the
+        other solve, and the mesh model's solve ends kCheckReserve of the time before the limit. Planar robots, and
+        `spheres` or `mesh` named, are solved once on that model.
 
         The space information must come from ompl_ip::createSpaceInformation(), or the scene be given: then the
         scene is the optimizer's model of the SpaceInformation's checker, which stays the judge of every path. */
@@ -105,24 +105,21 @@ namespace ompl_ip
         /** \brief Whether a cost \e after is better than \e before (beyond rounding) in the chosen objective. */
         bool better(double after, double before) const;
 
-        /** \brief With collision_model auto, the share of refine(path, maxTime)'s time a spatial mesh robot is
-            optimized on its sphere cover first (solveByModel()). */
-        static constexpr double kSphereShare = 0.2;
-
-        /** \brief The same for refine(path, ptc), whose time is not known: seconds. */
-        static constexpr double kSphereSeconds = 4.0;
-
-        /** \brief The share of refine(path, maxTime)'s time left, after the optimizer's solve on its own choice of
-            model, for the checks it cannot interrupt. */
+        /** \brief The share of refine(path, maxTime)'s time left, after the optimizer's solve on the mesh model, for
+            the checks it cannot interrupt. */
         static constexpr double kCheckReserve = 0.1;
 
     private:
-        /** \brief The optimizer's solve() on the initial path set: with collision_model auto and a spatial mesh
-            robot, first on the sphere cover for kSphereShare of the time, then (if that gave no valid path) on the
-            optimizer's own choice of model, ending kCheckReserve before the limit of refine(path, maxTime). The call
-            began at \e begin. */
+        /** \brief The optimizer's solve() on the initial path set (\e initial): with collision_model auto and a
+            spatial mesh robot, on the sphere cover and the mesh at once, the mesh's solve ending kCheckReserve
+            before the limit of refine(path, maxTime). The call began at \e begin. Sets solvedBy_. */
         ompl::base::PlannerStatus solveByModel(const ompl::base::PlannerTerminationCondition &ptc,
-                                               const ompl::time::point &begin);
+                                               const ompl::time::point &begin,
+                                               const ompl::geometric::PathGeometric &initial);
+
+        /** \brief The optimizer on the robot mesh (collision_model `mesh`), with optimizer()'s configuration,
+            a copy of its problem and \e initial as the path to refine; created and set up on first use. */
+        InteriorPoint &meshOptimizer(const ompl::geometric::PathGeometric &initial);
 
         /** \brief The time limit of the running refine(path, maxTime) (infinite for refine(path, ptc)). */
         double timeLimit_{std::numeric_limits<double>::infinity()};
@@ -146,6 +143,10 @@ namespace ompl_ip
         ompl::base::OptimizationObjectivePtr objective_;
         ScenePtr scene_;
         std::shared_ptr<InteriorPoint> optimizer_;
+        /** \brief The mesh model's optimizer of solveByModel() (null until a spatial mesh robot is refined). */
+        std::shared_ptr<InteriorPoint> meshOptimizer_;
+        /** \brief Which optimizer's solve the last refine() used: optimizer_ or meshOptimizer_. */
+        const InteriorPoint *solvedBy_{nullptr};
         std::unique_ptr<PathRepair> repair_;
         RefinementResult result_;
         bool shortcut_{true};
