@@ -135,20 +135,21 @@ ob::PlannerStatus ompl_ip::InteriorPointSimplifier::solveByModel(const ob::Plann
     // With collision_model auto, a spatial mesh robot is optimized on its sphere cover and on its mesh at once, a
     // thread each: the cover refines in a second or two the paths it does not block, and sometimes those it does
     // (where the path can move away from the walls); the mesh model refines those it blocks (the alpha puzzles,
-    // Apartment), slowly. Which one succeeds is not known before. The first valid path ends the other solve; the
-    // mesh model's last checks (FCL's distances of a round, the acceptance of its path) are not interruptible, so
-    // its solve ends kCheckReserve of the time before the limit.
+    // Apartment), slowly. Which one succeeds is not known before. The first valid path ends the other solve.
     InteriorPoint &mesh = meshOptimizer(initial);
     std::atomic<bool> coverSolved{false}, meshSolved{false};
-    const ob::PlannerTerminationCondition coverPtc =
-        ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return meshSolved.load(); }));
-    ob::PlannerTerminationCondition meshPtc =
-        ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return coverSolved.load(); }));
+    // The checks after a solve (FCL's distances of a mesh round, the acceptance of a path, the shortcuts of the
+    // result) are not interruptible: both solves end kCheckReserve of the time before the limit.
+    ob::PlannerTerminationCondition limit = ptc;
     if (std::isfinite(timeLimit_))
     {
         const double left = (1.0 - kCheckReserve) * timeLimit_ - ompl::time::seconds(ompl::time::now() - begin);
-        meshPtc = ob::plannerOrTerminationCondition(meshPtc, ob::timedPlannerTerminationCondition(std::max(0.0, left)));
+        limit = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(std::max(0.0, left)));
     }
+    const ob::PlannerTerminationCondition coverPtc =
+        ob::plannerOrTerminationCondition(limit, ob::PlannerTerminationCondition([&] { return meshSolved.load(); }));
+    const ob::PlannerTerminationCondition meshPtc =
+        ob::plannerOrTerminationCondition(limit, ob::PlannerTerminationCondition([&] { return coverSolved.load(); }));
     optimizer_->setCollisionModel("spheres");
     ob::PlannerStatus coverStatus, meshStatus;
     std::exception_ptr coverError, meshError;

@@ -56,7 +56,7 @@ namespace ompl_ip
         Collision model (InteriorPoint's `collision_model`): with `auto` (the default) a spatial mesh robot is
         optimized on its sphere cover and on the robot mesh (MeshClearanceConstraint) at once, in two threads (a
         second InteriorPoint with optimizer()'s configuration, copyConfiguration()); the first valid path ends the
-        other solve, and the mesh model's solve ends kCheckReserve of the time before the limit. Planar robots, and
+        other solve, and both end kCheckReserve of the time before the limit. Planar robots, and
         `spheres` or `mesh` named, are solved once on that model.
 
         The space information must come from ompl_ip::createSpaceInformation(), or the scene be given: then the
@@ -105,14 +105,14 @@ namespace ompl_ip
         /** \brief Whether a cost \e after is better than \e before (beyond rounding) in the chosen objective. */
         bool better(double after, double before) const;
 
-        /** \brief The share of refine(path, maxTime)'s time left, after the optimizer's solve on the mesh model, for
-            the checks it cannot interrupt. */
+        /** \brief The share of refine(path, maxTime)'s time left, after a spatial mesh robot's solves (collision_model
+            auto), for the checks they cannot interrupt. */
         static constexpr double kCheckReserve = 0.1;
 
     private:
         /** \brief The optimizer's solve() on the initial path set (\e initial): with collision_model auto and a
-            spatial mesh robot, on the sphere cover and the mesh at once, the mesh's solve ending kCheckReserve
-            before the limit of refine(path, maxTime). The call began at \e begin. Sets solvedBy_. */
+            spatial mesh robot, on the sphere cover and the mesh at once, both ending kCheckReserve before the
+            limit of refine(path, maxTime). The call began at \e begin. Sets solvedBy_. */
         ompl::base::PlannerStatus solveByModel(const ompl::base::PlannerTerminationCondition &ptc,
                                                const ompl::time::point &begin,
                                                const ompl::geometric::PathGeometric &initial);

@@ -39,7 +39,7 @@ namespace ompl_ip
         shorter path (shortcut, not refined) before the seed side ends too; the path kept is the best in the problem's
        objective (path length by default) of those found, so that SeededInteriorPoint solves what either of its parts
        solves alone, and no longer than the shortcut seed when there is one in that time. The Ipopt solves of the two
-       sides take turns (TrajectoryOptimizer).
+       sides run at once, taking turns only in MUMPS (TrajectoryOptimizer::solvesRunAtOnce()).
 
         Threads: with the portfolio, the SpaceInformation's StateValidityChecker and MotionValidator are called from
         two threads at once (the seed side's and the direct solve's), as OMPL's own parallel planners (pRRT,
