@@ -153,7 +153,7 @@ namespace
                 .add("rounds", integerProperty(*r.planner, "rounds INTEGER"))
                 .add("goal_distance", r.pdef->hasSolution() ? r.pdef->getSolutionDifference() : NAN)
                 .add("seed", static_cast<long long>(ompl::RNG::getSeed()));
-            // Which part gave the path: SeededInteriorPoint's "seed", "refinement", "direct" or "direct, shortcut";
+            // Which part gave the path: SeededInteriorPoint's lastSource() ("seed", "refinement", "direct", ...);
             // InteriorPoint's is "direct"; another planner's its own name.
             if (auto seeded = std::dynamic_pointer_cast<SeededInteriorPoint>(r.planner))
                 json.add("source", seeded->lastSource());

@@ -214,6 +214,8 @@ TEST(SeededInteriorPoint, SolvesInsideSimpleSetupWithTheSeedFirstAndItsRefinemen
         // The refined path was added after the seed and is the best one.
         EXPECT_GE(solutions.size(), 2u);
         EXPECT_NEAR(best.length(), refinement.costAfter, 1e-9);
+        // The optimizer's path, or where it gave nothing better OMPL's shortcut of the seed: not the optimizer's.
+        EXPECT_EQ(planner->lastSource(), refinement.optimized ? "refinement" : "seed, shortcut");
         EXPECT_LT(accelerationCost(best, *problem.scene),
                   accelerationCost(*solutions.back().path_->as<og::PathGeometric>(), *problem.scene) + 1e-9);
     }

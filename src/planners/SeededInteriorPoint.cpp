@@ -286,7 +286,10 @@ bool ompl_ip::SeededInteriorPoint::refineSeed(const og::PathGeometric &seed,
         OMPL_DEBUG("%s: refinement kept the seed: %s", getName().c_str(), refiner_->lastResult().reason.c_str());
         return false;
     }
-    return offer(refined, refiner_->lastResult().costAfter, "refinement");
+    // Where the optimizer gave nothing better, the refiner's answer is OMPL's shortcut of the seed: not the
+    // optimizer's path.
+    return offer(refined, refiner_->lastResult().costAfter,
+                 refiner_->lastResult().optimized ? "refinement" : "seed, shortcut");
 }
 
 ob::PlannerStatus ompl_ip::SeededInteriorPoint::solve(const ob::PlannerTerminationCondition &ptc)

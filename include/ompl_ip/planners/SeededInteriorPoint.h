@@ -100,8 +100,10 @@ namespace ompl_ip
         /** \brief The seed patience as a multiple of the direct solve's time. */
         double getSeedPatienceRatio() const { return seedPatienceRatio_; }
 
-        /** \brief Which part found the path kept by the last solve(): "seed", "refinement", "direct",
-            "direct, shortcut" (OMPL's shortcut of the direct path) or "". */
+        /** \brief Which part found the path kept by the last solve(): "seed", "seed, shortcut" (the refiner's
+            answer where the optimizer gave nothing better: OMPL's shortcut of the seed), "refinement" (the
+            optimizer's path from the seed), "direct", "direct, shortcut" (OMPL's shortcut of the direct path) or
+            "". */
         std::string lastSource() const;
 
         /** \brief The refiner (its optimizer's parameters are this planner's too). */
