@@ -363,7 +363,8 @@ TEST(MeshCollisionModel, RefinesAPathThroughASlotTheSphereCoverBlocks)
         EXPECT_LT(scene->keypointClearance(Eigen::Isometry3d::Identity()), 0.0);
 
         InteriorPointSimplifier refiner(si);
-        refiner.optimizer().setCollisionModel(d == 3 ? "auto" : "mesh");  // auto takes the mesh for this path
+        // In 3D, auto: the cover and the mesh model at once, in two threads (tools/run_sanitizers.sh tsan runs this).
+        refiner.optimizer().setCollisionModel(d == 3 ? "auto" : "mesh");
         refiner.optimizer().setRandomSeed(1);
         og::PathGeometric refined = path;
         ASSERT_TRUE(refiner.refine(refined, 30.0)) << refiner.lastResult().reason;

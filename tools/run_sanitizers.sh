@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the whole project with AddressSanitizer + UndefinedBehaviorSanitizer and runs every test; then builds it
 # with ThreadSanitizer and runs the tests that use threads (progress properties polled from another thread, the
-# portfolio SeededInteriorPoint, two planners at once, OMPL's Benchmark). Fails when a build fails, a test fails or
-# a sanitizer reports anything (each report aborts its test: halt_on_error). Only third-party code is suppressed,
-# each suppression explained in tools/sanitizers/.
+# portfolio SeededInteriorPoint, two planners at once, the simplifier's two models at once, OMPL's Benchmark).
+# Fails when a build fails, a test fails or a sanitizer reports anything (each report aborts its test:
+# halt_on_error). Only third-party code is suppressed, each suppression explained in tools/sanitizers/.
 #   tools/run_sanitizers.sh [asan|tsan|all=all] [BUILD_ROOT=build-sanitize] [JOBS=2]
 set -euo pipefail
 which=${1:-all}
@@ -56,12 +56,12 @@ if [[ $which == tsan || $which == all ]]; then
     t0=$(date +%s)
     # Only what the threaded tests need: the library, the command-line program and their test programs.
     configure_and_build "$dir" thread --target ompl_ip_cli test_interior_point test_seeded_interior_point \
-        test_keypoint_goal test_cli_benchmark test_isolated_benchmark test_geodesic_field_cache
+        test_keypoint_goal test_cli_benchmark test_isolated_benchmark test_geodesic_field_cache test_mesh_clearance
     echo "tsan: built in $(( $(date +%s) - t0 )) s" >&2
     t0=$(date +%s)
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
     # The tests with threads of their own or of OMPL's (solve(double)'s timer thread, Benchmark).
-    threaded='Thread|Progress|Portfolio|TwoPlanners|StopsOn|CliBenchmark|Benchmark|SeededInteriorPoint|GeodesicFieldCache'
+    threaded='Thread|Progress|Portfolio|TwoPlanners|StopsOn|CliBenchmark|Benchmark|SeededInteriorPoint|GeodesicFieldCache|MeshCollisionModel'
     ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 1500 -R "$threaded" -E NOT_BUILT > "$dir.test.log" 2>&1 || status=1
     tail -3 "$dir.test.log" >&2
     reports=$(grep -c "WARNING: ThreadSanitizer" "$dir.test.log" || true)
