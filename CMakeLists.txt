@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(ompl_ip VERSION 0.2.0 DESCRIPTION "Interior-point trajectory optimization planners for OMPL" LANGUAGES CXX)
+project(ompl_ip VERSION 0.3.0 DESCRIPTION "Interior-point trajectory optimization planners for OMPL" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
