@@ -318,19 +318,8 @@ void ompl_ip::InteriorPoint::copyConfiguration(const InteriorPoint &other)
     anytime_ = other.anytime_;
     initialization_ = other.initialization_;
     preset_ = other.preset_;
-    const HeatMethodSettings &h = other.heatSettings_;
-    const bool sameField = heatInflation_ == other.heatInflation_ && heatResolution_ == other.heatResolution_ &&
-                           heatSettings_.resolution == h.resolution && heatSettings_.timeFactor == h.timeFactor &&
-                           heatSettings_.inflation == h.inflation && heatSettings_.margin == h.margin &&
-                           heatSettings_.rasterization == h.rasterization;
-    heatInflation_ = other.heatInflation_;
-    heatResolution_ = other.heatResolution_;
-    heatSettings_ = h;
-    if (!sameField)
-    {
-        heat_.reset();  // from GeodesicFieldCache again, for these settings
-        field_.reset();
-    }
+    setHeatResolution(other.heatResolution_);  // the setters keep the heat method and its field where unchanged
+    setHeatInflation(other.heatInflation_);
     collisionModel_ = other.collisionModel_;
     meshPatches_ = other.meshPatches_;
     meshClearance_ = other.scene_ == scene_ ? other.meshClearance_ : nullptr;

@@ -192,7 +192,7 @@ ob::PlannerStatus ompl_ip::InteriorPointSimplifier::solveByModel(const ob::Plann
         solvedBy_ = &mesh;
         return meshStatus;
     }
-    return coverSolved ? coverStatus : meshStatus == ob::PlannerStatus::TIMEOUT ? coverStatus : meshStatus;
+    return coverSolved || meshStatus == ob::PlannerStatus::TIMEOUT ? coverStatus : meshStatus;
 }
 
 bool ompl_ip::InteriorPointSimplifier::refine(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc)
